@@ -1,0 +1,87 @@
+# EpiCell2D: a LAMMPS plugin package for growing 2D epithelial tissue.
+#
+#   cmake -S . -B build -D LAMMPS_SOURCE_DIR=/path/to/lammps/src   (plugin convention)
+#   cmake --build build && ctest --test-dir build
+#
+# tools/build/setup.sh builds a matching LAMMPS from Debian's source package; its
+# prefix holds src/ (headers), lib/liblammps.so (for the in-process tests) and bin/lmp.
+cmake_minimum_required(VERSION 3.16)
+project(EpiCell2D VERSION 0.1 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "Build out of source: cmake -S . -B build ...")
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS src/ folder whose headers the plugin is built against")
+if(NOT LAMMPS_SOURCE_DIR OR NOT EXISTS "${LAMMPS_SOURCE_DIR}/lammps.h")
+  message(FATAL_ERROR "Set -D LAMMPS_SOURCE_DIR=<lammps>/src (found no lammps.h in "
+    "'${LAMMPS_SOURCE_DIR}'); tools/build/setup.sh --print-prefix builds one: use <prefix>/src")
+endif()
+get_filename_component(LAMMPS_PREFIX "${LAMMPS_SOURCE_DIR}/.." ABSOLUTE)
+
+# The plugin must use the host's integer sizes and MPI; the plugin also checks the
+# sizes when it is loaded and refuses to register on a mismatch.
+set(LAMMPS_SIZES "smallbig" CACHE STRING "LAMMPS integer sizes of the host (smallbig, bigbig, smallsmall)")
+set_property(CACHE LAMMPS_SIZES PROPERTY STRINGS smallbig bigbig smallsmall)
+string(TOUPPER "${LAMMPS_SIZES}" LAMMPS_SIZES_UPPER)
+option(LAMMPS_MPI "Host LAMMPS is built with MPI (off: STUBS)" ON)
+
+# LAMMPS version as YYYYMMDD, for the compatibility layer (src/compat).
+file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _lmp_version_line REGEX "LAMMPS_VERSION")
+string(REGEX MATCH "\"([0-9]+) ([A-Za-z]+) ([0-9]+)\"" _m "${_lmp_version_line}")
+set(_day ${CMAKE_MATCH_1})
+set(_mon ${CMAKE_MATCH_2})
+set(_year ${CMAKE_MATCH_3})
+set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+list(FIND _months "${_mon}" _mi)
+if(_mi LESS 0 OR NOT _year)
+  message(FATAL_ERROR "Cannot read the LAMMPS version from ${LAMMPS_SOURCE_DIR}/version.h")
+endif()
+math(EXPR _mi "${_mi} + 1")
+math(EXPR EPICELL_LAMMPS_VERSION "${_year} * 10000 + ${_mi} * 100 + ${_day}")
+message(STATUS "LAMMPS version ${_day} ${_mon} ${_year} (${EPICELL_LAMMPS_VERSION}), sizes ${LAMMPS_SIZES}")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(lammps_headers INTERFACE)
+target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}")
+target_compile_definitions(lammps_headers INTERFACE LAMMPS_${LAMMPS_SIZES_UPPER}
+  EPICELL_LAMMPS_VERSION=${EPICELL_LAMMPS_VERSION})
+if(LAMMPS_MPI)
+  set(MPI_CXX_SKIP_MPICXX TRUE)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(lammps_headers INTERFACE MPI::MPI_CXX)
+else()
+  target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}/STUBS")
+endif()
+
+set(EPICELL_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+
+# Pure geometry and parameter parsing: no LAMMPS dependency, unit-tested alone.
+add_library(epicell_core STATIC src/geometry/ring_geometry.cpp src/params/param_file.cpp)
+target_include_directories(epicell_core PUBLIC src)
+target_link_libraries(epicell_core PUBLIC Eigen3::Eigen)
+target_compile_options(epicell_core PRIVATE ${EPICELL_WARNINGS})
+
+file(GLOB EPICELL_STYLE_SOURCES CONFIGURE_DEPENDS src/styles/*.cpp)
+add_library(epicell2dplugin MODULE src/plugin/epicell2d_plugin.cpp ${EPICELL_STYLE_SOURCES})
+target_include_directories(epicell2dplugin PRIVATE src)
+target_link_libraries(epicell2dplugin PRIVATE epicell_core lammps_headers)
+target_compile_options(epicell2dplugin PRIVATE ${EPICELL_WARNINGS})
+set_target_properties(epicell2dplugin PROPERTIES PREFIX "" LINK_FLAGS "-rdynamic")
+
+install(TARGETS epicell2dplugin LIBRARY DESTINATION lib/epicell2d)
+install(DIRECTORY potentials/ DESTINATION share/epicell2d/potentials)
+
+option(EPICELL_TESTS "Build the tests" ON)
+if(EPICELL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

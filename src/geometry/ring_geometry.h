@@ -1,0 +1,192 @@
+// Ring geometry shared by every EpiCell2D style.
+//
+// A cell is a closed ring of beads given in ring order. Unless a function says
+// otherwise the ring is counter-clockwise (positive signed area) and already
+// unwrapped to closest images, so plain Euclidean formulas apply. The library
+// has no LAMMPS dependency so it can be unit-tested and reused by fixes,
+// computes and pair styles alike.
+#ifndef EPICELL_GEOMETRY_RING_GEOMETRY_H
+#define EPICELL_GEOMETRY_RING_GEOMETRY_H
+
+#include <cmath>
+#include <vector>
+
+namespace EpiCell {
+namespace Ring {
+
+struct Vec2 {
+  double x, y;
+};
+
+inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+inline Vec2 operator-(Vec2 a) { return {-a.x, -a.y}; }
+inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+inline Vec2 operator*(Vec2 a, double s) { return {s * a.x, s * a.y}; }
+inline Vec2 operator/(Vec2 a, double s) { return {a.x / s, a.y / s}; }
+inline Vec2 &operator+=(Vec2 &a, Vec2 b) { a.x += b.x; a.y += b.y; return a; }
+inline Vec2 &operator-=(Vec2 &a, Vec2 b) { a.x -= b.x; a.y -= b.y; return a; }
+inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double norm2(Vec2 a) { return dot(a, a); }
+inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+// Rotation by +90 degrees: perp(d) points to the left of direction d.
+inline Vec2 perp(Vec2 a) { return {-a.y, a.x}; }
+
+// --- Scalar descriptors -----------------------------------------------------
+// Pointer overloads exist so styles can run them on gathered per-cell buffers
+// without building a std::vector every step.
+
+// Shoelace area: positive for counter-clockwise rings, negative for clockwise.
+double signed_area(const Vec2 *pts, int n);
+inline double signed_area(const std::vector<Vec2> &p) {
+  return signed_area(p.data(), static_cast<int>(p.size()));
+}
+
+// Length of the closed outline, including the edge from the last point back to
+// the first.
+double perimeter(const Vec2 *pts, int n);
+inline double perimeter(const std::vector<Vec2> &p) {
+  return perimeter(p.data(), static_cast<int>(p.size()));
+}
+
+// Centroid of the enclosed area (not the bead mean, which is biased toward
+// densely beaded parts of the outline). Independent of orientation. Falls back
+// to the bead mean when the area is exactly zero, so callers never see NaN.
+Vec2 area_centroid(const Vec2 *pts, int n);
+inline Vec2 area_centroid(const std::vector<Vec2> &p) {
+  return area_centroid(p.data(), static_cast<int>(p.size()));
+}
+
+// Second moments of the enclosed AREA about its area centroid, exact for the
+// polygon:  ixx = int (x-cx)^2 dA,  iyy = int (y-cy)^2 dA,
+//           ixy = int (x-cx)(y-cy) dA.
+// This is the covariance-style tensor (NOT the engineering convention in which
+// Ixx = int y^2 dA), so its largest eigenvector points along the long axis.
+// Values describe the enclosed region and do not depend on orientation.
+struct Moments {
+  double ixx, iyy, ixy;
+};
+Moments second_moments(const Vec2 *pts, int n);
+inline Moments second_moments(const std::vector<Vec2> &p) {
+  return second_moments(p.data(), static_cast<int>(p.size()));
+}
+
+// Principal-axis description of the area second-moment tensor.
+//   angle  : direction of the long axis (eigenvector of the largest eigenvalue),
+//            in (-pi/2, pi/2]; 0 for an isotropic tensor.
+//   aspect : sqrt(lambda_max / lambda_min) >= 1 (+inf for a degenerate sliver).
+//   major, minor : semi-axes of the ellipse with the same area second moments
+//            and the same area (for an exact ellipse these are a and b).
+struct Shape {
+  double angle;
+  double aspect;
+  double major;
+  double minor;
+};
+Shape shape(const Vec2 *pts, int n);
+inline Shape shape(const std::vector<Vec2> &p) {
+  return shape(p.data(), static_cast<int>(p.size()));
+}
+
+// --- Forces -----------------------------------------------------------------
+
+// Force on one bead from the internal pressure P of a counter-clockwise ring:
+// -d(-P*A)/dr_i = (P/2) * (y_next - y_prev, x_prev - x_next).
+// It only needs the two ring neighbours, which is what a per-bead fix has.
+inline Vec2 pressure_force(Vec2 prev, Vec2 next, double P) {
+  return {0.5 * P * (next.y - prev.y), 0.5 * P * (prev.x - next.x)};
+}
+
+// pressure_force for every bead of the ring at once; f must hold n entries
+// and must not alias pts.
+void pressure_gradient(const Vec2 *pts, int n, double P, Vec2 *f);
+
+// Engineering strain of a bond of length r and rest length l0.
+inline double bond_strain(double r, double l0) { return (r - l0) / l0; }
+
+// --- Topology ---------------------------------------------------------------
+
+// True if no two non-adjacent edges touch or cross and no two adjacent edges
+// fold back onto each other (a zero-angle spike). Fewer than 3 points is not a
+// polygon and returns false. O(n^2).
+bool is_simple(const std::vector<Vec2> &ring);
+
+// Non-zero winding number test, so it works for either orientation. Points
+// exactly on the outline may be classified either way.
+bool point_in_polygon(Vec2 p, const std::vector<Vec2> &ring);
+
+// --- Construction -----------------------------------------------------------
+
+// n points evenly spaced by arc length along the closed outline (closing edge
+// included), the first one equal to closed_outline[0], in the same traversal
+// direction. Returns an empty vector for n <= 0 or an empty outline.
+std::vector<Vec2> resample(const std::vector<Vec2> &closed_outline, int n);
+
+// Regular n-gon of circumradius `radius`, counter-clockwise, bead k at angle
+// phase + 2*pi*k/n around `center`.
+std::vector<Vec2> regular_ring(int n, double radius, Vec2 center,
+                               double phase = 0.0);
+
+// --- Division ---------------------------------------------------------------
+
+struct Division {
+  std::vector<Vec2> a, b;
+  bool ok;
+};
+
+// Cuts the counter-clockwise `ring` with the line through `through` (normally
+// the area centroid) of direction d = (cos angle, sin angle).
+//
+// Crossings: if the line meets the outline more than twice, the chord used is
+// the one containing `through`, i.e. the nearest crossing ahead of `through`
+// along d and the nearest one behind it. `through` must lie inside the ring.
+//
+// Gap: each daughter's membrane is the cut line shifted by gap/2 toward that
+// daughter's own side, so the two new membranes are `gap` apart; each arc of
+// the mother's outline is trimmed where it first meets the shifted line.
+//
+// Sides: `a` is the daughter left of d (cross(d, p - through) > 0), `b` the one
+// on the right.
+//
+// Bead ordering: each daughter is resampled to exactly n beads evenly spaced by
+// arc length and counter-clockwise. Bead 0 is the first bead of the outline
+// after the chord: the chord endpoint at which the counter-clockwise traversal
+// leaves the new membrane and enters the mother's arc. For `a` that is the
+// endpoint ahead of `through` along d, for `b` the one behind. Beads then run
+// along the inherited arc, and the last beads lie on the new membrane.
+//
+// ok is false, and a and b must then be ignored, when: the ring has fewer
+// than 3 points or is not counter-clockwise, n < 3, gap < 0, `through` is not
+// inside the chord, a side is thinner than gap/2, or a resampled daughter is
+// not a simple counter-clockwise polygon.
+Division divide(const std::vector<Vec2> &ring, Vec2 through, double angle,
+                double gap, int n);
+
+// Cut-line angle for Hertwig's rule: the cut runs ACROSS the long axis (line
+// direction perpendicular to it), so the daughter centroids sit along the long
+// axis. Result in (-pi/2, pi/2].
+double division_angle_long(const std::vector<Vec2> &ring);
+
+// Cut-line angle along the long axis (daughters side by side across it).
+// Result in (-pi/2, pi/2].
+double division_angle_short(const std::vector<Vec2> &ring);
+
+// --- Regular-ring mechanics -------------------------------------------------
+
+// Equilibrium circumradius of a regular n-ring (n >= 3) with internal pressure
+// P and harmonic bonds of rest length l0 whose tension is K*(r - l0), i.e.
+// bond energy (K/2)(r - l0)^2. LAMMPS bond_style harmonic writes the energy as
+// K_L (r - r0)^2, so pass K = 2*K_L for it.
+//   R = K*l0 / (2K sin(pi/n) - P cos(pi/n)).
+// Returns +infinity when P >= 2K tan(pi/n): no finite radius balances the
+// pressure and the ring inflates without bound.
+double laplace_radius(double K, double l0, int n, double P);
+
+// Area of the regular n-gon of circumradius R: (n/2) R^2 sin(2 pi/n).
+double regular_area(int n, double R);
+
+}  // namespace Ring
+}  // namespace EpiCell
+
+#endif  // EPICELL_GEOMETRY_RING_GEOMETRY_H

@@ -1,0 +1,62 @@
+// Plugin entry point: `plugin load epicell2dplugin.so` registers every EpiCell2D style.
+#include "lammpsplugin.h"
+#include "version.h"
+
+#include "library.h"
+#include "lmptype.h"
+
+#include "styles/bond_epicell_membrane.h"
+#include "styles/fix_epicell_pressure.h"
+
+#include <cstdio>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+template <class Style> void *make_bond(void *lmp)
+{
+  return new Style(static_cast<LAMMPS *>(lmp));
+}
+
+template <class Style> void *make_fix(void *lmp, int narg, char **arg)
+{
+  return new Style(static_cast<LAMMPS *>(lmp), narg, arg);
+}
+
+// A plugin built for other integer sizes than its host corrupts memory silently:
+// refuse to register instead.
+bool sizes_match(void *lmp)
+{
+  return lammps_extract_setting(lmp, "bigint") == (int) sizeof(bigint) &&
+      lammps_extract_setting(lmp, "tagint") == (int) sizeof(tagint) &&
+      lammps_extract_setting(lmp, "imageint") == (int) sizeof(imageint);
+}
+
+}    // namespace
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  if (!sizes_match(lmp)) {
+    fprintf(stderr, "epicell2dplugin: built for other LAMMPS integer sizes (LAMMPS_SIZES) than "
+                    "this LAMMPS; rebuild the plugin with the host's -D LAMMPS_SIZES=...\n");
+    return;
+  }
+  auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.author = "EpiCell2D developers";
+  plugin.handle = handle;
+
+  plugin.style = "bond";
+  plugin.name = "epicell/membrane";
+  plugin.info = "EpiCell2D membrane spring (harmonic, K or membrane modulus)";
+  plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&make_bond<BondEpiCellMembrane>);
+  register_plugin(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "epicell/pressure";
+  plugin.info = "EpiCell2D internal growth pressure of ring cells";
+  plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&make_fix<FixEpiCellPressure>);
+  register_plugin(&plugin, lmp);
+}

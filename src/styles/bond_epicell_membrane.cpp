@@ -1,0 +1,186 @@
+#include "styles/bond_epicell_membrane.h"
+
+#include "styles/epicell_params.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neighbor.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static const char cmd[] = "bond_coeff for bond style epicell/membrane";
+
+BondEpiCellMembrane::BondEpiCellMembrane(LAMMPS *lmp) : Bond(lmp), k(nullptr), l0(nullptr)
+{
+  reinitflag = 1;
+}
+
+BondEpiCellMembrane::~BondEpiCellMembrane()
+{
+  if (allocated && !copymode) {
+    memory->destroy(setflag);
+    memory->destroy(k);
+    memory->destroy(l0);
+  }
+}
+
+void BondEpiCellMembrane::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **f = atom->f;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  double ebond = 0.0;
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
+    const double delx = x[i1][0] - x[i2][0];
+    const double dely = x[i1][1] - x[i2][1];
+    const double delz = x[i1][2] - x[i2][2];
+    const double r = sqrt(delx * delx + dely * dely + delz * delz);
+    const double dr = r - l0[type];
+    const double fbond = r > 0.0 ? -k[type] * dr / r : 0.0;
+    if (eflag) ebond = 0.5 * k[type] * dr * dr;
+
+    if (newton_bond || i1 < nlocal) {
+      f[i1][0] += delx * fbond;
+      f[i1][1] += dely * fbond;
+      f[i1][2] += delz * fbond;
+    }
+    if (newton_bond || i2 < nlocal) {
+      f[i2][0] -= delx * fbond;
+      f[i2][1] -= dely * fbond;
+      f[i2][2] -= delz * fbond;
+    }
+    if (evflag) ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+  }
+}
+
+void BondEpiCellMembrane::allocate()
+{
+  allocated = 1;
+  const int n = atom->nbondtypes;
+  memory->create(k, n + 1, "bond:k");
+  memory->create(l0, n + 1, "bond:l0");
+  memory->create(setflag, n + 1, "bond:setflag");
+  for (int i = 1; i <= n; i++) setflag[i] = 0;
+}
+
+void BondEpiCellMembrane::set_type(int type, double k_one, double l0_one)
+{
+  if (!(l0_one > 0.0))
+    error->all(FLERR, "{}: rest length l0 must be > 0 (got {}) for bond type {}", cmd, l0_one,
+               type);
+  if (!(k_one >= 0.0))
+    error->all(FLERR, "{}: stiffness K must be >= 0 (got {}) for bond type {}", cmd, k_one, type);
+  k[type] = k_one;
+  l0[type] = l0_one;
+  setflag[type] = 1;
+}
+
+/* Forms:
+     bond_coeff T K l0
+     bond_coeff T modulus E_m l0                 K = E_m / l0
+     bond_coeff * file <params> <name per bond type>
+   In the parameter file a cell type gives `K` or `modulus`, and `l0` or both `radius`
+   (rest radius R0) and `beads` (N), l0 = 2 R0 sin(pi/N). */
+void BondEpiCellMembrane::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  if (narg < 2) error->all(FLERR, "{}: expected 'T K l0', 'T modulus E_m l0' or '* file F names'", cmd);
+
+  if (strcmp(arg[1], "file") == 0) {
+    if (strcmp(arg[0], "*") != 0)
+      error->all(FLERR, "{}: the file form maps every bond type: use 'bond_coeff * file ...'", cmd);
+    if (narg < 3) error->all(FLERR, "{}: 'file' needs a parameter file name", cmd);
+    const auto params = EpiCell::load_param_file(lmp, arg[2], cmd);
+    const auto names = EpiCell::map_type_names(lmp, params, atom->nbondtypes, narg - 3, &arg[3],
+                                               cmd, "bond");
+    for (int t = 1; t <= atom->nbondtypes; t++) {
+      const std::string &name = names[t];
+      if (name == "NULL") continue;
+      try {
+        double l0_one;
+        if (params.cell_has(name, "l0"))
+          l0_one = params.cell(name, "l0");
+        else
+          l0_one = 2.0 * params.cell(name, "radius") * sin(M_PI / params.cell(name, "beads"));
+        const double k_one = params.cell_has(name, "K") ? params.cell(name, "K")
+                                                        : params.cell(name, "modulus") / l0_one;
+        set_type(t, k_one, l0_one);
+      } catch (EpiCell::ParamError &e) {
+        error->all(FLERR, "{}: {}", cmd, e.what());
+      }
+    }
+    return;
+  }
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+  double k_one, l0_one;
+  if (strcmp(arg[1], "modulus") == 0) {
+    if (narg != 4) error->all(FLERR, "{}: expected 'T modulus E_m l0'", cmd);
+    l0_one = utils::numeric(FLERR, arg[3], false, lmp);
+    k_one = utils::numeric(FLERR, arg[2], false, lmp) / l0_one;
+  } else {
+    if (narg != 3) error->all(FLERR, "{}: expected 'T K l0'", cmd);
+    k_one = utils::numeric(FLERR, arg[1], false, lmp);
+    l0_one = utils::numeric(FLERR, arg[2], false, lmp);
+  }
+  if (ihi < ilo) error->all(FLERR, "{}: bond type range '{}' is empty", cmd, arg[0]);
+  for (int i = ilo; i <= ihi; i++) set_type(i, k_one, l0_one);
+}
+
+double BondEpiCellMembrane::equilibrium_distance(int i)
+{
+  return l0[i];
+}
+
+void BondEpiCellMembrane::write_restart(FILE *fp)
+{
+  fwrite(&k[1], sizeof(double), atom->nbondtypes, fp);
+  fwrite(&l0[1], sizeof(double), atom->nbondtypes, fp);
+}
+
+void BondEpiCellMembrane::read_restart(FILE *fp)
+{
+  allocate();
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &k[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+    utils::sfread(FLERR, &l0[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+  }
+  MPI_Bcast(&k[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&l0[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  for (int i = 1; i <= atom->nbondtypes; i++) setflag[i] = 1;
+}
+
+void BondEpiCellMembrane::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nbondtypes; i++) fprintf(fp, "%d %.15g %.15g\n", i, k[i], l0[i]);
+}
+
+double BondEpiCellMembrane::single(int type, double rsq, int, int, double &fforce)
+{
+  const double r = sqrt(rsq);
+  const double dr = r - l0[type];
+  fforce = r > 0.0 ? -k[type] * dr / r : 0.0;
+  return 0.5 * k[type] * dr * dr;
+}
+
+void *BondEpiCellMembrane::extract(const char *str, int &dim)
+{
+  dim = 1;
+  if (strcmp(str, "k") == 0) return (void *) k;
+  if (strcmp(str, "l0") == 0 || strcmp(str, "r0") == 0) return (void *) l0;
+  return nullptr;
+}

@@ -1,0 +1,43 @@
+/* EpiCell2D membrane spring: U = (K/2)(r - l0)^2 per bond type.
+   The stiffness can be given as K or as the bead-count-independent membrane modulus
+   E_m = K*l0 (a force), so a scene can change the beads per cell without changing the
+   physics. */
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(epicell/membrane,BondEpiCellMembrane);
+// clang-format on
+#else
+
+#ifndef EPICELL_BOND_MEMBRANE_H
+#define EPICELL_BOND_MEMBRANE_H
+
+#include "bond.h"
+
+namespace LAMMPS_NS {
+
+class BondEpiCellMembrane : public Bond {
+ public:
+  BondEpiCellMembrane(class LAMMPS *);
+  ~BondEpiCellMembrane() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  void *extract(const char *, int &) override;
+
+  // Strain (r - l0)/l0 of a bond of `type` at length r, for computes.
+  double strain(int type, double r) const { return (r - l0[type]) / l0[type]; }
+
+ protected:
+  double *k, *l0;
+  void allocate();
+  void set_type(int type, double k_one, double l0_one);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,57 @@
+#include "styles/epicell_params.h"
+
+#include "comm.h"
+#include "error.h"
+#include "utils.h"
+
+#include <cstdio>
+
+using namespace LAMMPS_NS;
+
+namespace EpiCell {
+
+ParamFile load_param_file(LAMMPS *lmp, const std::string &path, const std::string &command)
+{
+  std::string text;
+  int len = 0;
+  if (lmp->comm->me == 0) {
+    FILE *fp = utils::open_potential(path, lmp, nullptr);
+    if (!fp)
+      lmp->error->one(FLERR, "{}: cannot open parameter file {}: {} (give a path, or put it in "
+                      "the LAMMPS_POTENTIALS folder)", command, path, utils::getsyserror());
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
+    fclose(fp);
+    len = static_cast<int>(text.size());
+  }
+  MPI_Bcast(&len, 1, MPI_INT, 0, lmp->world);
+  text.resize(len);
+  MPI_Bcast(&text[0], len, MPI_CHAR, 0, lmp->world);
+  try {
+    return ParamFile(text, path);
+  } catch (ParamError &e) {
+    lmp->error->all(FLERR, "{}: {}", command, e.what());
+  }
+  return ParamFile("", path);
+}
+
+std::vector<std::string> map_type_names(LAMMPS *lmp, const ParamFile &params, int ntypes,
+                                        int narg, char **arg, const std::string &command,
+                                        const char *what)
+{
+  if (narg != ntypes)
+    lmp->error->all(FLERR, "{}: the parameter file needs one cell-type name per {} type "
+                    "({} expected, {} given); use NULL for a type it does not set",
+                    command, what, ntypes, narg);
+  std::vector<std::string> names(ntypes + 1);
+  for (int t = 1; t <= ntypes; t++) {
+    names[t] = arg[t - 1];
+    if (names[t] != "NULL" && !params.has_cell(names[t]))
+      lmp->error->all(FLERR, "{}: cell type '{}' (for {} type {}) is not in {}", command,
+                      names[t], what, t, params.source());
+  }
+  return names;
+}
+
+}    // namespace EpiCell

@@ -1,0 +1,75 @@
+/* EpiCell2D internal (growth) pressure: U = -P_c A_c per cell, with A_c the signed
+   shoelace area of the cell's ring. The force on each bead is the exact gradient,
+   F_i = (P/2) (y_{i+1} - y_{i-1}, x_{i-1} - x_{i+1}). Every bead carries its cell's
+   pressure (a per-atom value that migrates with it), so the force and energy need
+   nothing beyond the ghost atoms LAMMPS already has: no per-cell communication. */
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(epicell/pressure,FixEpiCellPressure);
+// clang-format on
+#else
+
+#ifndef EPICELL_FIX_PRESSURE_H
+#define EPICELL_FIX_PRESSURE_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace EpiCell {
+class RingTopology;
+}
+
+namespace LAMMPS_NS {
+
+class FixEpiCellPressure : public Fix {
+ public:
+  FixEpiCellPressure(class LAMMPS *, int, char **);
+  ~FixEpiCellPressure() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void post_force(int) override;
+  void min_post_force(int) override;
+  void end_of_step() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  // For fix epicell/divide: the state of local bead i (its cell's pressure and
+  // whether that pressure still grows). Set every bead of a cell alike.
+  double pressure(int i) const { return state[i][0]; }
+  bool growing(int i) const { return state[i][1] != 0.0; }
+  void set_state(int i, double pressure, bool growing);
+  double initial_pressure(int type) const { return p0[type]; }
+
+ private:
+  enum { PRESSURE, GROWING, NSTATE };
+  double **state;
+  std::vector<double> p0, pmax, rate;
+  std::vector<int> typeset;
+  EpiCell::RingTopology *ring;
+  double energy_local, area_local;
+  bigint vector_step;
+  double vector_values[4];
+
+  void parse_type(int ilo, int ihi, double p0_one, double pmax_one, double rate_one);
+  void apply_forces(int vflag);
+  void reduce_vector();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

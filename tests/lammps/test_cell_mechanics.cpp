@@ -1,0 +1,195 @@
+// Membrane springs and internal pressure: forces are exact gradients of the energy,
+// an isolated cell obeys the discrete Laplace law, and fix nve conserves energy.
+#include "cell_scene.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "geometry/ring_geometry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace EpiCell::Test;
+
+namespace {
+
+void one_cell(LammpsSession &s, double K, double P, bool periodic, double x = 0.0)
+{
+  s.cmds(box_commands(30.0, 1, periodic));
+  add_cell(s, 1, x, 0.0);
+  s.cmd("bond_coeff 1 " + std::to_string(K) + " " + std::to_string(rest_length()));
+  s.cmd("fix p all epicell/pressure type 1 " + std::to_string(P) + " " + std::to_string(P) + " 0");
+  s.cmd("fix 2d all enforce2d");
+  s.cmd("thermo_style custom step pe ke etotal f_p f_p[1] f_p[4]");
+}
+
+// Largest deviation between LAMMPS's forces and minus the central-difference gradient of
+// the total energy, relative to the largest force component.
+double gradient_error(LammpsSession &s, double h)
+{
+  auto *atom = s.lmp()->atom;
+  s.energy();
+  const int n = atom->nlocal;
+  std::vector<double> f(2 * n);
+  double fmax = 0.0;
+  for (int i = 0; i < n; i++)
+    for (int d = 0; d < 2; d++) {
+      f[2 * i + d] = atom->f[i][d];
+      fmax = std::max(fmax, std::fabs(atom->f[i][d]));
+    }
+  double worst = 0.0;
+  for (int k = 0; k < n; k++) {
+    const auto tag = atom->tag[k];
+    for (int d = 0; d < 2; d++) {
+      int i = s.local(tag);
+      const double x0 = atom->x[i][d];
+      atom->x[i][d] = x0 + h;
+      const double ep = s.energy();
+      i = s.local(tag);
+      atom->x[i][d] = x0 - h;
+      const double em = s.energy();
+      i = s.local(tag);
+      atom->x[i][d] = x0;
+      const double fd = -(ep - em) / (2.0 * h);
+      worst = std::max(worst, std::fabs(fd - f[2 * k + d]) / fmax);
+    }
+  }
+  return worst;
+}
+
+}    // namespace
+
+TEST(CellMechanics, ForcesAreMinusTheEnergyGradientOnADeformedRing)
+{
+  LammpsSession s;
+  one_cell(s, 1000.0, 37.0, false);
+  jiggle(s, 0.08, 7);
+  EXPECT_LT(gradient_error(s, 1.0e-5), 1.0e-6);
+}
+
+TEST(CellMechanics, ForcesAreExactGradientsAcrossAPeriodicBoundary)
+{
+  LammpsSession s;
+  one_cell(s, 4000.0, 120.0, true, 28.5);    // the ring straddles x = +-30
+  jiggle(s, 0.08, 11);
+  EXPECT_LT(gradient_error(s, 1.0e-5), 1.0e-6);
+}
+
+TEST(CellMechanics, PressureEnergyIsMinusPTimesTheShoelaceAreaAcrossPeriodicImages)
+{
+  LammpsSession s;
+  one_cell(s, 4000.0, 50.0, true, 29.0);
+  s.cmd("bond_coeff 1 0.0 " + std::to_string(rest_length()));
+  jiggle(s, 0.05, 3);
+  s.cmd("run 0 post no");
+  // the unwrapped ring, in tag order (= counter-clockwise by the cell convention)
+  auto *atom = s.lmp()->atom;
+  std::vector<EpiCell::Ring::Vec2> ring(atom->natoms);
+  for (int i = 0; i < atom->nlocal; i++) {
+    double xu[3];
+    s.lmp()->domain->unmap(atom->x[i], atom->image[i], xu);
+    ring[atom->tag[i] - 1] = {xu[0], xu[1]};
+  }
+  const double area = EpiCell::Ring::signed_area(ring);
+  EXPECT_NEAR(s.fix_value("p", 4), area, 1e-9 * area);
+  EXPECT_NEAR(s.thermo("pe"), -50.0 * area, 1e-9 * 50.0 * area);
+  EXPECT_NEAR(s.fix_value("p", 1), 1.0, 0.0);
+}
+
+struct LaplaceCase {
+  double K, P;
+};
+
+class LaplaceLaw : public ::testing::TestWithParam<LaplaceCase> {};
+
+// An isolated cell at constant pressure in a viscous medium settles to the regular
+// polygon whose bond tension balances the pressure: R = K l0 / (2K sin(pi/N) - P cos(pi/N)).
+TEST_P(LaplaceLaw, IsolatedCellSettlesToTheDiscreteLaplaceRadius)
+{
+  const auto c = GetParam();
+  LammpsSession s;
+  one_cell(s, c.K, c.P, false);
+  s.cmd("fix nve all nve");
+  s.cmd("fix medium all viscous 100.0");
+  const double l0 = rest_length();
+  const double R = EpiCell::Ring::laplace_radius(c.K, l0, kBeads, c.P);
+  const double expected = EpiCell::Ring::regular_area(kBeads, R);
+  // relax until the area stops changing (slow near the critical pressure)
+  double area = 0.0, last = -1.0;
+  for (int block = 0; block < 400 && std::fabs(area - last) > 1e-7 * expected; block++) {
+    last = area;
+    s.cmd("run 2000 post no");
+    area = s.fix_value("p", 4);
+  }
+  EXPECT_NEAR(area, expected, 0.005 * expected) << "K=" << c.K << " P=" << c.P;
+  EXPECT_NEAR(area, expected, 1e-4 * expected) << "K=" << c.K << " P=" << c.P;
+}
+
+INSTANTIATE_TEST_SUITE_P(StiffAndSoft, LaplaceLaw,
+                         ::testing::Values(LaplaceCase{1000.0, 10.0}, LaplaceCase{1000.0, 24.2},
+                                           LaplaceCase{1000.0, 60.0}, LaplaceCase{4000.0, 50.0},
+                                           LaplaceCase{4000.0, 100.0},
+                                           LaplaceCase{4000.0, 250.0}));
+
+// The paper's calibration: a stiff cell at P_max = 100 reaches ~103 um^2 (just past
+// A_div = 100), and a soft cell passes A_div at P ~ 24 and has no equilibrium above
+// P = 2K tan(pi/N) ~ 83 nN/um.
+TEST(CellMechanics, StartingParametersMeetTheModelConditions)
+{
+  const double l0 = rest_length();
+  const double stiff = EpiCell::Ring::regular_area(
+      kBeads, EpiCell::Ring::laplace_radius(4000.0, l0, kBeads, 100.0));
+  EXPECT_NEAR(stiff, 103.1, 0.1);
+  const double soft = EpiCell::Ring::regular_area(
+      kBeads, EpiCell::Ring::laplace_radius(1000.0, l0, kBeads, 24.2));
+  EXPECT_NEAR(soft, 100.3, 0.1);
+  EXPECT_NEAR(2.0 * 1000.0 * std::tan(M_PI / kBeads), 82.7, 0.1);
+}
+
+TEST(CellMechanics, AboveTheCriticalPressureTheCellInflatesWithoutBound)
+{
+  LammpsSession s;
+  const double K = 1000.0;
+  const double pc = 2.0 * K * std::tan(M_PI / kBeads);
+  one_cell(s, K, 1.1 * pc, false);
+  s.cmd("fix nve all nve");
+  s.cmd("fix medium all viscous 100.0");
+  s.cmd("comm_modify cutoff 4.0");
+  s.cmd("run 0 post no");
+  const double a0 = s.fix_value("p", 4);
+  double last = a0;
+  for (int block = 0; block < 40 && last < 4.0 * a0; block++) {
+    s.cmd("run 500 post no");
+    const double a = s.fix_value("p", 4);
+    EXPECT_GT(a, last) << "block " << block;
+    last = a;
+  }
+  EXPECT_GT(last, 4.0 * a0) << "a pressure above 2K tan(pi/N) has no equilibrium";
+}
+
+// Velocity Verlet with constant pressure and no damping conserves
+// E_kin + E_bond - sum P A (the fix's energy is in pe through fix_modify energy yes).
+TEST(CellMechanics, NveConservesKineticPlusBondMinusPressureEnergy)
+{
+  LammpsSession s;
+  one_cell(s, 4000.0, 100.0, true, 27.0);
+  jiggle(s, 0.02, 5);
+  s.cmd("fix nve all nve");
+  s.cmd("run 0 post no");
+  const double e0 = s.thermo("etotal");
+  const double pe0 = s.thermo("pe");
+  double worst = 0.0, kemax = 0.0, early = 0.0, late = 0.0;
+  for (int block = 0; block < 100; block++) {
+    s.cmd("run 100 post no");
+    const double e = s.thermo("etotal");
+    worst = std::max(worst, std::fabs(e - e0));
+    kemax = std::max(kemax, s.thermo("ke"));
+    if (block < 20) early += e / 20;
+    if (block >= 80) late += e / 20;
+  }
+  EXPECT_GT(kemax, 1e-4 * std::fabs(pe0)) << "the ring should vibrate";
+  EXPECT_LT(worst / std::fabs(e0), 1.0e-4);
+  EXPECT_LT(worst / kemax, 1.0e-2) << "error relative to the vibrational energy";
+  EXPECT_LT(std::fabs(late - early) / kemax, 1.0e-3) << "secular drift";
+}
