@@ -162,18 +162,18 @@ void pressure_gradient(const Vec2 *pts, int n, double P, Vec2 *f) {
 }
 
 bool is_simple(const std::vector<Vec2> &ring) {
-  const int n = static_cast<int>(ring.size());
+  const std::size_t n = ring.size();
   if (n < 3) return false;
-  for (int i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec2 to_prev = ring[(i + n - 1) % n] - ring[i];
     const Vec2 to_next = ring[(i + 1) % n] - ring[i];
     if (cross(to_prev, to_next) == 0.0 && dot(to_prev, to_next) > 0.0)
       return false;
   }
-  for (int i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec2 a = ring[i];
     const Vec2 b = ring[(i + 1) % n];
-    for (int j = i + 2; j < n; ++j) {
+    for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // shares vertex 0 with edge 0
       if (segments_touch(a, b, ring[j], ring[(j + 1) % n])) return false;
     }
@@ -243,23 +243,23 @@ std::vector<Vec2> regular_ring(int n, double radius, Vec2 center,
 Division divide(const std::vector<Vec2> &ring, Vec2 through, double angle,
                 double gap, int n) {
   Division out{{}, {}, false};
-  const int m = static_cast<int>(ring.size());
+  const std::size_t m = ring.size();
   if (m < 3 || n < 3 || !(gap >= 0.0) || !(signed_area(ring) > 0.0))
     return out;
 
   const Vec2 d{std::cos(angle), std::sin(angle)};
-  std::vector<double> s(static_cast<std::size_t>(m));
-  for (int i = 0; i < m; ++i) s[i] = cross(d, ring[i] - through);
+  std::vector<double> s(m);
+  for (std::size_t i = 0; i < m; ++i) s[i] = cross(d, ring[i] - through);
 
   // Nearest crossing of the line on each side of `through`. A bead exactly on
   // the line counts as left, so it yields one crossing instead of two.
-  int ahead = -1, behind = -1;
+  std::size_t ahead = m, behind = m;  // edge index; m = not found
   bool ahead_enters_left = false, behind_enters_left = false;
   double u_ahead = std::numeric_limits<double>::infinity();
   double u_behind = -std::numeric_limits<double>::infinity();
   Vec2 x_ahead{0.0, 0.0}, x_behind{0.0, 0.0};
-  for (int i = 0; i < m; ++i) {
-    const int j = i + 1 == m ? 0 : i + 1;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t j = i + 1 == m ? 0 : i + 1;
     const bool left_i = s[i] >= 0.0;
     const bool left_j = s[j] >= 0.0;
     if (left_i == left_j) continue;
@@ -277,7 +277,7 @@ Division divide(const std::vector<Vec2> &ring, Vec2 through, double angle,
       behind_enters_left = left_j;
     }
   }
-  if (ahead < 0 || behind < 0) return out;
+  if (ahead == m || behind == m) return out;
   // For a counter-clockwise outline the chord lies inside the cell exactly
   // when the outline crosses to the left side ahead of `through` and back to
   // the right behind it; otherwise `through` sits in a pocket outside the cell.
@@ -285,11 +285,13 @@ Division divide(const std::vector<Vec2> &ring, Vec2 through, double angle,
 
   // Arc of the mother outline from crossing `from` (on edge e_from) to `to`
   // (on edge e_to), with its level = signed distance toward its own side.
-  auto arc = [&](int e_from, Vec2 from, int e_to, Vec2 to, double side,
-                 std::vector<Vec2> &pts, std::vector<double> &level) {
+  auto arc = [&](std::size_t e_from, Vec2 from, std::size_t e_to, Vec2 to,
+                 double side, std::vector<Vec2> &pts,
+                 std::vector<double> &level) {
     pts.assign(1, from);
     level.assign(1, 0.0);
-    for (int k = e_from + 1 == m ? 0 : e_from + 1;; k = k + 1 == m ? 0 : k + 1) {
+    for (std::size_t k = e_from + 1 == m ? 0 : e_from + 1;;
+         k = k + 1 == m ? 0 : k + 1) {
       pts.push_back(ring[k]);
       level.push_back(side * s[k]);
       if (k == e_to) break;

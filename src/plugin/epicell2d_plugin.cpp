@@ -7,6 +7,7 @@
 
 #include "styles/bond_epicell_membrane.h"
 #include "styles/fix_epicell_pressure.h"
+#include "styles/pair_epicell_contact.h"
 
 #include <cstdio>
 
@@ -14,7 +15,7 @@ using namespace LAMMPS_NS;
 
 namespace {
 
-template <class Style> void *make_bond(void *lmp)
+template <class Style> void *make_style(void *lmp)
 {
   return new Style(static_cast<LAMMPS *>(lmp));
 }
@@ -51,7 +52,13 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.style = "bond";
   plugin.name = "epicell/membrane";
   plugin.info = "EpiCell2D membrane spring (harmonic, K or membrane modulus)";
-  plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&make_bond<BondEpiCellMembrane>);
+  plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&make_style<BondEpiCellMembrane>);
+  register_plugin(&plugin, lmp);
+
+  plugin.style = "pair";
+  plugin.name = "epicell/contact";
+  plugin.info = "EpiCell2D cell-cell repulsion, adhesion and tangential friction";
+  plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&make_style<PairEpiCellContact>);
   register_plugin(&plugin, lmp);
 
   plugin.style = "fix";

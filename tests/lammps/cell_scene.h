@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 #include <string>
 
 namespace EpiCell::Test {
@@ -40,6 +41,40 @@ inline void jiggle(LammpsSession &s, double amp, unsigned seed)
     atom->x[i][0] += u(gen);
     atom->x[i][1] += u(gen);
   }
+}
+
+// Largest deviation between LAMMPS's forces and minus the central-difference gradient of
+// the total energy, relative to the largest force component.
+inline double gradient_error(LammpsSession &s, double h)
+{
+  auto *atom = s.lmp()->atom;
+  s.energy();
+  const int n = atom->nlocal;
+  std::vector<double> f(2 * n);
+  double fmax = 0.0;
+  for (int i = 0; i < n; i++)
+    for (int d = 0; d < 2; d++) {
+      f[2 * i + d] = atom->f[i][d];
+      fmax = std::max(fmax, std::fabs(atom->f[i][d]));
+    }
+  double worst = 0.0;
+  for (int k = 0; k < n; k++) {
+    const auto tag = atom->tag[k];
+    for (int d = 0; d < 2; d++) {
+      int i = s.local(tag);
+      const double x0 = atom->x[i][d];
+      atom->x[i][d] = x0 + h;
+      const double ep = s.energy();
+      i = s.local(tag);
+      atom->x[i][d] = x0 - h;
+      const double em = s.energy();
+      i = s.local(tag);
+      atom->x[i][d] = x0;
+      const double fd = -(ep - em) / (2.0 * h);
+      worst = std::max(worst, std::fabs(fd - f[2 * k + d]) / fmax);
+    }
+  }
+  return worst;
 }
 
 }    // namespace EpiCell::Test

@@ -323,13 +323,15 @@ TEST(Topology, IsSimple) {
 }
 
 TEST(Topology, ManyCollinearBeadsAreStillSimple) {
-  // Beads along a straight membrane make orientation signs pure rounding
-  // noise; a rotated, densely resampled rectangle must still be simple.
-  const std::vector<Vec2> rect{{0, 0}, {7, 0}, {7, 0.5}, {0, 0.5}};
-  for (double phi : {0.3, 1.0, 2.2, -0.77})
-    EXPECT_TRUE(is_simple(translated(rotated(resample(rect, 150), phi),
-                                     {41.3, -17.9})))
-        << phi;
+  // Beads interpolated along a straight membrane make orientation signs pure
+  // rounding noise; these angles produced false crossings before is_simple
+  // rejected pairs with disjoint bounding boxes first.
+  for (double phi : {0.6617, 0.9357, 1.1960, 0.3, -2.1}) {
+    const Vec2 d{std::cos(phi), std::sin(phi)}, o{3.7, -1.3};
+    const std::vector<Vec2> rect{o + 5.0 * d, o + 5.0 * d + 3.0 * perp(d),
+                                 o - 5.0 * d + 3.0 * perp(d), o - 5.0 * d};
+    EXPECT_TRUE(is_simple(resample(rect, 120))) << phi;
+  }
 }
 
 TEST(Topology, PointInPolygon) {

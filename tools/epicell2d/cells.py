@@ -134,6 +134,7 @@ def place_random(count, radius, *, disc=None, box=None, fraction_soft=0.5,
     max_attempts = 1000 * count if max_attempts is None else max_attempts
     centres = np.empty((count, 2))
     placed = attempts = 0
+    # sequential by nature: every accepted cell changes what later candidates must avoid
     while placed < count and attempts < max_attempts:
         for candidate in draw(min(1024, max_attempts - attempts)):
             attempts += 1

@@ -1,0 +1,450 @@
+#include "styles/pair_epicell_contact.h"
+
+#include "compat/epicell_compat.h"
+#include "styles/epicell_params.h"
+#include "styles/ring_topology.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static const char cmd[] = "pair_style epicell/contact";
+static const char coeff_cmd[] = "pair_coeff for pair style epicell/contact";
+
+PairEpiCellContact::PairEpiCellContact(LAMMPS *lmp) :
+    Pair(lmp), kR(nullptr), rR(nullptr), kA(nullptr), rA(nullptr), mu(nullptr), cut(nullptr),
+    self_repulsion(0), any_friction(false), tally_requests(0), nmax_tangent(0),
+    tangent(nullptr), ring(nullptr)
+{
+  writedata = 1;
+  restartinfo = 1;
+  single_enable = 1;
+  ring = new EpiCell::RingTopology(lmp, cmd);
+}
+
+PairEpiCellContact::~PairEpiCellContact()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(kR);
+    memory->destroy(rR);
+    memory->destroy(kA);
+    memory->destroy(rA);
+    memory->destroy(mu);
+    memory->destroy(cut);
+  }
+  memory->destroy(tangent);
+  delete ring;
+}
+
+std::uint64_t PairEpiCellContact::contact_key(tagint a, tagint b)
+{
+  const std::uint64_t lo = a < b ? a : b, hi = a < b ? b : a;
+  return (lo << 32) | (hi & 0xffffffffu);
+}
+
+double PairEpiCellContact::contact_force(int itype, int jtype, double r, double &energy) const
+{
+  const double rr = rR[itype][jtype], ra = rA[itype][jtype], ka = kA[itype][jtype];
+  // adhesion well depth, so that U is continuous at rR and zero from rA on
+  const double well = 0.25 * ka * (ra - rr) * (ra - rr);
+  if (r < rr) {
+    const double d = rr - r;
+    energy = 0.5 * kR[itype][jtype] * d * d - well;
+    return kR[itype][jtype] * d;
+  }
+  if (r >= ra || ka == 0.0) {
+    energy = 0.0;
+    return 0.0;
+  }
+  const double rm = 0.5 * (rr + ra);
+  if (r < rm) {
+    const double d = r - rr;
+    energy = 0.5 * ka * d * d - well;
+    return -ka * d;
+  }
+  const double d = ra - r;
+  energy = -0.5 * ka * d * d;
+  return -ka * d;
+}
+
+// Unit tangent of each owned bead's membrane, t_i ~ x_{i+1} - x_{i-1}, sent to ghosts.
+void PairEpiCellContact::compute_tangents()
+{
+  if (atom->nmax > nmax_tangent) {
+    nmax_tangent = atom->nmax;
+    memory->destroy(tangent);
+    memory->create(tangent, nmax_tangent, 2, "pair:tangent");
+  }
+  ring->update();
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int ip = ring->prev(i), in = ring->next(i);
+    const double tx = x[in][0] - x[ip][0], ty = x[in][1] - x[ip][1];
+    const double len = sqrt(tx * tx + ty * ty);
+    tangent[i][0] = len > 0.0 ? tx / len : 0.0;
+    tangent[i][1] = len > 0.0 ? ty / len : 0.0;
+  }
+  EpiCell::forward_comm_pair(comm, this);
+}
+
+void PairEpiCellContact::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (any_friction) compute_tangents();
+  const bool tally = tally_requests > 0;
+  if (tally) contacts.clear();
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  int *type = atom->type;
+  tagint *molecule = atom->molecule;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      j &= NEIGHMASK;
+      const int jtype = type[j];
+      const double delx = xi - x[j][0], dely = yi - x[j][1];
+      const double rsq = delx * delx + dely * dely;
+      if (rsq >= cutsq[itype][jtype]) continue;
+
+      const bool same_cell = molecule[i] == molecule[j];
+      if (same_cell && (!self_repulsion || rsq >= rR[itype][jtype] * rR[itype][jtype])) continue;
+
+      const double r = sqrt(rsq);
+      double energy = 0.0;
+      double fpair = 0.0;
+      if (same_cell) {
+        const double d = rR[itype][jtype] - r;
+        fpair = kR[itype][jtype] * d;
+        energy = 0.5 * kR[itype][jtype] * d * d;
+      } else {
+        fpair = contact_force(itype, jtype, r, energy);
+      }
+      const double fx = r > 0.0 ? fpair * delx / r : 0.0;
+      const double fy = r > 0.0 ? fpair * dely / r : 0.0;
+
+      // friction along the shared tangent: the membranes of two facing CCW cells run
+      // antiparallel, so t is the mean of t_i and -t_j (of t_j if they run alike)
+      double ffx = 0.0, ffy = 0.0;
+      const double mu_ij = mu[itype][jtype];
+      if (!same_cell && mu_ij > 0.0 && r < rA[itype][jtype]) {
+        const double sign = tangent[i][0] * tangent[j][0] + tangent[i][1] * tangent[j][1] > 0.0
+            ? 1.0 : -1.0;
+        double tx = tangent[i][0] + sign * tangent[j][0];
+        double ty = tangent[i][1] + sign * tangent[j][1];
+        const double len = sqrt(tx * tx + ty * ty);
+        if (len > 0.0) {
+          tx /= len;
+          ty /= len;
+          const double vt = (v[i][0] - v[j][0]) * tx + (v[i][1] - v[j][1]) * ty;
+          ffx = -mu_ij * vt * tx;
+          ffy = -mu_ij * vt * ty;
+        }
+      }
+
+      f[i][0] += fx + ffx;
+      f[i][1] += fy + ffy;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx + ffx;
+        f[j][1] -= fy + ffy;
+      }
+
+      if (tally && !same_cell && (j < nlocal || newton_pair || tag[i] < tag[j])) {
+        // the force on the lower-ID cell
+        const double s = molecule[i] < molecule[j] ? 1.0 : -1.0;
+        auto &c = contacts[contact_key(molecule[i], molecule[j])];
+        c.fc[0] += s * fx;
+        c.fc[1] += s * fy;
+        c.ff[0] += s * ffx;
+        c.ff[1] += s * ffy;
+        c.contacts++;
+      }
+
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, eflag ? energy : 0.0, 0.0, fx + ffx, fy + ffy,
+                     0.0, delx, dely, 0.0);
+    }
+  }
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+void PairEpiCellContact::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(kR, n + 1, n + 1, "pair:kR");
+  memory->create(rR, n + 1, n + 1, "pair:rR");
+  memory->create(kA, n + 1, n + 1, "pair:kA");
+  memory->create(rA, n + 1, n + 1, "pair:rA");
+  memory->create(mu, n + 1, n + 1, "pair:mu");
+  memory->create(cut, n + 1, n + 1, "pair:cut");
+}
+
+/* pair_style epicell/contact [self yes|no] */
+void PairEpiCellContact::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "self") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: 'self' needs yes or no", cmd);
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        self_repulsion = 1;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        self_repulsion = 0;
+      else
+        error->all(FLERR, "{}: 'self' takes yes or no, not '{}'", cmd, arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "{}: unknown keyword '{}' (expected 'self yes|no')", cmd, arg[iarg]);
+    }
+  }
+}
+
+void PairEpiCellContact::set_pair(int i, int j, double kr, double rr, double ka, double ra,
+                                  double mu_one)
+{
+  if (!(rr > 0.0) || !(kr >= 0.0))
+    error->all(FLERR, "{}: need kR >= 0 and rR > 0 (got kR={} rR={}) for types {} {}",
+               coeff_cmd, kr, rr, i, j);
+  if (!(ka >= 0.0) || (ka > 0.0 && !(ra > rr)))
+    error->all(FLERR, "{}: need kA >= 0 and rA > rR when kA > 0 (got kA={} rA={} rR={}) for "
+               "types {} {}", coeff_cmd, ka, ra, rr, i, j);
+  if (!(mu_one >= 0.0))
+    error->all(FLERR, "{}: friction mu must be >= 0 (got {}) for types {} {}", coeff_cmd, mu_one,
+               i, j);
+  kR[i][j] = kr;
+  rR[i][j] = rr;
+  kA[i][j] = ka;
+  rA[i][j] = std::max(ra, rr);
+  mu[i][j] = mu_one;
+  setflag[i][j] = 1;
+}
+
+/* pair_coeff I J kR rR kA rA mu
+   pair_coeff * * file <params> <cell-type name per atom type> */
+void PairEpiCellContact::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  if (narg >= 3 && strcmp(arg[2], "file") == 0) {
+    if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+      error->all(FLERR, "{}: the file form sets every type pair: use 'pair_coeff * * file ...'",
+                 coeff_cmd);
+    if (narg < 4) error->all(FLERR, "{}: 'file' needs a parameter file name", coeff_cmd);
+    const auto params = EpiCell::load_param_file(lmp, arg[3], coeff_cmd);
+    const auto names = EpiCell::map_type_names(lmp, params, atom->ntypes, narg - 4, &arg[4],
+                                               coeff_cmd, "atom");
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++) {
+        if (names[i] == "NULL" || names[j] == "NULL") continue;
+        try {
+          const auto &a = names[i], &b = names[j];
+          set_pair(i, j, params.pair(a, b, "kR"), params.pair(a, b, "rR"),
+                   params.pair_or(a, b, "kA", 0.0), params.pair_or(a, b, "rA", 0.0),
+                   params.pair_or(a, b, "mu", 0.0));
+        } catch (EpiCell::ParamError &e) {
+          error->all(FLERR, "{}: {}", coeff_cmd, e.what());
+        }
+      }
+    return;
+  }
+
+  if (narg != 7) error->all(FLERR, "{}: expected 'I J kR rR kA rA mu' or '* * file F names'", coeff_cmd);
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  double values[5];
+  for (int k = 0; k < 5; k++) values[k] = utils::numeric(FLERR, arg[2 + k], false, lmp);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = std::max(jlo, i); j <= jhi; j++) {
+      set_pair(i, j, values[0], values[1], values[2], values[3], values[4]);
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "{}: the type ranges '{} {}' select no pair", coeff_cmd, arg[0], arg[1]);
+}
+
+void PairEpiCellContact::init_style()
+{
+  if (!atom->molecule_flag)
+    error->all(FLERR, "{} needs molecule IDs (one molecule per cell): use atom_style bond", cmd);
+  any_friction = false;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && mu[i][j] > 0.0) any_friction = true;
+  if (any_friction) {
+    if (!comm->ghost_velocity)
+      error->all(FLERR, "{}: friction (mu > 0) needs the velocities of ghost atoms: add "
+                 "'comm_modify vel yes' to the input", cmd);
+    if (!atom->molecular)
+      error->all(FLERR, "{}: friction needs ring topology (atom_style bond)", cmd);
+  }
+  comm_forward = any_friction ? 2 : 0;
+  Pair::init_style();
+}
+
+double PairEpiCellContact::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "{}: no coefficients for atom types {} {}; pair_coeff sets each pair "
+               "explicitly (there is no mixing rule)", coeff_cmd, i, j);
+  const bool reach = kA[i][j] > 0.0 || mu[i][j] > 0.0;
+  cut[i][j] = reach ? rA[i][j] : rR[i][j];
+  kR[j][i] = kR[i][j];
+  rR[j][i] = rR[i][j];
+  kA[j][i] = kA[i][j];
+  rA[j][i] = rA[i][j];
+  mu[j][i] = mu[i][j];
+  cut[j][i] = cut[i][j];
+  return cut[i][j];
+}
+
+void PairEpiCellContact::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        const double values[5] = {kR[i][j], rR[i][j], kA[i][j], rA[i][j], mu[i][j]};
+        fwrite(values, sizeof(double), 5, fp);
+      }
+    }
+}
+
+void PairEpiCellContact::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        double values[5];
+        if (me == 0) utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
+        MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
+        kR[i][j] = values[0];
+        rR[i][j] = values[1];
+        kA[i][j] = values[2];
+        rA[i][j] = values[3];
+        mu[i][j] = values[4];
+      }
+    }
+}
+
+void PairEpiCellContact::write_restart_settings(FILE *fp)
+{
+  fwrite(&self_repulsion, sizeof(int), 1, fp);
+}
+
+void PairEpiCellContact::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &self_repulsion, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&self_repulsion, 1, MPI_INT, 0, world);
+}
+
+void PairEpiCellContact::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    fprintf(fp, "%d %.15g %.15g %.15g %.15g %.15g\n", i, kR[i][i], rR[i][i], kA[i][i], rA[i][i],
+            mu[i][i]);
+}
+
+void PairEpiCellContact::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      fprintf(fp, "%d %d %.15g %.15g %.15g %.15g %.15g\n", i, j, kR[i][j], rR[i][j], kA[i][j],
+              rA[i][j], mu[i][j]);
+}
+
+// Conservative part only: friction depends on velocities and tangents, not on r.
+double PairEpiCellContact::single(int i, int j, int itype, int jtype, double rsq, double,
+                                  double, double &fforce)
+{
+  const double r = sqrt(rsq);
+  double energy = 0.0;
+  double fpair;
+  if (atom->molecule[i] == atom->molecule[j]) {
+    if (!self_repulsion || r >= rR[itype][jtype]) {
+      fforce = 0.0;
+      return 0.0;
+    }
+    const double d = rR[itype][jtype] - r;
+    fpair = kR[itype][jtype] * d;
+    energy = 0.5 * kR[itype][jtype] * d * d;
+  } else {
+    fpair = contact_force(itype, jtype, r, energy);
+  }
+  fforce = r > 0.0 ? fpair / r : 0.0;
+  return energy;
+}
+
+int PairEpiCellContact::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    buf[m++] = tangent[list[k]][0];
+    buf[m++] = tangent[list[k]][1];
+  }
+  return m;
+}
+
+void PairEpiCellContact::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    tangent[i][0] = buf[m++];
+    tangent[i][1] = buf[m++];
+  }
+}
+
+void *PairEpiCellContact::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "kR") == 0) return (void *) kR;
+  if (strcmp(str, "rR") == 0) return (void *) rR;
+  if (strcmp(str, "kA") == 0) return (void *) kA;
+  if (strcmp(str, "rA") == 0) return (void *) rA;
+  if (strcmp(str, "mu") == 0) return (void *) mu;
+  return nullptr;
+}
+
+double PairEpiCellContact::memory_usage()
+{
+  return Pair::memory_usage() + (double) nmax_tangent * 2 * sizeof(double) +
+      (double) contacts.size() * (sizeof(ContactSum) + 2 * sizeof(std::uint64_t));
+}

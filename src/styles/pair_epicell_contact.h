@@ -1,0 +1,89 @@
+/* EpiCell2D cell-cell contact between beads of different cells:
+     repulsion   r < rR:        U = (kR/2)(rR - r)^2
+     adhesion    rR <= r < rA:  attractive tent force, zero at rR and rA, peak kA (rA - rR)/2
+                                at the midpoint; U continuous, U(rA) = 0
+     friction    r < rA:        F_i = -mu (v_ij . t) t, F_j = -F_i, with t the shared unit
+                                tangent of the two membranes at the contact
+   Same-cell pairs that LAMMPS's special_bonds leave in the neighbour list get repulsion
+   only, when `self yes` (to stop crumpled or dead rings from crossing themselves). */
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(epicell/contact,PairEpiCellContact);
+// clang-format on
+#else
+
+#ifndef EPICELL_PAIR_CONTACT_H
+#define EPICELL_PAIR_CONTACT_H
+
+#include "pair.h"
+
+#include <cstdint>
+#include <unordered_map>
+
+namespace EpiCell {
+class RingTopology;
+}
+
+namespace LAMMPS_NS {
+
+class PairEpiCellContact : public Pair {
+ public:
+  // Conservative (repulsion + adhesion) and friction force that cell `a` exerts on
+  // cell `b`... summed over their bead contacts, for computes. Keyed by (lower
+  // molecule ID, higher molecule ID); the force is the one on the lower-ID cell.
+  struct ContactSum {
+    double fc[2] = {0.0, 0.0};
+    double ff[2] = {0.0, 0.0};
+    int contacts = 0;
+  };
+  using ContactMap = std::unordered_map<std::uint64_t, ContactSum>;
+
+  PairEpiCellContact(class LAMMPS *);
+  ~PairEpiCellContact() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // Computes that report cell-cell contact forces switch the tally on; the map holds
+  // this rank's share of the last force evaluation, each bead pair counted once.
+  void request_contact_tally(bool on) { tally_requests += on ? 1 : -1; }
+  const ContactMap &contact_tally() const { return contacts; }
+  static std::uint64_t contact_key(tagint a, tagint b);
+
+  // Conservative force along r (positive pushes apart) and energy, for one type pair.
+  double contact_force(int itype, int jtype, double r, double &energy) const;
+
+ protected:
+  double **kR, **rR, **kA, **rA, **mu;
+  double **cut;
+  int self_repulsion;
+  bool any_friction;
+  int tally_requests;
+  ContactMap contacts;
+
+  int nmax_tangent;
+  double **tangent;
+  EpiCell::RingTopology *ring;
+
+  void allocate();
+  void set_pair(int i, int j, double kr, double rr, double ka, double ra, double mu_one);
+  void compute_tangents();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
