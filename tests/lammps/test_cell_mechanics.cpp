@@ -66,6 +66,10 @@ TEST(CellMechanics, PressureEnergyIsMinusPTimesTheShoelaceAreaAcrossPeriodicImag
 struct LaplaceCase {
   double K, P;
 };
+void PrintTo(const LaplaceCase &c, std::ostream *os)
+{
+  *os << "K=" << c.K << " P=" << c.P;
+}
 
 class LaplaceLaw : public ::testing::TestWithParam<LaplaceCase> {};
 
@@ -96,7 +100,11 @@ INSTANTIATE_TEST_SUITE_P(StiffAndSoft, LaplaceLaw,
                          ::testing::Values(LaplaceCase{1000.0, 10.0}, LaplaceCase{1000.0, 24.2},
                                            LaplaceCase{1000.0, 60.0}, LaplaceCase{4000.0, 50.0},
                                            LaplaceCase{4000.0, 100.0},
-                                           LaplaceCase{4000.0, 250.0}));
+                                           LaplaceCase{4000.0, 250.0}),
+                         [](const auto &info) {
+                           return "K" + std::to_string(int(info.param.K)) + "_P" +
+                               std::to_string(int(info.param.P * 10)) + "tenths";
+                         });
 
 // The paper's calibration: a stiff cell at P_max = 100 reaches ~103 um^2 (just past
 // A_div = 100), and a soft cell passes A_div at P ~ 24 and has no equilibrium above

@@ -249,6 +249,10 @@ struct SqueezeCase {
   double K1, K2, P1, P2;
   bool equal;
 };
+void PrintTo(const SqueezeCase &c, std::ostream *os)
+{
+  *os << "K=" << c.K1 << "," << c.K2 << " P=" << c.P1 << "," << c.P2;
+}
 
 class Squeeze : public ::testing::TestWithParam<SqueezeCase> {};
 
@@ -290,4 +294,9 @@ TEST_P(Squeeze, CellsPressedTogetherDoNotInterpenetrate)
 INSTANTIATE_TEST_SUITE_P(StiffSoftPairs, Squeeze,
                          ::testing::Values(SqueezeCase{4000, 4000, 100, 100, true},
                                            SqueezeCase{1000, 1000, 24.2, 24.2, true},
-                                           SqueezeCase{4000, 1000, 100, 24.2, false}));
+                                           SqueezeCase{4000, 1000, 100, 24.2, false}),
+                         [](const auto &info) {
+                           const auto &c = info.param;
+                           return std::string(c.K1 > 2000 ? "stiff" : "soft") + "_" +
+                               (c.K2 > 2000 ? "stiff" : "soft");
+                         });

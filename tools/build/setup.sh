@@ -7,6 +7,8 @@
 #                  $EPICELL_CACHE/lammps-<debian version>, reused when it is complete.
 #   EPICELL_LAMMPS_SUITE  Debian suite whose source package to build (default: this
 #                  machine's own, e.g. bookworm; 'trixie' brings LAMMPS 4 Feb 2025).
+#                  Its deb-src entry is added next to this machine's own suite.
+#   EPICELL_BUILD_JOBS  parallel build jobs (default: nproc); the build runs under nice.
 set -euo pipefail
 
 cache=${EPICELL_CACHE:-/var/cache/epicell2d}
@@ -15,7 +17,7 @@ print_prefix=0
 for a in "$@"; do
   case "$a" in
     --print-prefix) print_prefix=1 ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown argument '$a' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -34,37 +36,74 @@ done
 
 # deb-src entries derived from this machine's own Debian entries: no host name is
 # written into the repository, and the snapshot/mirror in use stays the one in use.
+# The entries always carry this machine's own suite, plus every other suite asked for
+# (now or earlier), so that switching EPICELL_LAMMPS_SUITE back and forth neither
+# rewrites the list nor loses the default suite's source package.
 src_list=/etc/apt/sources.list.d/epicell2d-src.sources
 ensure_deb_src() {
-  local want_suite=$1
-  if [ -f "$src_list" ] && grep -q "Suites:.*\b$want_suite\b" "$src_list"; then return; fi
-  local tmp; tmp=$(mktemp)
-  local f
-  for f in /etc/apt/sources.list.d/*.sources; do
-    [ "$f" = "$src_list" ] && continue
-    grep -q '^URIs:.*debian' "$f" || continue
-    awk -v s="$want_suite" '
-      /^Types:/ {print "Types: deb-src"; next}
-      /^Suites:/ {
-        if ($0 ~ /security/) { print "Suites: " s "-security" } else { print "Suites: " s }
-        next }
-      {print}' "$f" >> "$tmp"
-    echo >> "$tmp"
-  done
-  if [ -f /etc/apt/sources.list ]; then
-    grep -E '^deb ' /etc/apt/sources.list | grep debian | sed 's/^deb /deb-src /' > "$tmp.list" || true
+  local want=("$@") have=() s f
+  if [ -f "$src_list" ]; then
+    mapfile -t have < <(awk '/^Suites:/ {for (i = 2; i <= NF; i++) if ($i !~ /-security$/) print $i}' \
+      "$src_list" | sort -u)
   fi
+  local suites=() seen=" "
+  for s in "${want[@]}" "${have[@]}"; do
+    case "$seen" in *" $s "*) continue ;; esac
+    suites+=("$s"); seen+="$s "
+  done
+  local tmp; tmp=$(mktemp)
+  # deb822 files: each enabled stanza of a Debian archive becomes a deb-src stanza
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] && [ "$f" != "$src_list" ] || continue
+    awk -v s="${suites[*]}" 'BEGIN { RS = ""; FS = "\n" }
+      function binary(   i, n, w, k) {
+        for (i = 1; i <= NF; i++) if ($i ~ /^Types:/) {
+          n = split($i, w, " "); for (k = 2; k <= n; k++) if (w[k] == "deb") return 1 }
+        return 0 }
+      binary() && $0 ~ /(^|\n)URIs:[^\n]*debian/ && $0 !~ /(^|\n)Enabled: *no/ {
+        sec = ($0 ~ /(^|\n)Suites:[^\n]*-security/)
+        for (i = 1; i <= NF; i++) {
+          if ($i ~ /^Types:/) { print "Types: deb-src"; continue }
+          if ($i ~ /^Suites:/) {
+            n = split(s, a, " "); line = "Suites:"
+            for (k = 1; k <= n; k++) line = line " " a[k] (sec ? "-security" : "")
+            print line; continue }
+          print $i }
+        print "" }' "$f" >> "$tmp"
+  done
+  # one-line sources.list: "deb [options] URI suite components..." to deb822
+  if [ -f /etc/apt/sources.list ]; then
+    awk -v s="${suites[*]}" '$1 == "deb" && /debian/ {
+        i = 2; signed = ""
+        if ($i ~ /^\[/) {
+          while (1) { if ($i ~ /^\[?signed-by=/) { signed = $i; sub(/^\[?signed-by=/, "", signed); sub(/\]$/, "", signed) }
+                      if ($i ~ /\]$/) break; i++ }
+          i++ }
+        uri = $i; suite0 = $(i + 1); comps = ""
+        for (k = i + 2; k <= NF; k++) comps = comps (comps == "" ? "" : " ") $k
+        if (suite0 ~ /-updates$/ || seen[uri, suite0 ~ /-security/]++) next
+        n = split(s, a, " "); line = "Suites:"
+        for (k = 1; k <= n; k++) line = line " " a[k] ((suite0 ~ /-security/) ? "-security" : "")
+        print "Types: deb-src"; print "URIs: " uri; print line; print "Components: " comps
+        if (signed != "") print "Signed-By: " signed
+        print "" }' /etc/apt/sources.list >> "$tmp"
+  fi
+  if [ -f "$src_list" ] && cmp -s "$tmp" "$src_list"; then rm -f "$tmp"; return; fi
+  log "writing deb-src entries for: ${suites[*]} ($src_list)"
   as_root install -m 644 "$tmp" "$src_list"
-  rm -f "$tmp" "$tmp.list"
+  rm -f "$tmp"
   need_update=1
 }
 
 need_update=0
 this_suite=$(. /etc/os-release; echo "${VERSION_CODENAME:-bookworm}")
 suite=${suite:-$this_suite}
-ensure_deb_src "$suite"
-if [ ${#missing[@]} -gt 0 ] || [ "$need_update" = 1 ] || [ ! -d /var/lib/apt/lists ] \
-   || [ -z "$(ls /var/lib/apt/lists/ 2>/dev/null | grep -i source || true)" ]; then
+ensure_deb_src "$this_suite" "$suite"
+# a suite's Sources index is missing until apt-get update has fetched it
+have_sources_index() {
+  ls /var/lib/apt/lists/ 2>/dev/null | grep -q "_dists_$1_.*_source_Sources"
+}
+if [ ${#missing[@]} -gt 0 ] || [ "$need_update" = 1 ] || ! have_sources_index "$suite"; then
   log "apt-get update"
   as_root apt-get update -q >&2
 fi
@@ -73,10 +112,13 @@ if [ ${#missing[@]} -gt 0 ]; then
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
 fi
 
-# showsrc lists every suite it knows: take the oldest (this machine's own suite) or,
-# when another suite was asked for, the newest
-version=$(apt-cache -o APT::Default-Release="$suite" showsrc lammps 2>/dev/null \
-  | awk '/^Version:/ {print $2}' | sort -V | { if [ "$suite" = "$this_suite" ]; then head -1; else tail -1; fi; })
+# The source package version of the asked-for suite (or its -security/-updates
+# pocket, when newer): apt-cache madison names the suite of every Sources entry.
+version=$(apt-cache madison lammps 2>/dev/null \
+  | awk -F'|' -v s="$suite" '$3 ~ / Sources *$/ {
+      split($3, w, " "); split(w[2], d, "/")
+      if (d[1] == s || d[1] == s "-security" || d[1] == s "-updates") { gsub(/ /, "", $2); print $2 } }' \
+  | sort -V | tail -1)
 [ -n "$version" ] || { echo "setup.sh: no LAMMPS source package found for suite '$suite'; check the deb-src entry $src_list" >&2; exit 1; }
 # bump when the build recipe below changes, so that stale caches are not reused
 recipe=2
@@ -87,17 +129,46 @@ if [ -f "$prefix/.complete" ]; then
   exit 0
 fi
 
-log "building LAMMPS $version into $prefix (about 5 minutes on 2 cores)"
 as_root mkdir -p "$cache"
+# one build per version at a time: a second setup.sh waits, then reuses the result
+exec 9>"$cache/.lock-$version"
+if ! flock -n 9; then
+  log "another setup.sh is building LAMMPS $version: waiting for it"
+  flock 9
+fi
+if [ -f "$prefix/.complete" ]; then
+  log "reusing LAMMPS $version in $prefix"
+  [ "$print_prefix" = 1 ] && echo "$prefix"
+  exit 0
+fi
+
+jobs=${EPICELL_BUILD_JOBS:-$(nproc)}
+log "building LAMMPS $version into $prefix (10-20 minutes on 2 cores, niced)"
 work="$cache/src-$version"
 rm -rf "$work"; mkdir -p "$work"
-( cd "$work" && apt-get source -q --download-only "lammps=$version" >&2 )
-tarball=$(ls "$work"/lammps_*.orig.tar.* | head -1)
+# For another suite's package apt may fail on one file (e.g. the .dsc) after it has
+# fetched, and checked against the Sources index, the orig tarball: that is enough, as
+# the build uses the upstream tree only.
+if ! ( cd "$work" && apt-get source -q --download-only "lammps=$version" >&2 ); then
+  log "apt-get source reported an error; continuing if the orig tarball arrived"
+fi
+tarball=$(ls "$work"/lammps_*.orig.tar.* 2>/dev/null | grep -v '\.asc$' | head -1 || true)
+[ -n "$tarball" ] || { echo "setup.sh: apt-get source fetched no orig tarball of lammps=$version into $work" >&2; exit 1; }
 mkdir -p "$work/tree"
 tar -xf "$tarball" -C "$work/tree" --strip-components=1
+# orig component tarballs (lammps_<v>.orig-<name>.tar.*) unpack to <name>/, as dpkg-source does
+for c in "$work"/lammps_*.orig-*.tar.*; do
+  [ -f "$c" ] || continue
+  case "$c" in *.asc) continue ;; esac
+  name=${c##*.orig-}; name=${name%%.tar.*}
+  mkdir -p "$work/tree/$name"
+  tar -xf "$c" -C "$work/tree/$name" --strip-components=1
+done
 src="$work/tree"
+[ -f "$src/cmake/CMakeLists.txt" ] && [ -f "$src/src/version.h" ] \
+  || { echo "setup.sh: $tarball holds no LAMMPS tree (cmake/CMakeLists.txt, src/version.h)" >&2; exit 1; }
 
-cmake -S "$src/cmake" -B "$work/build" -G "Unix Makefiles" \
+nice -n 10 cmake -S "$src/cmake" -B "$work/build" -G "Unix Makefiles" \
   -D CMAKE_BUILD_TYPE=Release \
   -D CMAKE_INSTALL_PREFIX="$prefix" -D CMAKE_INSTALL_RPATH="$prefix/lib" \
   -D BUILD_SHARED_LIBS=on -D BUILD_MPI=on -D BUILD_OMP=on \
@@ -105,7 +176,7 @@ cmake -S "$src/cmake" -B "$work/build" -G "Unix Makefiles" \
   -D PKG_PLUGIN=on -D PKG_MOLECULE=on -D PKG_EXTRA-FIX=on -D PKG_OPENMP=on \
   -D WITH_PNG=on -D WITH_JPEG=on -D WITH_GZIP=on -D WITH_FFMPEG=on \
   -D CMAKE_CXX_FLAGS="-O2 -g1" >&2
-cmake --build "$work/build" -j"$(nproc)" >&2
+nice -n 10 cmake --build "$work/build" -j"$jobs" >&2
 cmake --install "$work/build" >&2
 # the plugin build needs the source headers (the LAMMPS plugin convention)
 rm -rf "$prefix/src"; cp -r "$src/src" "$prefix/src"

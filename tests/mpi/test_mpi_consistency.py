@@ -1,0 +1,113 @@
+"""Forces, energies and short trajectories agree between 1, 2 and 4 MPI ranks, with
+rings cut by periodic and processor boundaries, for every EpiCell2D force term."""
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from epicell2d import cells, lammpsio
+
+POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
+                                 Path(__file__).resolve().parents[2] / "potentials"))
+
+
+def read_sorted_dump(path):
+    """Last frame of a `dump custom` file as an array sorted by atom id."""
+    lines = Path(path).read_text().splitlines()
+    start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    columns = lines[start].split()[2:]
+    data = np.array([[float(v) for v in l.split()] for l in lines[start + 1:]])
+    data = data[np.argsort(data[:, columns.index("id")])]
+    return {c: data[:, k] for k, c in enumerate(columns)}
+
+
+def tissue_script(data_file, steps, newton="on"):
+    params = POTENTIALS / "epicell2d.params"
+    return f"""
+units micro
+dimension 2
+atom_style bond
+boundary p p p
+newton {newton}
+processors * * 1
+atom_modify map array
+read_data {data_file}
+special_bonds lj 0.0 0.0 0.0
+bond_style epicell/membrane
+bond_coeff * file {params} stiff soft
+pair_style epicell/contact self yes
+pair_coeff * * file {params} stiff soft
+pair_coeff 1 2 1.0e4 0.5 100.0 0.75 200.0
+pair_coeff 2 2 1.0e4 0.5 100.0 0.75 200.0
+comm_modify vel yes cutoff 2.0
+neighbor 0.3 bin
+mass * {cells.bead_mass(1000.0, 76)}
+displace_atoms all random 0.06 0.06 0.0 8713 units box
+velocity all create 1.0e-3 4928 loop geom
+fix p all epicell/pressure type 1 100.0 100.0 0.0 type 2 24.2 40.0 0.01
+fix nve all nve
+fix medium all viscous 100.0
+fix 2d all enforce2d
+timestep 0.005
+thermo_style custom step pe ebond epair f_p press pxx pyy pxy
+thermo_modify format float %.17g
+thermo {max(steps, 1)}
+run {steps}
+dump d all custom 1 forces.dump id mol xu yu vx vy fx fy
+dump_modify d format float %.17g sort id
+run 0
+"""
+
+
+@pytest.fixture(scope="module")
+def tissue(tmp_path_factory):
+    """A 3 x 3 grid of cells, stiff and soft alternating, with rest gaps of 0.3 um (inside
+    the adhesion range) in a periodic box; shifted so that rows and columns of cells
+    straddle the box edges."""
+    folder = tmp_path_factory.mktemp("tissue")
+    spacing = 2 * 4.0 + 0.3
+    side = 3 * spacing
+    grid = np.arange(3) * spacing + 1.0
+    centres = np.array([(x, y) for x in grid for y in grid])
+    types = np.array([cells.STIFF if k % 2 == 0 else cells.SOFT for k in range(9)])
+    path = folder / "tissue.data"
+    lammpsio.write_data(path, centres, types, box=(0.0, side, 0.0, side), wrap=True)
+    return path
+
+
+def thermo_last(folder):
+    lines = (folder / "log.lammps").read_text().splitlines()
+    header = max(i for i, l in enumerate(lines) if l.split()[:2] == ["Step", "PotEng"])
+    values = [float(v) for v in lines[header + 1].split()]
+    # the last thermo block is the `run 0` one: its single row
+    return dict(zip(lines[header].split(), values))
+
+
+@pytest.mark.parametrize("steps", [0, 200])
+def test_forces_energies_and_trajectories_match_across_rank_counts(run_lammps, tissue, steps):
+    results = {}
+    for np_ in (1, 2, 4):
+        folder = run_lammps(tissue_script(tissue, steps), np_, f"np{np_}")
+        results[np_] = (read_sorted_dump(folder / "forces.dump"), thermo_last(folder))
+    ref, ref_thermo = results[1]
+    fscale = np.abs(np.concatenate([ref["fx"], ref["fy"]])).max()
+    assert fscale > 1.0, "contacts and pressure should produce real forces"
+    assert abs(ref_thermo["E_pair"]) > 1e-3, "cells should be in contact"
+    for np_ in (2, 4):
+        other, thermo = results[np_]
+        for c in ("fx", "fy"):
+            assert np.abs(other[c] - ref[c]).max() <= 1e-10 * fscale, (np_, c)
+        for c in ("xu", "yu"):
+            assert np.abs(other[c] - ref[c]).max() <= 1e-10 * 30.0, (np_, c)
+        for key in ("PotEng", "E_bond", "E_pair", "f_p", "Press", "Pxx", "Pyy", "Pxy"):
+            scale = max(abs(ref_thermo[key]), 1e-12)
+            assert abs(thermo[key] - ref_thermo[key]) <= 1e-10 * scale, (np_, key)
+
+
+def test_newton_off_matches_newton_on_in_parallel(run_lammps, tissue):
+    on = read_sorted_dump(run_lammps(tissue_script(tissue, 50, "on"), 2, "on") / "forces.dump")
+    off = read_sorted_dump(run_lammps(tissue_script(tissue, 50, "off"), 2, "off") / "forces.dump")
+    fscale = np.abs(np.concatenate([on["fx"], on["fy"]])).max()
+    for c in ("fx", "fy"):
+        assert np.abs(on[c] - off[c]).max() <= 1e-10 * fscale
