@@ -1,0 +1,187 @@
+// Parameter files, templates inserted by create_atoms and fix deposit, restarts, and
+// the errors users see for bad input.
+#include "cell_scene.h"
+
+#include "atom.h"
+#include "bond.h"
+#include "force.h"
+#include "pair.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+using namespace EpiCell::Test;
+
+namespace {
+
+const std::string params = std::string(EPICELL_POTENTIALS) + "/epicell2d.params";
+
+double extract2(LammpsSession &s, const char *name, int i, int j)
+{
+  int dim;
+  auto **a = static_cast<double **>(s.lmp()->force->pair->extract(name, dim));
+  return a[i][j];
+}
+
+double extract1(LammpsSession &s, const char *name, int i)
+{
+  int dim;
+  return static_cast<double *>(s.lmp()->force->bond->extract(name, dim))[i];
+}
+
+void expect_error(LammpsSession &s, const std::string &command, const std::string &needle)
+{
+  try {
+    s.cmd(command);
+    FAIL() << "no error for: " << command;
+  } catch (std::runtime_error &e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+        << "error for '" << command << "' does not mention '" << needle << "': " << e.what();
+  }
+}
+
+std::map<LAMMPS_NS::tagint, std::array<double, 4>> state_by_tag(LammpsSession &s)
+{
+  auto *atom = s.lmp()->atom;
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> out;
+  for (int i = 0; i < atom->nlocal; i++)
+    out[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->v[i][0], atom->v[i][1]};
+  return out;
+}
+
+}    // namespace
+
+TEST(Inputs, ParameterFileSetsBondPairAndPressureCoefficients)
+{
+  LammpsSession s;
+  s.cmds(box_commands(30.0, 2, false));
+  add_cell(s, 1, -5.0, 0.0);
+  add_cell(s, 2, 5.0, 0.0);
+  s.cmd("bond_coeff * file " + params + " stiff soft");
+  s.cmd("pair_style epicell/contact");
+  s.cmd("pair_coeff * * file " + params + " stiff soft");
+  s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
+  s.cmd("run 0 post no");
+  const double l0 = 2 * 4.0 * std::sin(M_PI / 76);
+  EXPECT_DOUBLE_EQ(extract1(s, "l0", 1), l0);
+  EXPECT_DOUBLE_EQ(extract1(s, "k", 1), 4000.0);
+  EXPECT_DOUBLE_EQ(extract1(s, "k", 2), 1000.0);
+  EXPECT_DOUBLE_EQ(extract2(s, "kR", 1, 2), 1.0e4);
+  EXPECT_DOUBLE_EQ(extract2(s, "rA", 2, 1), 0.75);
+  EXPECT_DOUBLE_EQ(extract2(s, "kA", 2, 2), 100.0);
+  // P0 = 0 and rate 0.025 nN/um/us: after 200 steps of 0.005 us, P = 0.025
+  s.cmd("run 200 post no");
+  EXPECT_NEAR(s.fix_value("p", 2), 0.025, 1e-12);
+  EXPECT_DOUBLE_EQ(s.fix_value("p", 1), 2.0);
+}
+
+TEST(Inputs, MembraneModulusIsKTimesRestLength)
+{
+  LammpsSession s;
+  s.cmds(box_commands(30.0, 1, false));
+  add_cell(s, 1, 0.0, 0.0);
+  s.cmd("bond_coeff 1 modulus 330.6 0.3306");
+  s.cmd("run 0 post no");
+  EXPECT_NEAR(extract1(s, "k", 1), 1000.0, 1e-9);
+}
+
+TEST(Inputs, BadInputGivesErrorsThatNameCommandArgumentAndRemedy)
+{
+  LammpsSession s;
+  s.cmds(box_commands(30.0, 2, false));
+  add_cell(s, 1, 0.0, 0.0);
+  expect_error(s, "bond_coeff 1 -5 0.33", "K must be >= 0");
+  expect_error(s, "bond_coeff 1 1000 0", "l0 must be > 0");
+  expect_error(s, "bond_coeff * file " + params + " stiff", "one cell-type name per bond type");
+  expect_error(s, "bond_coeff * file " + params + " stiff squishy", "'squishy'");
+  expect_error(s, "bond_coeff * file /nonexistent/x.params stiff soft", "cannot open");
+  expect_error(s, "fix p all epicell/pressure type 1 0 100 -1", "rate must be >= 0");
+  expect_error(s, "fix p all epicell/pressure type 1 50 10 0", "Pmax");
+  expect_error(s, "fix p all epicell/pressure", "type T P0 Pmax rate");
+  s.cmd("pair_style epicell/contact");
+  expect_error(s, "pair_coeff 1 1 1e4 0.5 100 0.4 0", "rA > rR");
+  expect_error(s, "pair_coeff 1 1 1e4 0.5 100 0.75 -3", "mu must be >= 0");
+  expect_error(s, "pair_style epicell/contact self maybe", "yes or no");
+  // a type in the group without a growth law is caught at run time
+  s.cmd("bond_coeff * 1000 0.33");
+  s.cmd("pair_coeff * * 1e4 0.5 0 0.75 0");
+  s.cmd("fix p all epicell/pressure type 2 0 10 0");
+  expect_error(s, "run 0", "atom type 1");
+}
+
+TEST(Inputs, ParameterFileWithWrongUnitsIsRejected)
+{
+  LammpsSession s;
+  auto box = box_commands(30.0, 2, false);
+  box[0] = "units lj";
+  s.cmds(box);
+  expect_error(s, "bond_coeff * file " + params + " stiff soft", "micro");
+}
+
+TEST(Inputs, TemplateWorksWithFixDepositAndThePressureFixAdoptsNewCells)
+{
+  LammpsSession s;
+  s.cmds(box_commands(40.0, 1, false));
+  s.cmd("molecule cell " + write_ring_molecule("deposit", kBeads, kRadius, 1, kCellMass));
+  s.cmd("bond_coeff 1 4000 " + std::to_string(rest_length()));
+  s.cmd("pair_style epicell/contact");
+  s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+  s.cmd("region slot block -30 30 -30 30 -0.1 0.1");
+  s.cmd("fix p all epicell/pressure type 1 20 20 0");
+  s.cmd("fix nve all nve");
+  s.cmd("fix 2d all enforce2d");
+  s.cmd("fix add all deposit 3 0 100 7431 region slot near 10.0 mol cell");
+  s.cmd("run 301 post no");
+  EXPECT_EQ(s.lmp()->atom->natoms, 3 * kBeads);
+  EXPECT_EQ(s.lmp()->atom->nbonds, 3 * kBeads);
+  EXPECT_DOUBLE_EQ(s.fix_value("p", 1), 3.0);
+  EXPECT_DOUBLE_EQ(s.fix_value("p", 2), 20.0);
+  // undisturbed rings at P = 20 stay close to their rest area (tags are CCW: area > 0)
+  EXPECT_NEAR(s.fix_value("p", 4), 3 * 50.2, 3 * 6.0);
+}
+
+TEST(Restart, RunRestartRunEqualsOneLongRun)
+{
+  const std::string file = "/tmp/epicell_test_restart.bin";
+  const std::vector<std::string> dynamics = {
+      "comm_modify vel yes cutoff 2.0", "fix nve all nve", "fix medium all viscous 100.0",
+      "fix 2d all enforce2d"};
+  const std::string growth = "fix p all epicell/pressure type 1 0 100 0.5 type 2 0 100 0.5";
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> straight;
+  double pressure_straight;
+  {
+    LammpsSession s;
+    s.cmds(box_commands(30.0, 2, true));
+    add_cell(s, 1, -4.3, 0.0);
+    add_cell(s, 2, 4.3, 0.0);
+    s.cmd("bond_coeff * file " + params + " stiff soft");
+    s.cmd("pair_style epicell/contact self yes");
+    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 200");
+    s.cmd(growth);
+    s.cmds(dynamics);
+    s.cmd("velocity all create 1e-3 77 loop geom");
+    s.cmd("run 1000 post no");
+    s.cmd("write_restart " + file);
+    s.cmd("run 1000 post no");
+    straight = state_by_tag(s);
+    pressure_straight = s.fix_value("p", 2);
+  }
+  LammpsSession s;
+  s.cmd("read_restart " + file);
+  s.cmd(growth);
+  s.cmds(dynamics);
+  s.cmd("run 1000 post no");
+  EXPECT_NEAR(s.fix_value("p", 2), pressure_straight, 1e-12) << "pressure state restored";
+  EXPECT_NEAR(pressure_straight, 0.5 * 2000 * 0.005, 1e-9);
+  int dyn;
+  EXPECT_DOUBLE_EQ(static_cast<double **>(s.lmp()->force->pair->extract("mu", dyn))[1][2], 200.0);
+  const auto restarted = state_by_tag(s);
+  ASSERT_EQ(restarted.size(), straight.size());
+  double worst = 0.0;
+  for (const auto &kv : straight)
+    for (int k = 0; k < 2; k++)
+      worst = std::max(worst, std::fabs(kv.second[k] - restarted.at(kv.first)[k]));
+  EXPECT_LT(worst, 1e-10);
+}
