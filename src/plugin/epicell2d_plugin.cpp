@@ -6,6 +6,7 @@
 #include "lmptype.h"
 
 #include "styles/bond_epicell_membrane.h"
+#include "styles/fix_epicell_divide.h"
 #include "styles/fix_epicell_pressure.h"
 #include "styles/pair_epicell_contact.h"
 
@@ -65,5 +66,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "epicell/pressure";
   plugin.info = "EpiCell2D internal growth pressure of ring cells";
   plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&make_fix<FixEpiCellPressure>);
+  register_plugin(&plugin, lmp);
+
+  plugin.name = "epicell/divide";
+  plugin.info = "EpiCell2D division, death and topology insertion of ring cells";
+  plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&make_fix<FixEpiCellDivide>);
   register_plugin(&plugin, lmp);
 }

@@ -1,0 +1,113 @@
+#include "styles/cell_sums.h"
+
+#include "styles/cell_reduce.h"
+#include "styles/ring_topology.h"
+
+#include "atom.h"
+#include "bond.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+namespace EpiCell {
+
+namespace {
+enum { AREA, PERIMETER, SX, SY, SXX, SYY, SXY, BEADS, PRESSURE, STRAIN, TYPE, NFIXED };
+}
+
+double ring_bond_rest_length(LAMMPS *lmp, int i, tagint next_tag)
+{
+  Atom *atom = lmp->atom;
+  if (!lmp->force->bond)
+    lmp->error->all(FLERR, "EpiCell2D cell values need a bond style (bond_style epicell/membrane)");
+  int dim;
+  const double *l0 = static_cast<const double *>(lmp->force->bond->extract("l0", dim));
+  if (!l0) l0 = static_cast<const double *>(lmp->force->bond->extract("r0", dim));
+  if (!l0)
+    lmp->error->all(FLERR, "EpiCell2D cell values need the bond rest length: use bond_style "
+                    "epicell/membrane (or a style that extracts r0)");
+  int btype = atom->type[i];
+  for (int k = 0; k < atom->num_bond[i]; k++)
+    if (atom->bond_atom[i][k] == next_tag) btype = atom->bond_type[i][k];
+  return l0[btype];
+}
+
+CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
+                  const std::function<double(int)> &pressure, int nextra,
+                  const std::function<void(int, double *)> &extra)
+{
+  Atom *atom = lmp->atom;
+  ring.update();
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int width = NFIXED + nextra;
+
+  std::unordered_map<tagint, std::vector<double>> local;
+  std::unordered_map<tagint, bool> split;
+  std::vector<double> more(nextra);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const int in = ring.next(i), ip = ring.prev(i);
+    const tagint cell = atom->molecule[i];
+    auto &v = local[cell];
+    if (v.empty()) v.assign(width, 0.0);
+    // a neighbour owned elsewhere (map() prefers the owned copy) puts the cell on
+    // several ranks
+    const int on = atom->map(atom->tag[in]), op = atom->map(atom->tag[ip]);
+    if (on < 0 || on >= nlocal || op < 0 || op >= nlocal) split[cell] = true;
+
+    double xu[3];
+    lmp->domain->unmap(x[i], atom->image[i], xu);
+    const double dx = x[in][0] - x[i][0], dy = x[in][1] - x[i][1];
+    const double xn = xu[0] + dx, yn = xu[1] + dy;
+    const double c = xu[0] * yn - xn * xu[1];
+    const double r = sqrt(dx * dx + dy * dy);
+    v[AREA] += 0.5 * c;
+    v[PERIMETER] += r;
+    v[SX] += (xu[0] + xn) * c / 6.0;
+    v[SY] += (xu[1] + yn) * c / 6.0;
+    v[SXX] += (xu[0] * xu[0] + xu[0] * xn + xn * xn) * c / 12.0;
+    v[SYY] += (xu[1] * xu[1] + xu[1] * yn + yn * yn) * c / 12.0;
+    v[SXY] += (xu[0] * yn + 2.0 * xu[0] * xu[1] + 2.0 * xn * yn + xn * xu[1]) * c / 24.0;
+    v[BEADS] += 1.0;
+    if (pressure) v[PRESSURE] += pressure(i);
+    const double l0 = ring_bond_rest_length(lmp, i, atom->tag[in]);
+    v[STRAIN] += (r - l0) / l0;
+    v[TYPE] += atom->type[i];    // all beads of a cell share its type
+    if (nextra) {
+      extra(i, more.data());
+      for (int k = 0; k < nextra; k++) v[NFIXED + k] += more[k];
+    }
+  }
+
+  PartialSums shared;
+  for (const auto &kv : split) shared[kv.first] = local[kv.first];
+  const PartialSums totals = reduce_by_key(lmp, shared, width);
+
+  CellMap cells;
+  cells.reserve(local.size());
+  for (const auto &kv : local) {
+    const auto it = totals.find(kv.first);
+    const std::vector<double> &v = it == totals.end() ? kv.second : it->second;
+    CellTotals &t = cells[kv.first];
+    t.area = v[AREA];
+    t.perimeter = v[PERIMETER];
+    t.sx = v[SX];
+    t.sy = v[SY];
+    t.sxx = v[SXX];
+    t.syy = v[SYY];
+    t.sxy = v[SXY];
+    t.beads = v[BEADS];
+    t.pressure_sum = v[PRESSURE];
+    t.strain_sum = v[STRAIN];
+    t.type = static_cast<int>(std::lround(v[TYPE] / v[BEADS]));
+    t.extra.assign(v.begin() + NFIXED, v.end());
+  }
+  return cells;
+}
+
+}    // namespace EpiCell

@@ -1,0 +1,51 @@
+// Per-cell totals (area, perimeter, moments, bead count, pressure, strain, plus caller
+// columns) for every cell that has an owned bead in a group, available on each rank that
+// holds a bead of it. Cells whose beads are all on this rank are summed locally; only
+// cells cut by a processor boundary go through reduce_by_key.
+#ifndef EPICELL_CELL_SUMS_H
+#define EPICELL_CELL_SUMS_H
+
+#include "lmptype.h"
+#include "pointers.h"
+
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+namespace EpiCell {
+
+class RingTopology;
+
+struct CellTotals {
+  // polygon integrals of the ring in unwrapped coordinates
+  double area = 0.0, perimeter = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+  double beads = 0.0, pressure_sum = 0.0, strain_sum = 0.0;
+  int type = 0;
+  std::vector<double> extra;
+
+  double cx() const { return sx / area; }
+  double cy() const { return sy / area; }
+  // second moments of area about the centroid
+  double ixx() const { return sxx - area * cx() * cx(); }
+  double iyy() const { return syy - area * cy() * cy(); }
+  double ixy() const { return sxy - area * cx() * cy(); }
+  double pressure() const { return pressure_sum / beads; }
+  double mean_strain() const { return strain_sum / beads; }
+};
+
+using CellMap = std::unordered_map<LAMMPS_NS::tagint, CellTotals>;
+
+// `pressure(i)` gives the cell pressure a bead carries (nullptr: 0); `extra(i, out)`
+// writes `nextra` more values per bead to be summed per cell.
+CellMap cell_sums(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int groupbit,
+                  const std::function<double(int)> &pressure, int nextra = 0,
+                  const std::function<void(int, double *)> &extra = nullptr);
+
+// Rest length of the ring bond from owned bead i to the bead with tag `next_tag`
+// (the bond style's l0 for that bond's type; the bead's type if the bond is stored on
+// the partner).
+double ring_bond_rest_length(LAMMPS_NS::LAMMPS *lmp, int i, LAMMPS_NS::tagint next_tag);
+
+}    // namespace EpiCell
+
+#endif

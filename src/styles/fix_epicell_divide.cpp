@@ -1,0 +1,727 @@
+#include "styles/fix_epicell_divide.h"
+
+#include "compat/epicell_compat.h"
+#include "geometry/cell_random.h"
+#include "geometry/ring_geometry.h"
+#include "styles/cell_reduce.h"
+#include "styles/cell_sums.h"
+#include "styles/epicell_params.h"
+#include "styles/fix_epicell_pressure.h"
+#include "styles/pair_epicell_contact.h"
+#include "styles/ring_topology.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using EpiCell::Ring::Vec2;
+
+static const char cmd[] = "fix epicell/divide";
+
+namespace {
+
+// A bead of a dividing cell, sent to the rank that computes the division.
+struct BeadDatum {
+  tagint tag, cell;
+  double x[3], v[3];    // x unwrapped
+  double state[2];      // fix epicell/pressure: pressure, growing
+  double lineage[FixEpiCellDivide::NLINEAGE];
+  int type, bondtype, mask, levels;
+};
+
+// A bead of a daughter, sent to the rank that owns its position.
+// A mother whose ring admits no valid cut comes back unchanged the same way.
+struct NewBead {
+  tagint tag, cell;
+  tagint ring[6];    // prev, next, then second and third neighbours
+  double x[3], v[3];    // x wrapped into the box
+  double state[2];
+  double lineage[FixEpiCellDivide::NLINEAGE];
+  imageint image;
+  int type, bondtype, mask, levels;
+};
+
+struct DivisionJob {
+  FixEpiCellDivide::Settings settings;
+  const std::vector<tagint> *order;    // dividing cells, sorted: index -> new IDs
+  tagint tag_base, cell_base;
+  bigint step;
+  const std::vector<double> *p0;    // newborn pressure per type
+  Domain *domain;
+  Comm *comm;
+  Memory *memory;
+  int failed;
+};
+
+double cut_angle(const FixEpiCellDivide::Settings &s, const std::vector<Vec2> &ring,
+                 tagint cell, bigint step, int attempt)
+{
+  switch (s.plane) {
+    case FixEpiCellDivide::LONG:
+      return EpiCell::Ring::division_angle_long(ring) + attempt * 0.25 * M_PI;
+    case FixEpiCellDivide::SHORT:
+      return EpiCell::Ring::division_angle_short(ring) + attempt * 0.25 * M_PI;
+    case FixEpiCellDivide::FIXED:
+      return s.angle + attempt * 0.25 * M_PI;
+    default:
+      return M_PI * EpiCell::cell_uniform(s.seed, cell, step, attempt);
+  }
+}
+
+// In the rendezvous decomposition: each cell's beads arrive here; cut the ring, re-sample
+// both daughters and address every new bead to the rank that owns its position.
+int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void *ptr)
+{
+  auto *job = static_cast<DivisionJob *>(ptr);
+  auto *beads = reinterpret_cast<BeadDatum *>(inbuf);
+  std::map<tagint, std::vector<const BeadDatum *>> by_cell;
+  for (int k = 0; k < n; k++) by_cell[beads[k].cell].push_back(&beads[k]);
+
+  std::vector<NewBead> out;
+  for (auto &entry : by_cell) {
+    auto &mother = entry.second;
+    // tags increase counter-clockwise from the cell's first tag: tag order is ring order
+    std::sort(mother.begin(), mother.end(),
+              [](const BeadDatum *a, const BeadDatum *b) { return a->tag < b->tag; });
+    const int nb = static_cast<int>(mother.size());
+    std::vector<Vec2> ring(nb);
+    for (int k = 0; k < nb; k++) ring[k] = {mother[k]->x[0], mother[k]->x[1]};
+    const Vec2 centroid = EpiCell::Ring::area_centroid(ring);
+
+    EpiCell::Ring::Division cut{{}, {}, false};
+    for (int attempt = 0; attempt < 4 && !cut.ok; attempt++)
+      cut = EpiCell::Ring::divide(ring, centroid,
+                                  cut_angle(job->settings, ring, entry.first, job->step, attempt),
+                                  job->settings.gap, nb);
+    const tagint first_a = mother.front()->tag;
+    const auto ring_of = [nb](NewBead &b, tagint first, int k) {
+      const int offsets[6] = {-1, 1, -2, 2, -3, 3};
+      for (int s = 0; s < 6; s++) b.ring[s] = first + ((k + offsets[s]) % nb + nb) % nb;
+    };
+    const auto place = [job, &out](NewBead &b, const BeadDatum *from) {
+      b.type = from->type;
+      b.bondtype = from->bondtype;
+      b.mask = from->mask;
+      b.levels = from->levels;
+      b.image = ((imageint) IMGMAX << IMG2BITS) | ((imageint) IMGMAX << IMGBITS) | IMGMAX;
+      job->domain->remap(b.x, b.image);
+      out.push_back(b);
+    };
+
+    if (!cut.ok) {
+      job->failed++;
+      for (int k = 0; k < nb; k++) {
+        NewBead b;
+        const BeadDatum *m = mother[k];
+        b.tag = m->tag;
+        b.cell = m->cell;
+        ring_of(b, first_a, k);
+        for (int c = 0; c < 3; c++) {
+          b.x[c] = m->x[c];
+          b.v[c] = m->v[c];
+        }
+        std::copy(m->state, m->state + 2, b.state);
+        std::copy(m->lineage, m->lineage + FixEpiCellDivide::NLINEAGE, b.lineage);
+        place(b, m);
+      }
+      continue;
+    }
+
+    const auto index = std::lower_bound(job->order->begin(), job->order->end(), entry.first) -
+        job->order->begin();
+    const tagint first_b = job->tag_base + index * nb;
+    const tagint cell_b = job->cell_base + index;
+    for (int d = 0; d < 2; d++) {
+      const auto &outline = d == 0 ? cut.a : cut.b;
+      const tagint first = d == 0 ? first_a : first_b;
+      for (int k = 0; k < nb; k++) {
+        NewBead b;
+        b.tag = first + k;
+        b.cell = d == 0 ? entry.first : cell_b;
+        ring_of(b, first, k);
+        // the velocity of the nearest bead of the mother
+        const BeadDatum *near = mother.front();
+        double best = 1e300;
+        for (const BeadDatum *m : mother) {
+          const double dx = m->x[0] - outline[k].x, dy = m->x[1] - outline[k].y;
+          if (dx * dx + dy * dy < best) {
+            best = dx * dx + dy * dy;
+            near = m;
+          }
+        }
+        b.x[0] = outline[k].x;
+        b.x[1] = outline[k].y;
+        b.x[2] = near->x[2];
+        for (int c = 0; c < 3; c++) b.v[c] = near->v[c];
+        b.state[0] = (*job->p0)[near->type];
+        b.state[1] = 1.0;
+        b.lineage[FixEpiCellDivide::MOTHER] = entry.first;
+        b.lineage[FixEpiCellDivide::GENERATION] =
+            mother.front()->lineage[FixEpiCellDivide::GENERATION] + 1.0;
+        b.lineage[FixEpiCellDivide::BIRTH] = job->step;
+        b.lineage[FixEpiCellDivide::DWELL] = 0.0;
+        b.lineage[FixEpiCellDivide::ALIVE] = 1.0;
+        place(b, near);
+      }
+    }
+  }
+
+  const int nout = static_cast<int>(out.size());
+  job->memory->create(procs, nout, "epicell/divide:procs");
+  outbuf = static_cast<char *>(job->memory->smalloc((bigint) nout * sizeof(NewBead) + 1,
+                                                    "epicell/divide:outbuf"));
+  for (int k = 0; k < nout; k++) {
+    int ix, iy, iz;
+    procs[k] = job->comm->coord2proc(out[k].x, ix, iy, iz);
+    memcpy(outbuf + k * sizeof(NewBead), &out[k], sizeof(NewBead));
+  }
+  flag = 2;
+  return nout;
+}
+
+}    // namespace
+
+/* fix ID group epicell/divide N pressure PFIX keyword values ...
+     type T Adiv Adeath Pdeath dwell     per type; Adeath 0 / Pdeath 0 turn a death rule off
+     file PARAMS name1 ... nameNtypes    the same from a parameter file (Adiv; optional
+                                         Adeath, Pdeath, dwell)
+     plane random|long|short|angle DEG   orientation of the cut (default random)
+     gap G                               distance between the new membranes (default 0.5 um)
+     seed S                              random seed (default 20141203)
+     remove yes|no                       delete dead cells (default no) */
+FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), lineage(nullptr), remove_dead(0), pressure_id(nullptr),
+    pressure(nullptr), contact_pair(nullptr), ring(nullptr), ndivisions(0), ndeaths(0),
+    nfailed(0), vector_step(-1)
+{
+  if (narg < 4)
+    error->all(FLERR, "{}: expected 'fix ID group epicell/divide N pressure PFIX ...'", cmd);
+  if (atom->molecular != Atom::MOLECULAR || !atom->molecule_flag)
+    error->all(FLERR, "{}: needs molecule IDs and bonds (atom_style bond)", cmd);
+  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (nevery <= 0) error->all(FLERR, "{}: the check interval N must be > 0 (got {})", cmd, nevery);
+
+  const int ntypes = atom->ntypes;
+  adiv.assign(ntypes + 1, 0.0);
+  adeath.assign(ntypes + 1, 0.0);
+  pdeath.assign(ntypes + 1, 0.0);
+  dwell.assign(ntypes + 1, 0.0);
+  typeset.assign(ntypes + 1, 0);
+  settings = {RANDOM, 0.0, 0.5, 20141203};
+
+  int iarg = 4;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "pressure") {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: 'pressure' needs the ID of fix epicell/pressure", cmd);
+      delete[] pressure_id;
+      pressure_id = utils::strdup(arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "type") {
+      if (iarg + 6 > narg) error->all(FLERR, "{}: expected 'type T Adiv Adeath Pdeath dwell'", cmd);
+      int ilo, ihi;
+      utils::bounds(FLERR, arg[iarg + 1], 1, ntypes, ilo, ihi, error);
+      double v[4];
+      for (int k = 0; k < 4; k++) v[k] = utils::numeric(FLERR, arg[iarg + 2 + k], false, lmp);
+      parse_type(ilo, ihi, v[0], v[1], v[2], v[3]);
+      iarg += 6;
+    } else if (key == "file") {
+      if (iarg + 2 + ntypes > narg)
+        error->all(FLERR, "{}: 'file' needs a file name and one cell-type name per atom type ({})",
+                   cmd, ntypes);
+      const auto params = EpiCell::load_param_file(lmp, arg[iarg + 1], cmd);
+      const auto names =
+          EpiCell::map_type_names(lmp, params, ntypes, ntypes, &arg[iarg + 2], cmd, "atom");
+      for (int t = 1; t <= ntypes; t++) {
+        if (names[t] == "NULL") continue;
+        try {
+          parse_type(t, t, params.cell(names[t], "Adiv"), params.cell_or(names[t], "Adeath", 0.0),
+                     params.cell_or(names[t], "Pdeath", 0.0), params.cell_or(names[t], "dwell", 0.0));
+        } catch (EpiCell::ParamError &e) {
+          error->all(FLERR, "{}: {}", cmd, e.what());
+        }
+      }
+      iarg += 2 + ntypes;
+    } else if (key == "plane") {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: 'plane' needs random, long, short or angle", cmd);
+      const std::string p = arg[iarg + 1];
+      iarg += 2;
+      if (p == "random") settings.plane = RANDOM;
+      else if (p == "long") settings.plane = LONG;
+      else if (p == "short") settings.plane = SHORT;
+      else if (p == "angle") {
+        if (iarg + 1 > narg) error->all(FLERR, "{}: 'plane angle' needs an angle in degrees", cmd);
+        settings.plane = FIXED;
+        settings.angle = utils::numeric(FLERR, arg[iarg], false, lmp) * M_PI / 180.0;
+        iarg++;
+      } else
+        error->all(FLERR, "{}: unknown plane rule '{}' (random, long, short or angle DEG)", cmd, p);
+    } else if (key == "gap") {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: 'gap' needs a distance", cmd);
+      settings.gap = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (settings.gap < 0.0) error->all(FLERR, "{}: gap must be >= 0 (got {})", cmd, settings.gap);
+      iarg += 2;
+    } else if (key == "seed") {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: 'seed' needs a positive integer", cmd);
+      settings.seed = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (settings.seed <= 0) error->all(FLERR, "{}: seed must be > 0", cmd);
+      iarg += 2;
+    } else if (key == "remove") {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: 'remove' needs yes or no", cmd);
+      const std::string v = arg[iarg + 1];
+      if (v != "yes" && v != "no") error->all(FLERR, "{}: 'remove' takes yes or no, not '{}'", cmd, v);
+      remove_dead = v == "yes";
+      iarg += 2;
+    } else {
+      error->all(FLERR, "{}: unknown keyword '{}'", cmd, key);
+    }
+  }
+  if (!pressure_id)
+    error->all(FLERR, "{}: name the cells' fix epicell/pressure with 'pressure <fix-ID>' (daughters "
+               "restart at its P0; dead cells lose their pressure)", cmd);
+
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+  vector_flag = 1;
+  size_vector = 5 + 2 * ntypes;
+  extvector = 0;
+  global_freq = 1;
+  peratom_flag = 1;
+  size_peratom_cols = NLINEAGE;
+  peratom_freq = 1;
+  create_attribute = 1;
+  restart_global = 1;
+  restart_peratom = 1;
+  maxexchange = NLINEAGE;
+  vector_values.assign(size_vector, 0.0);
+
+  ring = new EpiCell::RingTopology(lmp, cmd);
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+FixEpiCellDivide::~FixEpiCellDivide()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  if (contact_pair && any_pressure_death()) contact_pair->request_contact_tally(false);
+  memory->destroy(lineage);
+  delete[] pressure_id;
+  delete ring;
+}
+
+void FixEpiCellDivide::parse_type(int ilo, int ihi, double a_div, double a_death, double p_death,
+                                  double t_dwell)
+{
+  if (!(a_div > 0.0))
+    error->all(FLERR, "{}: division area Adiv must be > 0 (got {})", cmd, a_div);
+  if (a_death < 0.0 || a_death >= a_div)
+    error->all(FLERR, "{}: Adeath must be >= 0 (0 = off) and below Adiv (got {})", cmd, a_death);
+  if (p_death < 0.0 || t_dwell < 0.0)
+    error->all(FLERR, "{}: Pdeath and dwell must be >= 0 (Pdeath 0 = off)", cmd);
+  for (int t = ilo; t <= ihi; t++) {
+    adiv[t] = a_div;
+    adeath[t] = a_death;
+    pdeath[t] = p_death;
+    dwell[t] = t_dwell;
+    typeset[t] = 1;
+  }
+}
+
+bool FixEpiCellDivide::any_pressure_death() const
+{
+  return std::any_of(pdeath.begin(), pdeath.end(), [](double p) { return p > 0.0; });
+}
+
+int FixEpiCellDivide::setmask()
+{
+  return PRE_EXCHANGE;
+}
+
+void FixEpiCellDivide::init()
+{
+  Fix *f = EpiCell::find_fix(modify, pressure_id);
+  if (!f || strcmp(f->style, "epicell/pressure") != 0)
+    error->all(FLERR, "{}: 'pressure {}' is not a fix epicell/pressure", cmd, pressure_id);
+  pressure = static_cast<FixEpiCellPressure *>(f);
+
+  int missing = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && !typeset[atom->type[i]]) missing = atom->type[i];
+  int any;
+  MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "{}: atom type {} is in the group but has no division area; add 'type {} "
+               "Adiv Adeath Pdeath dwell' or name it in 'file'", cmd, any, any);
+
+  auto *pair = dynamic_cast<PairEpiCellContact *>(force->pair_match("epicell/contact", 1));
+  if (any_pressure_death() && !pair)
+    error->all(FLERR, "{}: death by contact pressure (Pdeath > 0) needs pair_style epicell/contact",
+               cmd);
+  if (pair != contact_pair) {
+    if (contact_pair && any_pressure_death()) contact_pair->request_contact_tally(false);
+    contact_pair = pair;
+    if (contact_pair && any_pressure_death()) contact_pair->request_contact_tally(true);
+  }
+}
+
+void FixEpiCellDivide::next_check()
+{
+  next_reneighbor = (update->ntimestep / nevery) * nevery + nevery;
+}
+
+void FixEpiCellDivide::setup_pre_exchange()
+{
+  next_check();
+}
+
+void FixEpiCellDivide::pre_exchange()
+{
+  if (update->ntimestep != next_reneighbor) return;
+  check_cells();
+  next_check();
+}
+
+// Sum over its contacts of |F_ab|, the conservative contact force on cell a from cell b,
+// for every local cell. A cell pair's partials come from every rank that computed one of
+// its bead pairs; each of those ranks adds its 1/m share of |F_ab| (m = number of such
+// ranks), so the per-cell reduction counts each pair once.
+std::unordered_map<tagint, double>
+FixEpiCellDivide::contact_force_per_cell(const EpiCell::CellMap &cells)
+{
+  EpiCell::PartialSums pairs;
+  for (const auto &kv : contact_pair->contact_tally()) pairs[kv.first] = {kv.second.fc[0], kv.second.fc[1], 1.0};
+  const auto totals = EpiCell::reduce_by_key(lmp, pairs, 3);
+  EpiCell::PartialSums per_cell;
+  for (const auto &kv : cells) per_cell[kv.first] = {0.0};
+  for (const auto &kv : totals) {
+    const double share = std::hypot(kv.second[0], kv.second[1]) / kv.second[2];
+    per_cell[kv.first >> 32].resize(1, 0.0);
+    per_cell[kv.first & 0xffffffffu].resize(1, 0.0);
+    per_cell[kv.first >> 32][0] += share;
+    per_cell[kv.first & 0xffffffffu][0] += share;
+  }
+  std::unordered_map<tagint, double> out;
+  for (const auto &kv : EpiCell::reduce_by_key(lmp, per_cell, 1))
+    if (cells.count(kv.first)) out[kv.first] = kv.second[0];
+  return out;
+}
+
+void FixEpiCellDivide::check_cells()
+{
+  ring->update();
+  const auto cells = EpiCell::cell_sums(lmp, *ring, groupbit, nullptr);
+  std::unordered_map<tagint, double> contact;
+  if (any_pressure_death()) contact = contact_force_per_cell(cells);
+
+  // every rank holding beads of a cell sees the same totals, so all make the same call
+  std::unordered_map<tagint, int> alive;
+  std::unordered_map<tagint, double> cell_dwell;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      alive[atom->molecule[i]] = lineage[i][ALIVE] != 0.0;
+      cell_dwell[atom->molecule[i]] = lineage[i][DWELL];
+    }
+  const double interval = nevery * update->dt;
+  std::vector<tagint> dividing, dying;
+  std::unordered_map<tagint, double> new_dwell;
+  for (const auto &kv : cells) {
+    const tagint cell = kv.first;
+    const auto &c = kv.second;
+    if (!alive[cell]) continue;
+    const int t = c.type;
+    bool dies = adeath[t] > 0.0 && c.area < adeath[t];
+    if (pdeath[t] > 0.0) {
+      const double stressed = contact[cell] / c.perimeter > pdeath[t];
+      const double d = stressed ? cell_dwell[cell] + interval : 0.0;
+      new_dwell[cell] = d;
+      if (stressed && d >= dwell[t]) dies = true;
+    }
+    if (dies)
+      dying.push_back(cell);
+    else if (c.area >= adiv[t])
+      dividing.push_back(cell);
+  }
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto it = new_dwell.find(atom->molecule[i]);
+    if (it != new_dwell.end()) lineage[i][DWELL] = it->second;
+  }
+
+  kill(dying);
+  if (remove_dead) remove_cells(dying);
+  divide(dividing);
+  vector_step = -1;
+}
+
+void FixEpiCellDivide::kill(const std::vector<tagint> &cells)
+{
+  std::unordered_map<tagint, int> set;
+  for (tagint c : cells) set[c] = 1;
+  bigint local = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!set.count(atom->molecule[i])) continue;
+    lineage[i][ALIVE] = 0.0;
+    pressure->set_state(i, 0.0, false);
+    if (ring->is_anchor(i)) local++;
+  }
+  bigint all;
+  MPI_Allreduce(&local, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  ndeaths += all;
+}
+
+void FixEpiCellDivide::remove_cells(const std::vector<tagint> &cells)
+{
+  std::unordered_map<tagint, int> set;
+  for (tagint c : cells) set[c] = 1;
+  int i = 0;
+  while (i < atom->nlocal) {
+    if (set.count(atom->molecule[i])) {
+      atom->avec->copy(atom->nlocal - 1, i, 1);
+      atom->nlocal--;
+    } else {
+      i++;
+    }
+  }
+  recount();
+}
+
+void FixEpiCellDivide::divide(const std::vector<tagint> &cells)
+{
+  // the global, rank-independent order of this step's divisions fixes the new IDs
+  std::vector<tagint> mine;
+  std::unordered_map<tagint, int> set;
+  for (tagint c : cells) set[c] = 1;
+  tagint maxtag = 0, maxmol = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    maxtag = std::max(maxtag, atom->tag[i]);
+    maxmol = std::max(maxmol, atom->molecule[i]);
+    if (set.count(atom->molecule[i]) && ring->is_anchor(i)) mine.push_back(atom->molecule[i]);
+  }
+  tagint maxes[2] = {maxtag, maxmol}, maxes_all[2];
+  MPI_Allreduce(maxes, maxes_all, 2, MPI_LMP_TAGINT, MPI_MAX, world);
+  int nmine = static_cast<int>(mine.size()), ntotal;
+  MPI_Allreduce(&nmine, &ntotal, 1, MPI_INT, MPI_SUM, world);
+  if (ntotal == 0) return;
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<tagint> order(ntotal);
+  MPI_Allgatherv(mine.data(), nmine, MPI_LMP_TAGINT, order.data(), counts.data(), displs.data(),
+                 MPI_LMP_TAGINT, world);
+  std::sort(order.begin(), order.end());
+
+  // hand the mothers' beads to rank (cell % nprocs), and take them out here
+  std::vector<BeadDatum> out;
+  std::vector<int> procs;
+  int i = 0;
+  while (i < atom->nlocal) {
+    if (!set.count(atom->molecule[i])) {
+      i++;
+      continue;
+    }
+    BeadDatum b;
+    b.tag = atom->tag[i];
+    b.cell = atom->molecule[i];
+    domain->unmap(atom->x[i], atom->image[i], b.x);
+    for (int c = 0; c < 3; c++) b.v[c] = atom->v[i][c];
+    b.state[0] = pressure->pressure(i);
+    b.state[1] = pressure->growing(i) ? 1.0 : 0.0;
+    std::copy(lineage[i], lineage[i] + NLINEAGE, b.lineage);
+    b.type = atom->type[i];
+    b.bondtype = atom->num_bond[i] > 0 ? atom->bond_type[i][0] : atom->type[i];
+    b.mask = atom->mask[i];
+    b.levels = (atom->nspecial[i][1] > atom->nspecial[i][0]) + (atom->nspecial[i][2] > atom->nspecial[i][1]);
+    out.push_back(b);
+    procs.push_back(static_cast<int>(b.cell % comm->nprocs));
+    atom->avec->copy(atom->nlocal - 1, i, 1);
+    atom->nlocal--;
+  }
+
+  std::vector<double> p0(atom->ntypes + 1);
+  for (int t = 1; t <= atom->ntypes; t++) p0[t] = pressure->initial_pressure(t);
+  DivisionJob job{settings, &order, maxes_all[0] + 1, maxes_all[1] + 1, update->ntimestep,
+                  &p0, domain, comm, memory, 0};
+  char *inbuf = reinterpret_cast<char *>(out.data());
+  char *received = nullptr;
+  const int nnew = comm->rendezvous(0, static_cast<int>(out.size()), inbuf, sizeof(BeadDatum), 0,
+                                    procs.data(), divide_cells, 0, received, sizeof(NewBead), &job);
+
+  const int newton_bond = force->newton_bond;
+  for (int k = 0; k < nnew; k++) {
+    NewBead b;
+    memcpy(&b, received + k * sizeof(NewBead), sizeof(NewBead));
+    atom->avec->create_atom(b.type, b.x);
+    const int j = atom->nlocal - 1;
+    atom->tag[j] = b.tag;
+    atom->molecule[j] = b.cell;
+    atom->mask[j] = b.mask;
+    atom->image[j] = b.image;
+    for (int c = 0; c < 3; c++) atom->v[j][c] = b.v[c];
+    // the ring bond to the next bead lives on this bead; with newton_bond off every
+    // bead also lists the bond from its previous bead
+    atom->num_bond[j] = newton_bond ? 1 : 2;
+    atom->bond_type[j][0] = b.bondtype;
+    atom->bond_atom[j][0] = b.ring[1];
+    if (!newton_bond) {
+      atom->bond_type[j][1] = b.bondtype;
+      atom->bond_atom[j][1] = b.ring[0];
+    }
+    const int nspecial = 2 * (b.levels + 1);
+    atom->nspecial[j][0] = 2;
+    atom->nspecial[j][1] = b.levels >= 1 ? 4 : 2;
+    atom->nspecial[j][2] = nspecial;
+    for (int s = 0; s < nspecial; s++) atom->special[j][s] = b.ring[s];
+    modify->create_attribute(j);
+    pressure->set_state(j, b.state[0], b.state[1] != 0.0);
+    std::copy(b.lineage, b.lineage + NLINEAGE, lineage[j]);
+  }
+  memory->sfree(received);
+
+  int failed;
+  MPI_Allreduce(&job.failed, &failed, 1, MPI_INT, MPI_SUM, world);
+  if (failed && comm->me == 0)
+    error->warning(FLERR, "{}: {} of {} divisions at step {} found no valid cut (cell too "
+                   "crumpled); those cells are left out of this step", cmd, failed, ntotal,
+                   update->ntimestep);
+  ndivisions += ntotal - failed;
+  nfailed += failed;
+  recount();
+}
+
+void FixEpiCellDivide::recount()
+{
+  bigint local[2] = {atom->nlocal, 0};
+  for (int i = 0; i < atom->nlocal; i++) local[1] += atom->num_bond[i];
+  bigint all[2];
+  MPI_Allreduce(local, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  atom->natoms = all[0];
+  atom->nbonds = force->newton_bond ? all[1] : all[1] / 2;
+  if (atom->map_style != Atom::MAP_NONE) {
+    atom->nghost = 0;
+    atom->map_init();
+    atom->map_set();
+  }
+}
+
+/* 1 living cells, 2 dead cells, 3 divisions so far, 4 deaths so far, 5 failed division
+   attempts, then per atom type t: 6+2(t-1) living cells of type t, 7+2(t-1) dead ones */
+double FixEpiCellDivide::compute_vector(int n)
+{
+  if (vector_step != update->ntimestep) {
+    ring->update();
+    const int ntypes = atom->ntypes;
+    std::vector<double> local(2 * ntypes + 2, 0.0), all(2 * ntypes + 2);
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(atom->mask[i] & groupbit) || !ring->is_anchor(i)) continue;
+      const int dead = lineage[i][ALIVE] == 0.0;
+      local[dead] += 1.0;
+      local[2 + 2 * (atom->type[i] - 1) + dead] += 1.0;
+    }
+    MPI_Allreduce(local.data(), all.data(), 2 * ntypes + 2, MPI_DOUBLE, MPI_SUM, world);
+    vector_values[0] = all[0];
+    vector_values[1] = all[1];
+    vector_values[2] = ndivisions;
+    vector_values[3] = ndeaths;
+    vector_values[4] = nfailed;
+    for (int k = 0; k < 2 * ntypes; k++) vector_values[5 + k] = all[2 + k];
+    vector_step = update->ntimestep;
+  }
+  return vector_values[n];
+}
+
+void FixEpiCellDivide::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const double list[3] = {(double) ndivisions, (double) ndeaths, (double) nfailed};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 3, fp);
+}
+
+void FixEpiCellDivide::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<const double *>(buf);
+  ndivisions = static_cast<bigint>(list[0]);
+  ndeaths = static_cast<bigint>(list[1]);
+  nfailed = static_cast<bigint>(list[2]);
+}
+
+double FixEpiCellDivide::memory_usage()
+{
+  return (double) atom->nmax * NLINEAGE * sizeof(double);
+}
+
+void FixEpiCellDivide::grow_arrays(int nmax)
+{
+  memory->grow(lineage, nmax, NLINEAGE, "fix_epicell_divide:lineage");
+  array_atom = lineage;
+}
+
+void FixEpiCellDivide::copy_arrays(int i, int j, int)
+{
+  for (int k = 0; k < NLINEAGE; k++) lineage[j][k] = lineage[i][k];
+}
+
+// Cells that exist before the fix (or are inserted by other commands) are generation 0,
+// their own mothers, born now, alive.
+void FixEpiCellDivide::set_arrays(int i)
+{
+  lineage[i][MOTHER] = atom->molecule[i];
+  lineage[i][GENERATION] = 0.0;
+  lineage[i][BIRTH] = update->ntimestep;
+  lineage[i][DWELL] = 0.0;
+  lineage[i][ALIVE] = 1.0;
+}
+
+int FixEpiCellDivide::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NLINEAGE; k++) buf[k] = lineage[i][k];
+  return NLINEAGE;
+}
+
+int FixEpiCellDivide::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NLINEAGE; k++) lineage[nlocal][k] = buf[k];
+  return NLINEAGE;
+}
+
+int FixEpiCellDivide::pack_restart(int i, double *buf)
+{
+  buf[0] = NLINEAGE + 1;
+  for (int k = 0; k < NLINEAGE; k++) buf[k + 1] = lineage[i][k];
+  return NLINEAGE + 1;
+}
+
+void FixEpiCellDivide::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < NLINEAGE; k++) lineage[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixEpiCellDivide::size_restart(int)
+{
+  return NLINEAGE + 1;
+}
+
+int FixEpiCellDivide::maxsize_restart()
+{
+  return NLINEAGE + 1;
+}

@@ -1,0 +1,98 @@
+/* EpiCell2D growth by division and death by local stress.
+   Every `nevery` steps each living cell with area >= A_div divides through its area
+   centroid: both daughters are rings of exactly N beads and N bonds (its arc of the
+   mother's outline plus the chord, re-sampled; the two new membranes `gap` apart), so a
+   division inserts N beads and N bonds. Daughter A keeps the mother's tags and molecule
+   ID; daughter B gets N new tags and a new molecule ID, numbered deterministically in
+   the order of the mothers' IDs. A cell dies when its area falls below A_death, or when
+   the contact force on it per unit perimeter stays above P_death for a dwell time: it
+   loses its pressure, stops growing and collapses (or is removed, `remove yes`).
+   The work and messages of a division step grow with the cells that divide or straddle
+   processor boundaries, not with the size of the tissue. */
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(epicell/divide,FixEpiCellDivide);
+// clang-format on
+#else
+
+#ifndef EPICELL_FIX_DIVIDE_H
+#define EPICELL_FIX_DIVIDE_H
+
+#include "fix.h"
+
+#include "styles/cell_sums.h"
+
+#include <unordered_map>
+#include <vector>
+
+namespace EpiCell {
+class RingTopology;
+}
+
+namespace LAMMPS_NS {
+
+class FixEpiCellDivide : public Fix {
+ public:
+  FixEpiCellDivide(class LAMMPS *, int, char **);
+  ~FixEpiCellDivide() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  // per-atom columns (each bead carries its cell's values)
+  enum { MOTHER, GENERATION, BIRTH, DWELL, ALIVE, NLINEAGE };
+  enum Plane { RANDOM, LONG, SHORT, FIXED };
+
+  struct Settings {
+    int plane;
+    double angle;    // radians, for FIXED
+    double gap;
+    bigint seed;
+  };
+
+ private:
+  double **lineage;
+  std::vector<double> adiv, adeath, pdeath, dwell;
+  std::vector<int> typeset;
+  Settings settings;
+  int remove_dead;
+  char *pressure_id;
+  class FixEpiCellPressure *pressure;
+  class PairEpiCellContact *contact_pair;
+  EpiCell::RingTopology *ring;
+
+  // running totals, identical on every rank
+  bigint ndivisions, ndeaths, nfailed;
+  bigint vector_step;
+  std::vector<double> vector_values;
+
+  void parse_type(int ilo, int ihi, double a_div, double a_death, double p_death, double t_dwell);
+  void check_cells();
+  void kill(const std::vector<tagint> &cells);
+  void remove_cells(const std::vector<tagint> &cells);
+  void divide(const std::vector<tagint> &cells);
+  void recount();
+  void next_check();
+  bool any_pressure_death() const;
+  std::unordered_map<tagint, double> contact_force_per_cell(const EpiCell::CellMap &cells);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
