@@ -448,6 +448,7 @@ void FixEpiCellDivide::check_cells()
     bool dies = adeath[t] > 0.0 && c.area < adeath[t];
     if (pdeath[t] > 0.0) {
       const double stressed = contact[cell] / c.perimeter > pdeath[t];
+
       const double d = stressed ? cell_dwell[cell] + interval : 0.0;
       new_dwell[cell] = d;
       if (stressed && d >= dwell[t]) dies = true;

@@ -1,0 +1,262 @@
+// fix epicell/divide: every division leaves two valid rings of N beads and N bonds,
+// Hertwig's rule cuts across the long axis, restarts continue exactly, dead cells lose
+// their pressure, collapse, and can be removed.
+#include "cell_scene.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "fix.h"
+#include "geometry/ring_geometry.h"
+#include "modify.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+using namespace EpiCell::Test;
+using EpiCell::Ring::Vec2;
+
+namespace {
+
+const std::string params = std::string(EPICELL_POTENTIALS) + "/epicell2d.params";
+
+void tissue_box(LammpsSession &s, double half = 40.0, bool periodic = true)
+{
+  s.cmds(box_commands(half, 2, periodic));
+  s.cmd("special_bonds lj 0.0 0.0 0.0");
+  s.cmd("bond_coeff * file " + params + " stiff soft");
+  s.cmd("pair_style epicell/contact self yes");
+  s.cmd("pair_coeff * * file " + params + " stiff soft");
+  s.cmd("comm_modify vel yes cutoff 2.0");
+}
+
+void dynamics(LammpsSession &s)
+{
+  s.cmds({"fix nve all nve", "fix medium all viscous 100.0", "fix 2d all enforce2d"});
+}
+
+// Rings by molecule ID, each in tag order, unwrapped.
+std::map<LAMMPS_NS::tagint, std::vector<Vec2>> rings(LammpsSession &s)
+{
+  auto *atom = s.lmp()->atom;
+  std::map<LAMMPS_NS::tagint, std::map<LAMMPS_NS::tagint, Vec2>> beads;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double xu[3];
+    s.lmp()->domain->unmap(atom->x[i], atom->image[i], xu);
+    beads[atom->molecule[i]][atom->tag[i]] = {xu[0], xu[1]};
+  }
+  std::map<LAMMPS_NS::tagint, std::vector<Vec2>> out;
+  for (auto &c : beads)
+    for (auto &b : c.second) out[c.first].push_back(b.second);
+  return out;
+}
+
+// Every cell: N beads with consecutive tags, one bond from each bead to the next one
+// counter-clockwise, a simple polygon of positive area.
+void expect_valid_rings(LammpsSession &s)
+{
+  auto *atom = s.lmp()->atom;
+  std::map<LAMMPS_NS::tagint, std::vector<LAMMPS_NS::tagint>> tags;
+  for (int i = 0; i < atom->nlocal; i++) tags[atom->molecule[i]].push_back(atom->tag[i]);
+  for (auto &c : tags) {
+    auto &t = c.second;
+    std::sort(t.begin(), t.end());
+    ASSERT_EQ(static_cast<int>(t.size()), kBeads) << "cell " << c.first;
+    EXPECT_EQ(t.back() - t.front(), kBeads - 1) << "tags of cell " << c.first << " not consecutive";
+  }
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto t = atom->tag[i];
+    const auto first = tags[atom->molecule[i]].front();
+    const auto next = first + (t - first + 1) % kBeads;
+    ASSERT_EQ(atom->num_bond[i], 1) << "atom " << t;
+    EXPECT_EQ(atom->bond_atom[i][0], next) << "atom " << t << " not bonded to its ring successor";
+    EXPECT_EQ(atom->nspecial[i][0], 2);
+  }
+  for (auto &r : rings(s)) {
+    EXPECT_GT(EpiCell::Ring::signed_area(r.second), 0.0) << "cell " << r.first << " not CCW";
+    EXPECT_TRUE(EpiCell::Ring::is_simple(r.second)) << "cell " << r.first << " self-intersects";
+  }
+}
+
+double lineage(LammpsSession &s, int i, int column)
+{
+  auto *fix = s.lmp()->modify->fix[s.lmp()->modify->find_fix("div")];
+  return fix->array_atom[i][column];
+}
+
+}    // namespace
+
+TEST(Divide, ADivisionLeavesTwoValidRingsThatShareTheMothersArea)
+{
+  LammpsSession s;
+  tissue_box(s);
+  add_cell(s, 2, 0.0, 0.0);
+  // a soft cell at constant P = 30 settles near 130 um^2 (> A_div), then divides once
+  s.cmd("fix p all epicell/pressure type * 30 30 0");
+  dynamics(s);
+  s.cmd("run 30000 post no");
+  const double mother_area = s.fix_value("p", 4);
+  ASSERT_GT(mother_area, 100.0);
+  s.cmd("fix div all epicell/divide 10 pressure p type * 100 0 0 0 seed 3 gap 0.5");
+  s.cmd("run 10 post no");
+  EXPECT_EQ(s.lmp()->atom->natoms, 2 * kBeads);
+  EXPECT_EQ(s.lmp()->atom->nbonds, 2 * kBeads);
+  EXPECT_DOUBLE_EQ(s.fix_value("div", 3), 1.0);
+  expect_valid_rings(s);
+  const auto daughters = rings(s);
+  ASSERT_EQ(daughters.size(), 2u);
+  EXPECT_EQ(daughters.begin()->first, 1) << "daughter A keeps the mother's ID";
+  EXPECT_EQ(daughters.rbegin()->first, 2) << "daughter B gets the next free ID";
+  double sum = 0.0;
+  for (auto &d : daughters) sum += EpiCell::Ring::signed_area(d.second);
+  // the strip between the two new membranes is ~ gap x chord, the chord ~ the diameter
+  const double strip = 0.5 * 2.0 * std::sqrt(mother_area / M_PI);
+  EXPECT_NEAR(sum, mother_area - strip, 0.03 * mother_area);
+  // no bead of one daughter inside the other
+  const auto &a = daughters.begin()->second, &b = daughters.rbegin()->second;
+  for (const auto &p : a) EXPECT_FALSE(EpiCell::Ring::point_in_polygon(p, b));
+  // daughters restart at P0 = 30 of their type (rate 0: constant), lineage recorded
+  EXPECT_DOUBLE_EQ(s.fix_value("p", 2), 30.0);
+  for (int i = 0; i < s.lmp()->atom->nlocal; i++) {
+    EXPECT_DOUBLE_EQ(lineage(s, i, 0), 1.0) << "mother ID";
+    EXPECT_DOUBLE_EQ(lineage(s, i, 1), 1.0) << "generation";
+  }
+}
+
+TEST(Divide, HertwigRuleCutsAcrossTheLongAxis)
+{
+  for (double tilt : {0.3, 1.2, -0.7}) {
+    LammpsSession s;
+    tissue_box(s);
+    add_cell(s, 1, 0.0, 0.0);
+    // stretch the ring into an ellipse of aspect 2 along direction `tilt`
+    auto *atom = s.lmp()->atom;
+    for (int i = 0; i < atom->nlocal; i++) {
+      const double x = atom->x[i][0], y = atom->x[i][1];
+      const double u = (x * cos(tilt) + y * sin(tilt)) * 1.9, v = (-x * sin(tilt) + y * cos(tilt));
+      atom->x[i][0] = u * cos(tilt) - v * sin(tilt);
+      atom->x[i][1] = u * sin(tilt) + v * cos(tilt);
+    }
+    s.cmd("fix p all epicell/pressure type * 0 0 0");
+    s.cmd("fix div all epicell/divide 1 pressure p type * 50 0 0 0 plane long");
+    s.cmd("run 1 post no");
+    const auto d = rings(s);
+    ASSERT_EQ(d.size(), 2u) << "tilt " << tilt;
+    const Vec2 ca = EpiCell::Ring::area_centroid(d.begin()->second);
+    const Vec2 cb = EpiCell::Ring::area_centroid(d.rbegin()->second);
+    double angle = std::atan2(cb.y - ca.y, cb.x - ca.x) - tilt;
+    angle = std::remainder(angle, M_PI);
+    EXPECT_LT(std::fabs(angle), 5.0 * M_PI / 180.0) << "tilt " << tilt;
+  }
+}
+
+TEST(Divide, RestartContinuesThroughDivisionsExactly)
+{
+  const std::string file = "/tmp/epicell_test_divide_restart.bin";
+  const std::string fixes = "fix p all epicell/pressure type * 0 100 0.5";
+  const std::string divide = "fix div all epicell/divide 50 pressure p type * 100 0 0 0 seed 9";
+  std::map<LAMMPS_NS::tagint, std::array<double, 3>> straight;
+  double straight_divisions;
+  {
+    LammpsSession s;
+    tissue_box(s);
+    add_cell(s, 2, 0.0, 0.0);
+    s.cmd(fixes);
+    s.cmd(divide);
+    dynamics(s);
+    s.cmd("run 14000 post no");
+    ASSERT_GE(s.fix_value("div", 3), 1.0) << "a division before the restart";
+    s.cmd("write_restart " + file);
+    s.cmd("run 20000 post no");
+    straight_divisions = s.fix_value("div", 3);
+    auto *atom = s.lmp()->atom;
+    for (int i = 0; i < atom->nlocal; i++)
+      straight[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], double(atom->molecule[i])};
+  }
+  ASSERT_GT(straight_divisions, 1.0) << "divisions after the restart too";
+  LammpsSession s;
+  s.cmd("read_restart " + file);
+  s.cmd("comm_modify vel yes cutoff 2.0");
+  s.cmd(fixes);
+  s.cmd(divide);
+  dynamics(s);
+  s.cmd("run 20000 post no");
+  EXPECT_DOUBLE_EQ(s.fix_value("div", 3), straight_divisions);
+  auto *atom = s.lmp()->atom;
+  ASSERT_EQ(static_cast<size_t>(atom->natoms), straight.size());
+  double worst = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto &ref = straight.at(atom->tag[i]);
+    EXPECT_EQ(double(atom->molecule[i]), ref[2]);
+    worst = std::max({worst, std::fabs(atom->x[i][0] - ref[0]), std::fabs(atom->x[i][1] - ref[1])});
+  }
+  EXPECT_LT(worst, 1e-10);
+}
+
+// A soft cell between two walls that close in: below A_death it dies, loses its pressure
+// and collapses; with `remove yes` its beads and bonds are gone.
+TEST(Divide, ASqueezedCellDiesLosesItsPressureAndCollapses)
+{
+  for (bool remove : {false, true}) {
+    LammpsSession s;
+    tissue_box(s, 30.0, false);
+    add_cell(s, 2, 0.0, 0.0);
+    add_cell(s, 1, 0.0, 15.0);    // a bystander that must survive
+    s.cmd("fix p all epicell/pressure type 1 20 20 0 type 2 20 20 0");
+    s.cmd(std::string("fix div all epicell/divide 100 pressure p type * 100 35 0 0") +
+          (remove ? " remove yes" : ""));
+    s.cmd("variable wall equal 6.0-4.5*ramp(0,1)");
+    s.cmd("region lower block -8 8 -8 8 -0.5 0.5");
+    s.cmd("group squeezed molecule 1");
+    s.cmd("fix walls squeezed wall/harmonic xlo v_wall_lo 1.0e4 0.0 3.0 xhi v_wall 1.0e4 0.0 3.0 units box");
+    s.cmd("variable wall_lo equal -v_wall");
+    dynamics(s);
+    s.cmd("run 40000 post no");
+    if (!remove) {
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 2), 1.0) << "one dead cell";
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 1), 1.0) << "the bystander lives";
+      auto *atom = s.lmp()->atom;
+      for (int i = 0; i < atom->nlocal; i++)
+        if (atom->molecule[i] == 1) {
+          EXPECT_DOUBLE_EQ(lineage(s, i, 4), 0.0);
+        }
+      const auto r = rings(s);
+      EXPECT_LT(EpiCell::Ring::signed_area(r.at(1)), 35.0) << "collapsed below A_death";
+    } else {
+      EXPECT_EQ(s.lmp()->atom->natoms, kBeads);
+      EXPECT_EQ(s.lmp()->atom->nbonds, kBeads);
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 4), 1.0) << "one death counted";
+      expect_valid_rings(s);
+    }
+  }
+}
+
+// A soft cell pressed by a stiff one between walls carries a contact force per unit
+// perimeter above P_death: after the dwell time it dies and the stiff cell overruns it.
+TEST(Divide, ContactPressureAboveThresholdForTheDwellTimeKills)
+{
+  for (double threshold : {1.0, 1.0e3}) {
+    LammpsSession s;
+    tissue_box(s, 30.0, false);
+    add_cell(s, 1, -4.3, 0.0);
+    add_cell(s, 2, 4.3, 0.0);
+    s.cmd("fix p all epicell/pressure type 1 100 100 0 type 2 5 5 0");
+    s.cmd("fix div all epicell/divide 100 pressure p type 1 1000 0 0 0 type 2 1000 0 " +
+          std::to_string(threshold) + " 10.0");
+    s.cmd("fix walls all wall/harmonic xlo -10.0 1.0e4 0.0 1.0 xhi 10.0 1.0e4 0.0 1.0 units box");
+    dynamics(s);
+    s.cmd("run 20000 post no");
+    const auto r = rings(s);
+    if (threshold < 10.0) {
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 4), 1.0) << "the soft cell died";
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 7 + 2 * (2 - 1)), 1.0) << "one dead soft cell";
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 6), 1.0) << "the stiff cell lives";
+      EXPECT_LT(EpiCell::Ring::signed_area(r.at(2)), 40.0) << "and was overrun";
+    } else {
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 4), 0.0);
+      EXPECT_GT(EpiCell::Ring::signed_area(r.at(2)), 40.0);
+    }
+  }
+}
