@@ -39,7 +39,8 @@ if(LAMMPS_EXECUTABLE)
     "EPICELL_MPIRUN=${MPIEXEC_EXECUTABLE}"
     "EPICELL_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-    "OMPI_MCA_rmaps_base_oversubscribe=1" "PYTHONDONTWRITEBYTECODE=1")
+    "OMPI_MCA_rmaps_base_oversubscribe=1" "OMPI_MCA_mpi_yield_when_idle=1"
+    "PYTHONDONTWRITEBYTECODE=1")
   add_test(NAME mpi COMMAND ${EPICELL_PYTHON} -m pytest -q -p no:cacheprovider
     ${CMAKE_CURRENT_SOURCE_DIR}/mpi)
   set_tests_properties(mpi PROPERTIES ENVIRONMENT "${_pytest_env}" TIMEOUT 1200)

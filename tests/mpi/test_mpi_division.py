@@ -1,0 +1,96 @@
+"""Division in parallel: the same division events and positions on 1, 2 and 4 ranks
+for a cell that starts across the periodic and processor boundaries, and a tissue grown
+past 256 cells with every atom and bond accounted for."""
+import os
+from pathlib import Path
+
+import numpy as np
+
+from epicell2d import cells, lammpsio
+
+from test_mpi_consistency import read_sorted_dump
+
+POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
+                                 Path(__file__).resolve().parents[2] / "potentials"))
+PARAMS = POTENTIALS / "epicell2d.params"
+
+
+def growth_script(data_file, steps, rate, nevery, extra=""):
+    return f"""
+units micro
+dimension 2
+atom_style bond
+boundary p p p
+processors * * 1
+atom_modify map array
+read_data {data_file} extra/bond/per/atom 2 extra/special/per/atom 6
+special_bonds lj 0.0 0.0 0.0
+mass * {cells.bead_mass(1000.0, 76)}
+bond_style epicell/membrane
+bond_coeff * file {PARAMS} stiff soft
+pair_style epicell/contact self yes
+pair_coeff * * file {PARAMS} stiff soft
+comm_modify vel yes cutoff 2.0
+neighbor 0.3 bin
+fix p all epicell/pressure type * 0.0 100.0 {rate}
+fix div all epicell/divide {nevery} pressure p type * 100.0 0 0 0 seed 17
+fix nve all nve
+fix medium all viscous 100.0
+fix 2d all enforce2d
+timestep 0.005
+{extra}
+thermo_style custom step atoms bonds f_div[1] f_div[3] f_p[4]
+thermo_modify lost error
+thermo 5000
+run {steps}
+print "FINAL $(atoms) $(bonds) $(f_div[1]) $(f_div[2]) $(f_div[3]) $(f_div[5])"
+dump d all custom 1 final.dump id mol type xu yu f_div[1] f_div[2] f_div[3]
+dump_modify d format float %.17g sort id
+run 0
+"""
+
+
+def final_counts(folder):
+    line = [l for l in (folder / "log.lammps").read_text().splitlines() if l.startswith("FINAL")][-1]
+    return [float(v) for v in line.split()[1:]]
+
+
+def test_same_divisions_and_positions_on_1_2_and_4_ranks(run_lammps, tmp_path):
+    data = tmp_path / "corner.data"
+    # the cell's centre sits on the box corner: four periodic images, four ranks
+    lammpsio.write_data(data, np.array([[20.0, 20.0]]), np.array([cells.SOFT]),
+                        box=(-20.0, 20.0, -20.0, 20.0), wrap=True)
+    runs = {}
+    for np_ in (1, 2, 4):
+        folder = run_lammps(growth_script(data, 56000, 0.5, 100), np_, f"np{np_}")
+        runs[np_] = (read_sorted_dump(folder / "final.dump"), final_counts(folder))
+    ref, counts = runs[1]
+    assert counts[2] >= 8, f"grew only to {counts[2]} cells"
+    assert counts[0] == 76 * counts[2] and counts[1] == counts[0]
+    events = lambda d: sorted(set(zip(d["mol"], d["f_div[1]"], d["f_div[2]"], d["f_div[3]"])))
+    for np_ in (2, 4):
+        other, c = runs[np_]
+        assert c == counts, (np_, c, counts)
+        assert np.array_equal(other["id"], ref["id"])
+        assert np.array_equal(other["mol"], ref["mol"]), "the same daughters got the same IDs"
+        assert events(other) == events(ref), "the same cells divided at the same steps"
+        for col in ("xu", "yu"):
+            assert np.abs(other[col] - ref[col]).max() < 1e-6, (np_, col)
+
+
+def test_a_tissue_grows_past_256_cells_without_losing_atoms_or_bonds(run_lammps, tmp_path):
+    data = tmp_path / "seed.data"
+    centres, types = cells.place_random(100, 4.0, disc=(0.0, 0.0, 72.0), fraction_soft=1.0,
+                                        min_gap=0.6, seed=11)
+    lammpsio.write_data(data, centres, types, box=(-130.0, 130.0, -130.0, 130.0))
+    for np_ in (1, 4):
+        folder = run_lammps(growth_script(data, 24000, 2.0, 50), np_, f"grow{np_}")
+        atoms, bonds, living, dead, divisions, failed = final_counts(folder)
+        assert living >= 256, f"{np_} ranks: only {living} cells"
+        assert atoms == 76 * (living + dead) and bonds == atoms, (np_, atoms, bonds, living)
+        assert divisions == living + dead - 100
+        final = read_sorted_dump(folder / "final.dump")
+        assert np.all(np.isfinite(final["xu"])) and np.all(np.isfinite(final["yu"]))
+        assert len(np.unique(final["id"])) == atoms
+        _, per_cell = np.unique(final["mol"], return_counts=True)
+        assert np.all(per_cell == 76), "every cell keeps exactly 76 beads"
