@@ -1,14 +1,24 @@
-"""EpiCell2D tools: ring-cell geometry, LAMMPS input files, and (later) analysis.
+"""EpiCell2D tools: ring-cell geometry, LAMMPS input files, and analysis of LAMMPS output.
 
 Modules:
-  cells     ring geometry and placement of cells (centres and types)
-  lammpsio  LAMMPS molecule templates and data files, and parsers for them
+  cells        ring geometry and placement of cells (centres and types)
+  lammpsio     LAMMPS molecule templates and data files, and parsers for them
+  dumps        readers of LAMMPS dumps (custom, local; plain or gzip) and log thermo tables
+  tissue       cells rebuilt from a dump frame: unwrapped rings, areas, centroids, types
+  contacts     cell-cell contact rows of a dump local: neighbour counts, contact classes
+  stats        histograms, Gaussian-core + exponential-tail fit of P(F), growth rates
+  orientation  long axes of cells and their angle to an interface with another type
+  draw         snapshots, movies and distribution plots (matplotlib, off-screen)
+  report       CSV and JSON numbers written next to a picture
 
 Bead-order convention, followed by every file these tools write: within a
 cell, bead tags are consecutive and increase counter-clockwise around the
 ring, with one wrap-around from the last bead back to the first.
 """
 
-from . import cells, lammpsio
+from . import cells, contacts, dumps, lammpsio, report, tissue
 
-__all__ = ["cells", "lammpsio"]
+# stats and orientation need scipy, draw matplotlib, which writing input files does
+# not: they load only when imported by name (from epicell2d import draw)
+__all__ = ["cells", "contacts", "dumps", "lammpsio", "report", "tissue",
+           "stats", "orientation", "draw"]
