@@ -132,8 +132,10 @@ Moments second_moments(const Vec2 *pts, int n) {
 }
 
 Shape shape(const Vec2 *pts, int n) {
-  const Moments m = second_moments(pts, n);
-  const double area = std::fabs(signed_area(pts, n));
+  return shape(second_moments(pts, n), std::fabs(signed_area(pts, n)));
+}
+
+Shape shape(const Moments &m, double area) {
   const double mean = 0.5 * (m.ixx + m.iyy);
   const double dev = std::hypot(0.5 * (m.ixx - m.iyy), m.ixy);
   const double lmax = mean + dev;

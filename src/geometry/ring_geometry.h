@@ -85,6 +85,8 @@ struct Shape {
   double minor;
 };
 Shape shape(const Vec2 *pts, int n);
+// The same from the second moments and area of a region (for sums gathered in parallel).
+Shape shape(const Moments &m, double area);
 inline Shape shape(const std::vector<Vec2> &p) {
   return shape(p.data(), static_cast<int>(p.size()));
 }

@@ -6,6 +6,9 @@
 #include "lmptype.h"
 
 #include "styles/bond_epicell_membrane.h"
+#include "styles/compute_epicell_cell.h"
+#include "styles/compute_epicell_contact.h"
+#include "styles/compute_epicell_strain.h"
 #include "styles/fix_epicell_divide.h"
 #include "styles/fix_epicell_pressure.h"
 #include "styles/pair_epicell_contact.h"
@@ -24,6 +27,12 @@ template <class Style> void *make_style(void *lmp)
 template <class Style> void *make_fix(void *lmp, int narg, char **arg)
 {
   return new Style(static_cast<LAMMPS *>(lmp), narg, arg);
+}
+
+// computes take the same (lmp, narg, arg) arguments as fixes
+template <class Style> void *make_compute(void *lmp, int narg, char **arg)
+{
+  return make_fix<Style>(lmp, narg, arg);
 }
 
 // A plugin built for other integer sizes than its host corrupts memory silently:
@@ -60,6 +69,24 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "epicell/contact";
   plugin.info = "EpiCell2D cell-cell repulsion, adhesion and tangential friction";
   plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&make_style<PairEpiCellContact>);
+  register_plugin(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "epicell/cell";
+  plugin.info = "EpiCell2D per-cell values: area, shape, pressure, contacts, lineage";
+  plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&make_compute<ComputeEpiCellCell>);
+  register_plugin(&plugin, lmp);
+
+  plugin.name = "epicell/contact";
+  plugin.info = "EpiCell2D cell-cell contact forces, one row per pair of cells in contact";
+  plugin.creator.v2 =
+      reinterpret_cast<lammpsplugin_factory2 *>(&make_compute<ComputeEpiCellContact>);
+  register_plugin(&plugin, lmp);
+
+  plugin.name = "epicell/strain";
+  plugin.info = "EpiCell2D membrane strain per ring bond and per bead";
+  plugin.creator.v2 =
+      reinterpret_cast<lammpsplugin_factory2 *>(&make_compute<ComputeEpiCellStrain>);
   register_plugin(&plugin, lmp);
 
   plugin.style = "fix";

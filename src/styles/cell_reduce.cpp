@@ -1,8 +1,10 @@
 #include "styles/cell_reduce.h"
 
 #include "comm.h"
+#include "error.h"
 #include "memory.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 
@@ -16,11 +18,12 @@ struct ReduceContext {
   Memory *memory;
   int width;
   size_t datum;    // bytes per datum: key, source rank, width doubles
+  const std::vector<Combine> *combine;
 };
 
-// In the rendezvous decomposition: add up the partials of each key and send the total
+// In the rendezvous decomposition: combine the partials of each key and send the total
 // back to every rank that contributed one.
-int sum_and_return(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void *ptr)
+int combine_and_return(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void *ptr)
 {
   auto *ctx = static_cast<ReduceContext *>(ptr);
   const size_t datum = ctx->datum;
@@ -31,8 +34,15 @@ int sum_and_return(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, vo
     memcpy(&key, d, sizeof(key));
     const double *values = reinterpret_cast<const double *>(d + 2 * sizeof(std::uint64_t));
     auto &t = totals[key];
-    if (t.empty()) t.assign(ctx->width, 0.0);
-    for (int c = 0; c < ctx->width; c++) t[c] += values[c];
+    const bool first = t.empty();
+    if (first) t.assign(ctx->width, 0.0);
+    const auto &combine = *ctx->combine;
+    for (int c = 0; c < ctx->width; c++) {
+      if (!combine.empty() && combine[c] == Combine::min)
+        t[c] = first ? values[c] : std::min(t[c], values[c]);
+      else
+        t[c] += values[c];
+    }
   }
   ctx->memory->create(procs, n, "epicell:reduce:procs");
   for (int k = 0; k < n; k++) {
@@ -50,9 +60,14 @@ int sum_and_return(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, vo
 
 }    // namespace
 
-PartialSums reduce_by_key(LAMMPS *lmp, const PartialSums &partials, int width)
+PartialSums reduce_by_key(LAMMPS *lmp, const PartialSums &partials, int width,
+                          const std::vector<Combine> &combine)
 {
-  ReduceContext ctx{lmp->memory, width, 2 * sizeof(std::uint64_t) + width * sizeof(double)};
+  if (!combine.empty() && static_cast<int>(combine.size()) != width)
+    lmp->error->all(FLERR, "EpiCell2D reduce_by_key: {} combine modes for {} columns",
+                    combine.size(), width);
+  ReduceContext ctx{lmp->memory, width, 2 * sizeof(std::uint64_t) + width * sizeof(double),
+                    &combine};
   const int n = static_cast<int>(partials.size());
   const int nprocs = lmp->comm->nprocs;
   std::vector<char> inbuf(n * ctx.datum + 1);
@@ -69,7 +84,7 @@ PartialSums reduce_by_key(LAMMPS *lmp, const PartialSums &partials, int width)
   }
   char *outbuf = nullptr;
   const int nout = lmp->comm->rendezvous(0, n, inbuf.data(), static_cast<int>(ctx.datum), 0,
-                                         procs.data(), sum_and_return, 0, outbuf,
+                                         procs.data(), combine_and_return, 0, outbuf,
                                          static_cast<int>(ctx.datum), &ctx);
   PartialSums totals;
   totals.reserve(nout);

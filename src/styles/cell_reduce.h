@@ -18,8 +18,15 @@ namespace EpiCell {
 
 using PartialSums = std::unordered_map<std::uint64_t, std::vector<double>>;
 
-// `width` values per key; the partials' vectors must all have that size.
-PartialSums reduce_by_key(LAMMPS_NS::LAMMPS *lmp, const PartialSums &partials, int width);
+// How the partials of one column combine. `min` picks one of the contributors of a key
+// (a column holding each contributor's rank: the lowest wins), so that a job done on the
+// totals, such as reporting a cell pair once, falls to exactly one rank.
+enum class Combine { sum, min };
+
+// `width` values per key; the partials' vectors must all have that size. `combine` gives
+// one entry per column; empty: every column is summed.
+PartialSums reduce_by_key(LAMMPS_NS::LAMMPS *lmp, const PartialSums &partials, int width,
+                          const std::vector<Combine> &combine = {});
 
 }    // namespace EpiCell
 

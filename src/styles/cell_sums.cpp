@@ -8,7 +8,9 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -34,6 +36,28 @@ double ring_bond_rest_length(LAMMPS *lmp, int i, tagint next_tag)
   for (int k = 0; k < atom->num_bond[i]; k++)
     if (atom->bond_atom[i][k] == next_tag) btype = atom->bond_type[i][k];
   return l0[btype];
+}
+
+void require_whole_cells(LAMMPS *lmp, RingTopology &ring, int igroup, const char *style)
+{
+  Atom *atom = lmp->atom;
+  const int groupbit = lmp->group->bitmask[igroup];
+  ring.update();
+  tagint split = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (((atom->mask[i] ^ atom->mask[ring.next(i)]) & groupbit) != 0)
+      split = std::max(split, atom->tag[i]);
+  tagint any;
+  MPI_Allreduce(&split, &any, 1, MPI_LMP_TAGINT, MPI_MAX, lmp->world);
+  if (!any) return;
+  const int i = atom->map(any);
+  tagint cell = (i >= 0 && i < atom->nlocal) ? atom->molecule[i] : 0, which;
+  MPI_Allreduce(&cell, &which, 1, MPI_LMP_TAGINT, MPI_MAX, lmp->world);
+  lmp->error->all(FLERR,
+                  "{}: group {} holds only part of cell {} (atom {} and its next ring bead differ "
+                  "in membership); put whole cells in the group, e.g. 'group NAME molecule ...' "
+                  "or 'group NAME type ...'",
+                  style, lmp->group->names[igroup], which, any);
 }
 
 CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,

@@ -3,7 +3,7 @@
 #include "compat/epicell_compat.h"
 #include "geometry/cell_random.h"
 #include "geometry/ring_geometry.h"
-#include "styles/cell_reduce.h"
+#include "styles/cell_contacts.h"
 #include "styles/cell_sums.h"
 #include "styles/epicell_params.h"
 #include "styles/fix_epicell_pressure.h"
@@ -319,7 +319,7 @@ FixEpiCellDivide::~FixEpiCellDivide()
 {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  if (contact_pair && any_pressure_death()) contact_pair->request_contact_tally(false);
+  if (auto *pair = EpiCell::find_contact_pair(lmp)) pair->remove_contact_tally(this);
   memory->destroy(lineage);
   delete[] pressure_id;
   delete ring;
@@ -369,14 +369,12 @@ void FixEpiCellDivide::init()
     error->all(FLERR, "{}: atom type {} is in the group but has no division area; add 'type {} "
                "Adiv Adeath Pdeath dwell' or name it in 'file'", cmd, any, any);
 
-  auto *pair = dynamic_cast<PairEpiCellContact *>(force->pair_match("epicell/contact", 1));
-  if (any_pressure_death() && !pair)
-    error->all(FLERR, "{}: death by contact pressure (Pdeath > 0) needs pair_style epicell/contact",
-               cmd);
-  if (pair != contact_pair) {
-    if (contact_pair && any_pressure_death()) contact_pair->request_contact_tally(false);
-    contact_pair = pair;
-    if (contact_pair && any_pressure_death()) contact_pair->request_contact_tally(true);
+  contact_pair = EpiCell::find_contact_pair(lmp);
+  if (any_pressure_death()) {
+    if (!contact_pair)
+      error->all(FLERR, "{}: death by contact pressure (Pdeath > 0) needs pair_style "
+                 "epicell/contact", cmd);
+    contact_pair->add_contact_tally(this);
   }
 }
 
@@ -397,37 +395,12 @@ void FixEpiCellDivide::pre_exchange()
   next_check();
 }
 
-// Sum over its contacts of |F_ab|, the conservative contact force on cell a from cell b,
-// for every local cell. A cell pair's partials come from every rank that computed one of
-// its bead pairs; each of those ranks adds its 1/m share of |F_ab| (m = number of such
-// ranks), so the per-cell reduction counts each pair once.
-std::unordered_map<tagint, double>
-FixEpiCellDivide::contact_force_per_cell(const EpiCell::CellMap &cells)
-{
-  EpiCell::PartialSums pairs;
-  for (const auto &kv : contact_pair->contact_tally()) pairs[kv.first] = {kv.second.fc[0], kv.second.fc[1], 1.0};
-  const auto totals = EpiCell::reduce_by_key(lmp, pairs, 3);
-  EpiCell::PartialSums per_cell;
-  for (const auto &kv : cells) per_cell[kv.first] = {0.0};
-  for (const auto &kv : totals) {
-    const double share = std::hypot(kv.second[0], kv.second[1]) / kv.second[2];
-    per_cell[kv.first >> 32].resize(1, 0.0);
-    per_cell[kv.first & 0xffffffffu].resize(1, 0.0);
-    per_cell[kv.first >> 32][0] += share;
-    per_cell[kv.first & 0xffffffffu][0] += share;
-  }
-  std::unordered_map<tagint, double> out;
-  for (const auto &kv : EpiCell::reduce_by_key(lmp, per_cell, 1))
-    if (cells.count(kv.first)) out[kv.first] = kv.second[0];
-  return out;
-}
-
 void FixEpiCellDivide::check_cells()
 {
   ring->update();
   const auto cells = EpiCell::cell_sums(lmp, *ring, groupbit, nullptr);
-  std::unordered_map<tagint, double> contact;
-  if (any_pressure_death()) contact = contact_force_per_cell(cells);
+  std::unordered_map<tagint, std::array<double, 2>> contact;
+  if (any_pressure_death()) contact = EpiCell::cell_contact_sums(lmp, *contact_pair, cells);
 
   // every rank holding beads of a cell sees the same totals, so all make the same call
   std::unordered_map<tagint, int> alive;
@@ -447,7 +420,7 @@ void FixEpiCellDivide::check_cells()
     const int t = c.type;
     bool dies = adeath[t] > 0.0 && c.area < adeath[t];
     if (pdeath[t] > 0.0) {
-      const double stressed = contact[cell] / c.perimeter > pdeath[t];
+      const double stressed = contact[cell][0] / c.perimeter > pdeath[t];
 
       const double d = stressed ? cell_dwell[cell] + interval : 0.0;
       new_dwell[cell] = d;

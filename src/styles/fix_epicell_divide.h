@@ -20,9 +20,6 @@ FixStyle(epicell/divide,FixEpiCellDivide);
 
 #include "fix.h"
 
-#include "styles/cell_sums.h"
-
-#include <unordered_map>
 #include <vector>
 
 namespace EpiCell {
@@ -89,7 +86,6 @@ class FixEpiCellDivide : public Fix {
   void recount();
   void next_check();
   bool any_pressure_death() const;
-  std::unordered_map<tagint, double> contact_force_per_cell(const EpiCell::CellMap &cells);
 };
 
 }    // namespace LAMMPS_NS

@@ -22,7 +22,7 @@ static const char coeff_cmd[] = "pair_coeff for pair style epicell/contact";
 
 PairEpiCellContact::PairEpiCellContact(LAMMPS *lmp) :
     Pair(lmp), kR(nullptr), rR(nullptr), kA(nullptr), rA(nullptr), mu(nullptr), cut(nullptr),
-    self_repulsion(0), any_friction(false), tally_requests(0), nmax_tangent(0),
+    self_repulsion(0), any_friction(false), nmax_tangent(0),
     tangent(nullptr), ring(nullptr)
 {
   writedata = 1;
@@ -102,7 +102,7 @@ void PairEpiCellContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (any_friction) compute_tangents();
-  const bool tally = tally_requests > 0;
+  const bool tally = !tally_requesters.empty();
   if (tally) contacts.clear();
 
   double **x = atom->x;

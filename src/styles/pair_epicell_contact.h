@@ -18,6 +18,7 @@ PairStyle(epicell/contact,PairEpiCellContact);
 #include "pair.h"
 
 #include <cstdint>
+#include <set>
 #include <unordered_map>
 
 namespace EpiCell {
@@ -28,9 +29,8 @@ namespace LAMMPS_NS {
 
 class PairEpiCellContact : public Pair {
  public:
-  // Conservative (repulsion + adhesion) and friction force that cell `a` exerts on
-  // cell `b`... summed over their bead contacts, for computes. Keyed by (lower
-  // molecule ID, higher molecule ID); the force is the one on the lower-ID cell.
+  // Conservative (repulsion + adhesion) and friction force on the lower-ID cell of a pair
+  // from the other, summed over their bead contacts, keyed by contact_key(a, b).
   struct ContactSum {
     double fc[2] = {0.0, 0.0};
     double ff[2] = {0.0, 0.0};
@@ -57,9 +57,13 @@ class PairEpiCellContact : public Pair {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  // Computes that report cell-cell contact forces switch the tally on; the map holds
-  // this rank's share of the last force evaluation, each bead pair counted once.
-  void request_contact_tally(bool on) { tally_requests += on ? 1 : -1; }
+  // Styles that report cell-cell contact forces switch the tally on; the map holds this
+  // rank's share of the last force evaluation, each bead pair counted once. Keyed by the
+  // requesting style and idempotent (as Pair::add_tally_callback): a style registers in
+  // every init() and deregisters from whatever pair is current in its destructor, so it
+  // never calls into a pair that a later pair_style command deleted.
+  void add_contact_tally(const void *requester) { tally_requesters.insert(requester); }
+  void remove_contact_tally(const void *requester) { tally_requesters.erase(requester); }
   const ContactMap &contact_tally() const { return contacts; }
   static std::uint64_t contact_key(tagint a, tagint b);
 
@@ -71,7 +75,7 @@ class PairEpiCellContact : public Pair {
   double **cut;
   int self_repulsion;
   bool any_friction;
-  int tally_requests;
+  std::set<const void *> tally_requesters;
   ContactMap contacts;
 
   int nmax_tangent;

@@ -267,16 +267,16 @@ def plot_forces(fits, samples):
     """P(F) per contact class: histogram density (points) and the fitted
     core and tail (lines), linear and logarithmic. ``fits``: dict label ->
     fit dict of ``stats.fit_gauss_exp`` (or None when it could not be fitted);
-    ``samples``: dict label -> (edges, density)."""
+    ``samples``: dict label -> (edges, density, number of contacts)."""
     fig = figure(10.0, 4.2)
     axes = fig.subplots(1, 2)
     for ax, log in zip(axes, (False, True)):
-        for index, (label, (edges, density)) in enumerate(samples.items()):
+        for index, (label, (edges, density, count)) in enumerate(samples.items()):
             colour = class_colour(label, index)
             centres = 0.5 * (edges[1:] + edges[:-1])
             shown = density > 0 if log else np.ones(len(density), bool)
             ax.plot(centres[shown], density[shown], "o", ms=2.5, color=colour, alpha=0.6,
-                    label=f"{label} (n = {fits[label]['n'] if fits.get(label) else '?'})")
+                    label=f"{label} (n = {count})")
             fit = fits.get(label)
             if fit:
                 grid = np.linspace(edges[0], edges[-1], 600)

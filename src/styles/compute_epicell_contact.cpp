@@ -1,0 +1,150 @@
+#include "styles/compute_epicell_contact.h"
+
+#include "styles/cell_contacts.h"
+#include "styles/cell_sums.h"
+#include "styles/pair_epicell_contact.h"
+#include "styles/ring_topology.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+using namespace LAMMPS_NS;
+
+static const char cmd[] = "compute epicell/contact";
+
+/* compute ID group epicell/contact */
+ComputeEpiCellContact::ComputeEpiCellContact(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), pair(nullptr), list(nullptr), ring(nullptr), nmax(0)
+{
+  if (narg != 3)
+    error->all(FLERR, "{}: takes no arguments (got '{}'); usage: compute ID group epicell/contact",
+               cmd, arg[3]);
+  if (!atom->molecule_flag || atom->molecular != Atom::MOLECULAR)
+    error->all(FLERR, "{}: cells are molecules of bonded beads: use atom_style bond", cmd);
+  local_flag = 1;
+  size_local_rows = 0;
+  size_local_cols = NCOLUMNS;
+  ring = new EpiCell::RingTopology(lmp, cmd);
+}
+
+ComputeEpiCellContact::~ComputeEpiCellContact()
+{
+  if (auto *p = EpiCell::find_contact_pair(lmp)) p->remove_contact_tally(this);
+  memory->destroy(array_local);
+  delete ring;
+}
+
+void ComputeEpiCellContact::init()
+{
+  pair = EpiCell::find_contact_pair(lmp);
+  if (!pair)
+    error->all(FLERR, "{}: needs pair_style epicell/contact (alone or in pair_style hybrid), "
+               "whose force evaluation tallies the contact forces", cmd);
+  pair->add_contact_tally(this);
+
+  // occasional full list: each owned bead sees every bead near it, so the beads in
+  // contact with a cell are found (and counted once) on the bead's owner
+  const int irequest = neighbor->request(this, instance_me);
+  neighbor->requests[irequest]->pair = 0;
+  neighbor->requests[irequest]->compute = 1;
+  neighbor->requests[irequest]->half = 0;
+  neighbor->requests[irequest]->full = 1;
+  neighbor->requests[irequest]->occasional = 1;
+}
+
+void ComputeEpiCellContact::init_list(int, NeighList *ptr)
+{
+  list = ptr;
+}
+
+// Per cell-pair key, the membrane length (half of each of its two bonds) of the owned
+// beads that lie within the pair cutoff of a bead of the other cell.
+EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
+{
+  neighbor->build_one(list);
+  ring->update();
+  double **x = atom->x;
+  const int *type = atom->type;
+  const tagint *molecule = atom->molecule;
+  double **cutsq = pair->cutsq;
+
+  EpiCell::PartialSums membrane;
+  std::vector<tagint> touched;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    touched.clear();
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] == molecule[i]) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+      if (dx * dx + dy * dy >= cutsq[type[i]][type[j]]) continue;
+      if (std::find(touched.begin(), touched.end(), molecule[j]) == touched.end())
+        touched.push_back(molecule[j]);
+    }
+    if (touched.empty()) continue;
+    const int in = ring->next(i), ip = ring->prev(i);
+    const double share = 0.5 *
+        (std::hypot(x[in][0] - x[i][0], x[in][1] - x[i][1]) +
+         std::hypot(x[i][0] - x[ip][0], x[i][1] - x[ip][1]));
+    for (const tagint other : touched) {
+      auto &v = membrane[PairEpiCellContact::contact_key(molecule[i], other)];
+      if (v.empty()) v.assign(1, 0.0);
+      v[0] += share;
+    }
+  }
+  return membrane;
+}
+
+void ComputeEpiCellContact::compute_local()
+{
+  invoked_local = update->ntimestep;
+  EpiCell::require_whole_cells(lmp, *ring, igroup, cmd);
+  const auto contacts = EpiCell::cell_contacts(lmp, *pair, contact_membrane(), 1);
+
+  // the reporting rank holds beads of both cells, as owned atoms or ghosts
+  std::unordered_map<tagint, bool> member;
+  for (int i = 0; i < atom->nlocal + atom->nghost; i++)
+    member.emplace(atom->molecule[i], (atom->mask[i] & groupbit) != 0);
+
+  int rows = 0;
+  for (const auto &c : contacts)
+    if (member[c.a] && member[c.b]) rows++;
+  if (rows > nmax) {
+    nmax = rows;
+    memory->destroy(array_local);
+    memory->create(array_local, nmax, NCOLUMNS, "epicell/contact:array_local");
+  }
+  size_local_rows = rows;
+
+  int n = 0;
+  for (const auto &c : contacts) {
+    if (!member[c.a] || !member[c.b]) continue;
+    double *row = array_local[n++];
+    row[A] = c.a;
+    row[B] = c.b;
+    row[FX] = c.fc[0];
+    row[FY] = c.fc[1];
+    row[FMAG] = std::hypot(c.fc[0], c.fc[1]);
+    row[FFX] = c.ff[0];
+    row[FFY] = c.ff[1];
+    row[CONTACTS] = c.contacts;
+    row[LENGTH] = 0.5 * c.extra[0];
+  }
+}
+
+double ComputeEpiCellContact::memory_usage()
+{
+  return (double) nmax * NCOLUMNS * sizeof(double);
+}

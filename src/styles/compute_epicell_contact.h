@@ -1,0 +1,68 @@
+/* EpiCell2D cell-cell contacts: one local row per pair of different cells in contact at
+   the last force evaluation (at least one bead pair within the pair cutoff of pair
+   style epicell/contact), each pair reported once whatever the number of ranks.
+
+     compute ID group epicell/contact
+
+   Columns (array_local, c_ID[k]), forces on cell a from cell b (F_ba = -F_ab):
+     1 a       lower cell (molecule) ID
+     2 b       higher cell ID
+     3 fx      conservative (repulsion + adhesion) force, sum over bead pairs of f_ij
+     4 fy
+     5 fmag    |F_ab| of the conservative force
+     6 ffx     friction force
+     7 ffy
+     8 contacts  bead pairs within the cutoff
+     9 length  contact length: mean over the two cells of the membrane length (half the
+               two bonds of each bead) of the beads within the cutoff of the other cell
+   A row appears when both cells are in the group; groups must hold whole cells. */
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(epicell/contact,ComputeEpiCellContact);
+// clang-format on
+#else
+
+#ifndef EPICELL_COMPUTE_CONTACT_H
+#define EPICELL_COMPUTE_CONTACT_H
+
+#include "compute.h"
+
+#include "styles/cell_reduce.h"
+
+#include <vector>
+
+namespace EpiCell {
+class RingTopology;
+}
+
+namespace LAMMPS_NS {
+class PairEpiCellContact;
+}
+
+
+namespace LAMMPS_NS {
+
+class ComputeEpiCellContact : public Compute {
+ public:
+  ComputeEpiCellContact(class LAMMPS *, int, char **);
+  ~ComputeEpiCellContact() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void compute_local() override;
+  double memory_usage() override;
+
+  enum { A, B, FX, FY, FMAG, FFX, FFY, CONTACTS, LENGTH, NCOLUMNS };
+
+ private:
+  PairEpiCellContact *pair;
+  class NeighList *list;
+  EpiCell::RingTopology *ring;
+  int nmax;
+
+  EpiCell::PartialSums contact_membrane();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,168 @@
+"""Computes epicell/cell, epicell/contact and epicell/strain report the same rows on 1
+and 4 ranks (newton on and off), each cell and each cell pair exactly once, with cells
+cut by processor and periodic boundaries."""
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from epicell2d import cells, dumps, lammpsio
+
+POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
+                                 Path(__file__).resolve().parents[2] / "potentials"))
+STEPS = 300
+NCELLS = 9
+BEADS = 76
+# documented columns (0-based here)
+CELL = dict(id=0, type=1, alive=2, area=3, perimeter=4, pressure=5, xu=6, yu=7, x=8, y=9,
+            angle=10, aspect=11, strain=12, contacts=13, ftotal=14, fmean=15, mother=16,
+            generation=17)
+CONTACT = dict(a=0, b=1, fx=2, fy=3, fmag=4, ffx=5, ffy=6, contacts=7, length=8)
+
+
+@pytest.fixture(scope="module")
+def tissue(tmp_path_factory):
+    """3 x 3 cells, stiff and soft alternating, 0.3 um apart (inside the adhesion range),
+    in a periodic box, shifted so that rows and columns straddle the box edges."""
+    folder = tmp_path_factory.mktemp("tissue")
+    spacing = 2 * 4.0 + 0.3
+    grid = np.arange(3) * spacing + 1.0
+    centres = np.array([(x, y) for x in grid for y in grid])
+    types = np.array([cells.STIFF if k % 2 == 0 else cells.SOFT for k in range(NCELLS)])
+    path = folder / "tissue.data"
+    lammpsio.write_data(path, centres, types, box=(0.0, 3 * spacing, 0.0, 3 * spacing), wrap=True)
+    return path
+
+
+def script(data_file, newton):
+    params = POTENTIALS / "epicell2d.params"
+    return f"""
+units micro
+dimension 2
+atom_style bond
+boundary p p p
+newton {newton}
+processors * * 1
+atom_modify map array
+read_data {data_file}
+special_bonds lj 0.0 0.0 0.0
+bond_style epicell/membrane
+bond_coeff * file {params} stiff soft
+pair_style epicell/contact self yes
+pair_coeff * * file {params} stiff soft
+pair_coeff 1 2 1.0e4 0.5 100.0 0.75 200.0
+pair_coeff 2 2 1.0e4 0.5 100.0 0.75 200.0
+comm_modify vel yes cutoff 2.0
+neighbor 0.3 bin
+mass * {cells.bead_mass(1000.0, BEADS)}
+displace_atoms all random 0.06 0.06 0.0 8713 units box
+velocity all create 1.0e-3 4928 loop geom
+fix p all epicell/pressure type 1 100.0 100.0 0.0 type 2 24.2 40.0 0.01
+fix nve all nve
+fix medium all viscous 100.0
+fix 2d all enforce2d
+timestep 0.005
+compute cell all epicell/cell pressure p
+compute contact all epicell/contact
+compute strain all epicell/strain
+dump cells all local {STEPS} cells.dump c_cell[*]
+dump contacts all local {STEPS} contacts.dump c_contact[*]
+dump bonds all local {STEPS} bonds.dump c_strain[*]
+dump beads all custom {STEPS} beads.dump id mol proc x y xu yu c_cell[*] c_strain
+dump_modify cells format float %.17g
+dump_modify contacts format float %.17g
+dump_modify bonds format float %.17g
+dump_modify beads format float %.17g sort id
+run {STEPS}
+"""
+
+
+def table(path):
+    """Every frame of a dump as a 2D array (rows x columns)."""
+    frames = []
+    for frame in dumps.read_frames(path):
+        frames.append(np.column_stack([np.asarray(v, float) for v in frame.columns.values()]))
+    return frames
+
+
+def sort_rows(rows, keys):
+    return rows[np.lexsort([rows[:, k] for k in reversed(keys)])]
+
+
+def outputs(folder):
+    return {
+        "cells": [sort_rows(t, [CELL["id"]]) for t in table(folder / "cells.dump")],
+        "contacts": [sort_rows(t, [CONTACT["a"], CONTACT["b"]])
+                     for t in table(folder / "contacts.dump")],
+        "bonds": [sort_rows(t, [0]) for t in table(folder / "bonds.dump")],
+        "beads": table(folder / "beads.dump"),
+    }
+
+
+def check_once_and_consistent(out):
+    """Each cell and cell pair reported once; the per-cell contact columns agree with
+    the pair rows; every bead carries its cell's row."""
+    for cell_rows, pair_rows, bond_rows, beads in zip(out["cells"], out["contacts"],
+                                                      out["bonds"], out["beads"]):
+        assert sorted(cell_rows[:, CELL["id"]]) == list(range(1, NCELLS + 1))
+        a, b = pair_rows[:, CONTACT["a"]], pair_rows[:, CONTACT["b"]]
+        assert np.all(a < b)
+        assert len(set(zip(a, b))) == len(a), "a cell pair reported twice"
+        assert len(a) >= 2 * NCELLS, "every cell touches its four neighbours"
+        for row in cell_rows:
+            mine = (a == row[CELL["id"]]) | (b == row[CELL["id"]])
+            assert row[CELL["contacts"]] == mine.sum()
+            assert row[CELL["ftotal"]] == pytest.approx(pair_rows[mine, CONTACT["fmag"]].sum(),
+                                                        rel=1e-12)
+        assert np.all(pair_rows[:, CONTACT["contacts"]] > 0)
+        assert np.all(pair_rows[:, CONTACT["length"]] > 0)
+        np.testing.assert_allclose(pair_rows[:, CONTACT["fmag"]],
+                                   np.hypot(pair_rows[:, CONTACT["fx"]], pair_rows[:, CONTACT["fy"]]),
+                                   rtol=1e-12)
+        assert len(bond_rows) == NCELLS * BEADS
+        assert len(np.unique(bond_rows[:, 0])) == NCELLS * BEADS, "a bond reported twice"
+        # beads: id mol proc x y xu yu c_cell[1..18] c_strain
+        by_cell = {int(r[CELL["id"]]): r for r in cell_rows}
+        per_bead = beads[:, 7:7 + len(CELL)]
+        expected = np.array([by_cell[int(m)] for m in beads[:, 1]])
+        np.testing.assert_array_equal(per_bead, expected)
+
+
+def compare(ref, other, label):
+    for name in ("cells", "contacts", "bonds", "beads"):
+        for step, (r, o) in enumerate(zip(ref[name], other[name])):
+            assert r.shape == o.shape, (label, name, step)
+            if name == "beads":    # all but the owning rank
+                r, o = np.delete(r, 2, axis=1), np.delete(o, 2, axis=1)
+            scale = np.maximum(np.abs(r).max(axis=0), 1e-12)
+            worst = (np.abs(o - r) / scale).max()
+            assert worst <= 1e-10, (label, name, step, worst)
+
+
+def test_rows_match_between_one_and_four_ranks(run_lammps, tissue):
+    runs = {"np1": outputs(run_lammps(script(tissue, "on"), 1, "np1")),
+            "np4": outputs(run_lammps(script(tissue, "on"), 4, "np4")),
+            "np4_newton_off": outputs(run_lammps(script(tissue, "off"), 4, "np4off"))}
+    ref = runs["np1"]
+    assert len(ref["cells"]) == 2, "frames at step 0 and at the end"
+    for label, out in runs.items():
+        check_once_and_consistent(out)
+        if label != "np1":
+            compare(ref, out, label)
+
+    # the scene really cuts cells: by ranks and by the periodic boundary
+    beads = runs["np4"]["beads"][-1]
+    mol, proc = beads[:, 1], beads[:, 2]
+    cut_by_ranks = sum(len(np.unique(proc[mol == m])) > 1 for m in range(1, NCELLS + 1))
+    assert cut_by_ranks >= 4
+    shift = np.round(beads[:, 5:7] - beads[:, 3:5], 6)
+    cut_by_box = sum(len(np.unique(shift[mol == m], axis=0)) > 1 for m in range(1, NCELLS + 1))
+    assert cut_by_box == 5, "the first row and column of cells straddle the box edges"
+
+    # the forces are real, and the cells are pressed (repulsion wins over adhesion)
+    pairs = ref["contacts"][-1]
+    assert pairs[:, CONTACT["fmag"]].max() > 10.0
+    cells_end = ref["cells"][-1]
+    assert np.all(cells_end[:, CELL["area"]] > 40.0)
+    assert np.all(cells_end[:, CELL["alive"]] == 1)
