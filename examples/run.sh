@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Runs one scene of the paper and draws its pictures.
+#   examples/run.sh SCENE [quick|paper] [ranks]
+#   SCENE: single-cell two-cells mixture friction tumour
+# Output goes to examples/SCENE/out/SIZE/ (quick: minutes on 2 cores; paper: the cell
+# counts of the paper's figures, hours to days: run it on a cluster).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+scene=${1:?usage: examples/run.sh SCENE [quick|paper] [ranks]}
+size=${2:-quick}
+ranks=${3:-$(nproc)}
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
+read -r lmp plugin < <(bash "$root/tools/build/plugin.sh")
+cells() { "$py" "$root/tools/epicell-cells" "$@" 2>/dev/null; }
+analyse() { "$py" "$root/tools/epicell-analyse" "$@"; }
+lammps() {
+  local input=$1; shift
+  mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$lmp" -in "$input" \
+    -var plugin "$plugin" -var params "$root/potentials/epicell2d.params" \
+    -var common "$here/common" -screen none "$@"
+}
+out=$here/$scene/out/$size
+mkdir -p "$out"
+cd "$out"
+echo "[$scene/$size] in $out" >&2
+
+tissue_pictures() {    # $1: tag for file names
+  analyse snapshot beads.dump.gz --frame 0 --unit10 -o "$1-initial.png" > /dev/null
+  analyse snapshot beads.dump.gz --unit10 --alive 'c_cell[3]' -o "$1-types.png" > /dev/null
+  analyse snapshot beads.dump.gz --unit10 --color-by 'c_cell[16]' --vmin 0 --vmax 150 \
+    --label 'mean contact force (nN)' --mark-type 1 -o "$1-force.png" > /dev/null
+  analyse areas beads.dump.gz --alive 'c_cell[3]' -o "$1-areas.png"
+  analyse forces contacts.dump.gz --dump beads.dump.gz -o "$1-forces.png"
+  analyse growth --log log.lammps --columns 'f_div[6]' 'f_div[8]' --labels stiff soft \
+    --time-column v_time -o "$1-growth.png" > /dev/null
+}
+
+case "$scene" in
+  single-cell)
+    for kind in stiff soft; do
+      type=1; [ "$kind" = soft ] && type=2
+      cells molecule --type $type -o "$kind.mol"
+      lammps "$here/single-cell/in.single-cell" -var kind "$kind" -log "$kind.log"
+    done
+    "$py" "$root/tools/plot/laplace_chart.py" stiff=stiff.log soft=soft.log -o laplace.png
+    ;;
+  two-cells)
+    for pair in stiff-stiff stiff-soft; do
+      types="1 1"; [ "$pair" = stiff-soft ] && types="1 2"
+      cells data --layout pair --separation 8.6 --types $types --box -10 10 -15 15 -o "$pair.data"
+      lammps "$here/two-cells/in.two-cells" -var pair "$pair" -log "$pair.log"
+      analyse snapshot "$pair.dump" -o "$pair.png" > /dev/null
+    done
+    ;;
+  mixture)
+    if [ "$size" = paper ]; then n=100 r=64 cycles=6; else n=24 r=34 cycles=3; fi
+    cells data --layout random --count $n --fraction-soft 0.5 --region disc:$r \
+      --box -300 300 -300 300 --seed 4 -o cells.data
+    lammps "$here/mixture/in.mixture" -var data cells.data -var cycles $cycles -log log.lammps
+    tissue_pictures mixture
+    ;;
+  friction)
+    if [ "$size" = paper ]; then n=100 r=64 cycles=10; else n=24 r=34 cycles=3; fi
+    cells data --layout random --count $n --fraction-soft 0.5 --region disc:$r \
+      --box -300 300 -300 300 --seed 4 -o cells.data
+    for mu in 0 200; do
+      mkdir -p "mu$mu"
+      (cd "mu$mu" && lammps "$here/friction/in.friction" -var data ../cells.data \
+        -var mu $mu -var cycles $cycles -log log.lammps && tissue_pictures "mu$mu")
+    done
+    # the same cells all soft: a one-type tissue, for the force distribution's tail
+    cells data --layout random --count $n --fraction-soft 1.0 --region disc:$r \
+      --box -300 300 -300 300 --seed 4 -o soft-only.data
+    mkdir -p soft-only
+    (cd soft-only && lammps "$here/friction/in.friction" -var data ../soft-only.data \
+      -var mu 0 -var cycles $cycles -log log.lammps && tissue_pictures soft-only)
+    ;;
+  tumour)
+    if [ "$size" = paper ]; then n=331 k=7 half=90 cycles=4; else n=61 k=4 half=40 cycles=3; fi
+    cells data --layout cluster --count $n --cluster $k --min-gap 0.3 \
+      --box -$half $half -$half $half -o cells.data
+    for mu in 0 200; do
+      mkdir -p "mu$mu"
+      (cd "mu$mu" && lammps "$here/tumour/in.tumour" -var data ../cells.data \
+        -var mu $mu -var cycles $cycles -log log.lammps && tissue_pictures "mu$mu" &&
+        analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
+          --label 'membrane strain' -o "mu$mu-strain.png" > /dev/null &&
+        analyse orientation beads.dump.gz --type 2 -o "mu$mu-orientation.png")
+    done
+    ;;
+  *) echo "unknown scene '$scene' (single-cell two-cells mixture friction tumour)" >&2; exit 2 ;;
+esac
+echo "[$scene/$size] done: $(ls "$out" | grep -c png) pictures in $out" >&2

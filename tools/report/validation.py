@@ -1,0 +1,250 @@
+#!/usr/bin/python3
+"""Holds the scenes' results against the paper's claims, claim by claim, and writes
+examples/VALIDATION.md (numbers, verdicts, and the pictures examples/run.sh drew).
+
+    tools/report/validation.py [--size quick|paper] [--run] [-o examples/VALIDATION.md]
+
+--run first runs `examples/run.sh friction` and `examples/run.sh tumour` at that size
+(quick: about an hour on 2 cores; paper: a cluster job); without it the report reads
+the outputs already in examples/*/out/SIZE/.
+"""
+import argparse
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tools"))
+from epicell2d import dumps  # noqa: E402
+
+STIFF, SOFT = 1, 2
+CELL = {"id": "c_cell[1]", "type": "c_cell[2]", "alive": "c_cell[3]", "area": "c_cell[4]",
+        "aspect": "c_cell[12]", "strain": "c_cell[13]", "fmean": "c_cell[16]"}
+CONTACT = {"a": "c_contact[1]", "b": "c_contact[2]", "fmag": "c_contact[5]"}
+
+
+def last(frames):
+    out = None
+    for out in frames:
+        pass
+    return out
+
+
+def load(folder):
+    """The last frame of a run's per-cell rows, contact rows and beads, and its thermo."""
+    cells = last(dumps.read_local(folder / "cells.dump.gz")).columns
+    contacts = last(dumps.read_local(folder / "contacts.dump.gz")).columns
+    beads = last(dumps.read_dump(folder / "beads.dump.gz")).columns
+    thermo = dumps.read_log(folder / "log.lammps")[-1]
+    run = {k: np.asarray(cells[c]) for k, c in CELL.items()}
+    run.update({k: np.asarray(contacts[c]) for k, c in CONTACT.items()})
+    run["xy"] = np.column_stack([beads["xu"], beads["yu"]])
+    run["thermo"] = thermo
+    types = dict(zip(run["id"].astype(int), run["type"].astype(int)))
+    run["ta"] = np.array([types.get(int(a), 0) for a in run["a"]])
+    run["tb"] = np.array([types.get(int(b), 0) for b in run["b"]])
+    return run
+
+
+def components(ids, a, b):
+    """Connected components (as sizes) of the contact graph restricted to `ids`."""
+    parent = {int(i): int(i) for i in ids}
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for p, q in zip(a.astype(int), b.astype(int)):
+        if p in parent and q in parent:
+            parent[find(p)] = find(q)
+    roots = [find(i) for i in parent]
+    return np.sort(np.unique(roots, return_counts=True)[1])[::-1] if roots else np.array([])
+
+
+def porosity(run):
+    from scipy.spatial import ConvexHull
+    hull = ConvexHull(run["xy"]).volume
+    return 1.0 - run["area"].sum() / hull
+
+
+def class_forces(run):
+    out = {}
+    for name, (p, q) in {"stiff-stiff": (STIFF, STIFF), "stiff-soft": (STIFF, SOFT),
+                         "soft-soft": (SOFT, SOFT)}.items():
+        mask = ((run["ta"] == p) & (run["tb"] == q)) | ((run["ta"] == q) & (run["tb"] == p))
+        out[name] = (run["fmag"][mask].mean() if mask.any() else float("nan"), int(mask.sum()))
+    return out
+
+
+def tail_excess(force):
+    """Share of contact forces beyond mean + 2 sd: 2.3% for a Gaussian, 5% for an
+    exponential distribution."""
+    return float(np.mean(force > force.mean() + 2 * force.std())) if len(force) else float("nan")
+
+
+def area_peaks(run):
+    living = run["area"][run["alive"] > 0]
+    hist, edges = np.histogram(living, bins=np.arange(0, 160, 5))
+    peak = edges[np.argmax(hist)]
+    collapsed = run["area"][run["area"] < 35.0]
+    return peak, len(collapsed), float(np.median(collapsed)) if len(collapsed) else float("nan")
+
+
+def boundary_cells(run, kind, other):
+    """Cells of `kind` touching a cell of `other`, and the rest."""
+    touching = set()
+    for a, b, ta, tb in zip(run["a"], run["b"], run["ta"], run["tb"]):
+        if ta == kind and tb == other:
+            touching.add(int(a))
+        if tb == kind and ta == other:
+            touching.add(int(b))
+    ids = run["id"].astype(int)
+    of_kind = run["type"] == kind
+    at = of_kind & np.isin(ids, list(touching))
+    return at, of_kind & ~at
+
+
+def verdict(ok, partly=False):
+    return "reproduced" if ok else ("partly" if partly else "not reproduced")
+
+
+def picture(folder, name):
+    path = folder / name
+    return f"![{name}]({path.relative_to(ROOT / 'examples')})" if path.exists() else f"(no {name})"
+
+
+def report(size):
+    fr = ROOT / "examples" / "friction" / "out" / size
+    tu = ROOT / "examples" / "tumour" / "out" / size
+    mu0, mu200, soft_only = load(fr / "mu0"), load(fr / "mu200"), load(fr / "soft-only")
+    t0, t200 = load(tu / "mu0"), load(tu / "mu200")
+    rows = []
+
+    soft_ids = mu0["id"][(mu0["type"] == SOFT) & (mu0["alive"] > 0)]
+    stiff_ids = mu0["id"][(mu0["type"] == STIFF) & (mu0["alive"] > 0)]
+    soft_parts = components(soft_ids, mu0["a"], mu0["b"])
+    stiff_parts = components(stiff_ids, mu0["a"], mu0["b"])
+    matrix = soft_parts[0] / max(len(soft_ids), 1) if len(soft_parts) else 0.0
+    rows.append(("Mixture: soft cells form the matrix, stiff cells dendrite-like networks (Fig. 2b)",
+                 f"largest connected soft cluster holds {100 * matrix:.0f}% of {len(soft_ids)} soft cells; "
+                 f"the {len(stiff_ids)} stiff cells form {len(stiff_parts)} clusters "
+                 f"(largest {stiff_parts[0] if len(stiff_parts) else 0})",
+                 verdict(matrix > 0.8, matrix > 0.5), picture(fr / "mu0", "mu0-types.png")))
+
+    f = class_forces(mu0)
+    per_type = {t: mu0["fmean"][(mu0["type"] == t) & (mu0["alive"] > 0)].mean() for t in (STIFF, SOFT)}
+    rows.append(("Mixture: contact forces concentrate on stiff cells and stiff/soft boundaries (Fig. 2c)",
+                 f"mean per-cell contact force: stiff {per_type[STIFF]:.1f} nN, soft {per_type[SOFT]:.1f} nN; "
+                 f"mean |F_ab|: stiff-stiff {f['stiff-stiff'][0]:.1f} (n={f['stiff-stiff'][1]}), "
+                 f"stiff-soft {f['stiff-soft'][0]:.1f} (n={f['stiff-soft'][1]}), "
+                 f"soft-soft {f['soft-soft'][0]:.1f} nN (n={f['soft-soft'][1]})",
+                 verdict(per_type[STIFF] > per_type[SOFT] and f["stiff-soft"][0] > f["soft-soft"][0],
+                         per_type[STIFF] > per_type[SOFT] or f["stiff-soft"][0] > f["soft-soft"][0]),
+                 picture(fr / "mu0", "mu0-force.png")))
+
+    n0 = int((mu0["alive"] > 0).sum())
+    n200 = int((mu200["alive"] > 0).sum())
+    p0, p200 = porosity(mu0), porosity(mu200)
+    rows.append(("Friction: more cells and fewer pores at mu = 0 than at mu = 200 after the same time (Fig. 3)",
+                 f"living cells {n0} (mu = 0) against {n200} (mu = 200); porosity (1 - cell area / convex hull) "
+                 f"{p0:.3f} against {p200:.3f}",
+                 verdict(n0 > n200 and p0 < p200, n0 > n200 or p0 < p200),
+                 picture(fr / "mu200", "mu200-types.png")))
+
+    peak0, ncol0, med0 = area_peaks(mu0)
+    peak200, ncol200, _ = area_peaks(mu200)
+    rows.append(("Areas: peak just below A_div = 100 um^2; a collapsed-cell peak near 20 um^2 at mu = 0 only (Fig. 4a)",
+                 f"living-cell area mode {peak0:.0f}-{peak0 + 5:.0f} um^2 (mu = 0), {peak200:.0f}-{peak200 + 5:.0f} "
+                 f"(mu = 200); cells below 35 um^2: {ncol0} at mu = 0 (median {med0:.1f} um^2), {ncol200} at mu = 200",
+                 verdict(70 <= peak0 < 100 and ncol0 > ncol200, 50 <= peak0 < 100 or ncol0 > ncol200),
+                 picture(fr / "mu0", "mu0-areas.png")))
+
+    e_mix, e_one = tail_excess(mu0["fmag"]), tail_excess(soft_only["fmag"])
+    rows.append(("Forces: P(F) has a Gaussian core and an exponential tail; the tail vanishes in a one-type tissue (Figs. 4b, 6)",
+                 f"share of contacts beyond mean + 2 sd (Gaussian 2.3%, exponential 5%): mixture {100 * e_mix:.1f}% "
+                 f"(n={len(mu0['fmag'])}), soft only {100 * e_one:.1f}% (n={len(soft_only['fmag'])})",
+                 verdict(e_mix > e_one and e_one < 0.035, e_mix > e_one),
+                 picture(fr / "mu0", "mu0-forces.png")))
+
+    s0 = int(t0["thermo"]["f_div[8]"][-1])
+    s200 = int(t200["thermo"]["f_div[8]"][-1])
+    rows.append(("Tumour: the soft cluster grows faster at mu = 0 (Fig. 5)",
+                 f"soft cells at the end: {s0} (mu = 0) against {s200} (mu = 200)",
+                 verdict(s0 > s200, s0 == s200), picture(tu / "mu0", "mu0-types.png")))
+
+    at, away = boundary_cells(t0, STIFF, SOFT)
+    sat, saway = boundary_cells(t0, SOFT, STIFF)
+    rows.append(("Tumour: matrix cells at the boundary compressed (negative strain), tumour cells there elongated (Fig. 7)",
+                 f"mean membrane strain of stiff cells touching the tumour {t0['strain'][at].mean():+.3f} "
+                 f"(n={at.sum()}), of other stiff cells {t0['strain'][away].mean():+.3f}; aspect ratio of soft cells "
+                 f"at the interface {t0['aspect'][sat].mean():.2f} (n={sat.sum()}), inside {t0['aspect'][saway].mean():.2f}",
+                 verdict(t0["strain"][at].mean() < t0["strain"][away].mean() and
+                         t0["aspect"][sat].mean() > t0["aspect"][saway].mean(),
+                         t0["strain"][at].mean() < t0["strain"][away].mean() or
+                         t0["aspect"][sat].mean() > t0["aspect"][saway].mean()),
+                 picture(tu / "mu0", "mu0-strain.png")))
+
+    orient = tu / "mu0" / "mu0-orientation.json"
+    if orient.exists():
+        import json
+        data = json.loads(orient.read_text())
+        text = f"see the orientation analysis: {json.dumps(data.get('bins', data))[:300]}"
+    else:
+        text = "orientation analysis not found"
+    rows.append(("Tumour: cells at the interface oriented perpendicular to it, the order persisting a few rows in (Bischofs-Schwarz)",
+                 text, "see picture", picture(tu / "mu0", "mu0-orientation.png")))
+
+    ft = class_forces(t0)
+    rows.append(("Tumour: the largest contact forces lie along the tumour boundary (Fig. 6)",
+                 f"mean |F_ab|: stiff-soft {ft['stiff-soft'][0]:.1f} nN (n={ft['stiff-soft'][1]}), stiff-stiff "
+                 f"{ft['stiff-stiff'][0]:.1f} (n={ft['stiff-stiff'][1]}), soft-soft {ft['soft-soft'][0]:.1f} "
+                 f"(n={ft['soft-soft'][1]})",
+                 verdict(ft["stiff-soft"][0] > max(ft["stiff-stiff"][0], ft["soft-soft"][0])),
+                 picture(tu / "mu0", "mu0-force.png")))
+
+    dead = {name: (int(((r["alive"] == 0) & (r["type"] == STIFF)).sum()),
+                   int(((r["alive"] == 0) & (r["type"] == SOFT)).sum()))
+            for name, r in (("mixture mu = 0", mu0), ("mixture mu = 200", mu200), ("tumour mu = 0", t0))}
+    rows.append(("Death: cells die where stiff cells are overrun (Fig. 2b)",
+                 "dead (stiff, soft): " + "; ".join(f"{k}: {v}" for k, v in dead.items()),
+                 verdict(any(v[0] > 0 for v in dead.values()), any(sum(v) > 0 for v in dead.values())),
+                 picture(fr / "mu0", "mu0-types.png")))
+    return rows
+
+
+def write(rows, size, output):
+    lines = ["# Validation: our results against the paper's claims", "",
+             f"Generated by `tools/report/validation.py --size {size}` from the outputs of "
+             f"`examples/run.sh friction {size}` and `examples/run.sh tumour {size}`. "
+             "Verdicts are mechanical tests of each claim on these runs (the code is in the script); "
+             "quick runs are small (tens of cells, 3 division cycles), so read them as trends.", "",
+             "| claim | measured | verdict |", "| --- | --- | --- |"]
+    for claim, measured, v, _ in rows:
+        lines.append(f"| {claim} | {measured} | {v} |")
+    lines += ["", "## Pictures", ""]
+    for claim, _, _, pic in rows:
+        lines += [f"**{claim}**", "", pic, ""]
+    Path(output).write_text("\n".join(lines) + "\n")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--size", choices=("quick", "paper"), default="quick")
+    ap.add_argument("--run", action="store_true", help="run the scenes first")
+    ap.add_argument("-o", "--output", default=str(ROOT / "examples" / "VALIDATION.md"))
+    args = ap.parse_args(argv)
+    if args.run:
+        for scene in ("friction", "tumour"):
+            subprocess.run(["bash", str(ROOT / "examples" / "run.sh"), scene, args.size], check=True)
+    rows = report(args.size)
+    write(rows, args.size, args.output)
+    for claim, measured, v, _ in rows:
+        print(f"[{v}] {claim}\n    {measured}")
+
+
+if __name__ == "__main__":
+    main()
