@@ -37,7 +37,7 @@ namespace {
 struct BeadDatum {
   tagint tag, cell;
   double x[3], v[3];    // x unwrapped
-  double state[2];      // fix epicell/pressure: pressure, growing
+  double pressure_state[2];    // fix epicell/pressure: pressure, growing
   double lineage[FixEpiCellDivide::NLINEAGE];
   int type, bondtype, mask, levels;
 };
@@ -48,7 +48,7 @@ struct NewBead {
   tagint tag, cell;
   tagint ring[6];    // prev, next, then second and third neighbours
   double x[3], v[3];    // x wrapped into the box
-  double state[2];
+  double pressure_state[2];
   double lineage[FixEpiCellDivide::NLINEAGE];
   imageint image;
   int type, bondtype, mask, levels;
@@ -133,7 +133,7 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
           b.x[c] = m->x[c];
           b.v[c] = m->v[c];
         }
-        std::copy(m->state, m->state + 2, b.state);
+        std::copy(m->pressure_state, m->pressure_state + 2, b.pressure_state);
         std::copy(m->lineage, m->lineage + FixEpiCellDivide::NLINEAGE, b.lineage);
         place(b, m);
       }
@@ -166,8 +166,8 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
         b.x[1] = outline[k].y;
         b.x[2] = near->x[2];
         for (int c = 0; c < 3; c++) b.v[c] = near->v[c];
-        b.state[0] = (*job->p0)[near->type];
-        b.state[1] = 1.0;
+        b.pressure_state[0] = (*job->p0)[near->type];
+        b.pressure_state[1] = 1.0;
         b.lineage[FixEpiCellDivide::MOTHER] = entry.first;
         b.lineage[FixEpiCellDivide::GENERATION] =
             mother.front()->lineage[FixEpiCellDivide::GENERATION] + 1.0;
@@ -203,7 +203,7 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
      seed S                              random seed (default 20141203)
      remove yes|no                       delete dead cells (default no) */
 FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), lineage(nullptr), remove_dead(0), pressure_id(nullptr),
+    FixEpiCellState(lmp, narg, arg, NLINEAGE), remove_dead(0), pressure_id(nullptr),
     pressure(nullptr), contact_pair(nullptr), ring(nullptr), ndivisions(0), ndeaths(0),
     nfailed(0), vector_step(-1)
 {
@@ -299,28 +299,16 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 5 + 2 * ntypes;
   extvector = 0;
   global_freq = 1;
-  peratom_flag = 1;
-  size_peratom_cols = NLINEAGE;
-  peratom_freq = 1;
-  create_attribute = 1;
   restart_global = 1;
-  restart_peratom = 1;
-  maxexchange = NLINEAGE;
   vector_values.assign(size_vector, 0.0);
 
   ring = new EpiCell::RingTopology(lmp, cmd);
-  grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  init_state();
 }
 
 FixEpiCellDivide::~FixEpiCellDivide()
 {
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
   if (auto *pair = EpiCell::find_contact_pair(lmp)) pair->remove_contact_tally(this);
-  memory->destroy(lineage);
   delete[] pressure_id;
   delete ring;
 }
@@ -407,8 +395,8 @@ void FixEpiCellDivide::check_cells()
   std::unordered_map<tagint, double> cell_dwell;
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) {
-      alive[atom->molecule[i]] = lineage[i][ALIVE] != 0.0;
-      cell_dwell[atom->molecule[i]] = lineage[i][DWELL];
+      alive[atom->molecule[i]] = state[i][ALIVE] != 0.0;
+      cell_dwell[atom->molecule[i]] = state[i][DWELL];
     }
   const double interval = nevery * update->dt;
   std::vector<tagint> dividing, dying;
@@ -433,7 +421,7 @@ void FixEpiCellDivide::check_cells()
   }
   for (int i = 0; i < atom->nlocal; i++) {
     const auto it = new_dwell.find(atom->molecule[i]);
-    if (it != new_dwell.end()) lineage[i][DWELL] = it->second;
+    if (it != new_dwell.end()) state[i][DWELL] = it->second;
   }
 
   kill(dying);
@@ -449,7 +437,7 @@ void FixEpiCellDivide::kill(const std::vector<tagint> &cells)
   bigint local = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!set.count(atom->molecule[i])) continue;
-    lineage[i][ALIVE] = 0.0;
+    state[i][ALIVE] = 0.0;
     pressure->set_state(i, 0.0, false);
     if (ring->is_anchor(i)) local++;
   }
@@ -513,9 +501,9 @@ void FixEpiCellDivide::divide(const std::vector<tagint> &cells)
     b.cell = atom->molecule[i];
     domain->unmap(atom->x[i], atom->image[i], b.x);
     for (int c = 0; c < 3; c++) b.v[c] = atom->v[i][c];
-    b.state[0] = pressure->pressure(i);
-    b.state[1] = pressure->growing(i) ? 1.0 : 0.0;
-    std::copy(lineage[i], lineage[i] + NLINEAGE, b.lineage);
+    b.pressure_state[0] = pressure->pressure(i);
+    b.pressure_state[1] = pressure->growing(i) ? 1.0 : 0.0;
+    std::copy(state[i], state[i] + NLINEAGE, b.lineage);
     b.type = atom->type[i];
     b.bondtype = atom->num_bond[i] > 0 ? atom->bond_type[i][0] : atom->type[i];
     b.mask = atom->mask[i];
@@ -561,8 +549,8 @@ void FixEpiCellDivide::divide(const std::vector<tagint> &cells)
     atom->nspecial[j][2] = nspecial;
     for (int s = 0; s < nspecial; s++) atom->special[j][s] = b.ring[s];
     modify->create_attribute(j);
-    pressure->set_state(j, b.state[0], b.state[1] != 0.0);
-    std::copy(b.lineage, b.lineage + NLINEAGE, lineage[j]);
+    pressure->set_state(j, b.pressure_state[0], b.pressure_state[1] != 0.0);
+    std::copy(b.lineage, b.lineage + NLINEAGE, state[j]);
   }
   memory->sfree(received);
 
@@ -602,7 +590,7 @@ double FixEpiCellDivide::compute_vector(int n)
     std::vector<double> local(2 * ntypes + 2, 0.0), all(2 * ntypes + 2);
     for (int i = 0; i < atom->nlocal; i++) {
       if (!(atom->mask[i] & groupbit) || !ring->is_anchor(i)) continue;
-      const int dead = lineage[i][ALIVE] == 0.0;
+      const int dead = state[i][ALIVE] == 0.0;
       local[dead] += 1.0;
       local[2 + 2 * (atom->type[i] - 1) + dead] += 1.0;
     }
@@ -635,67 +623,13 @@ void FixEpiCellDivide::restart(char *buf)
   nfailed = static_cast<bigint>(list[2]);
 }
 
-double FixEpiCellDivide::memory_usage()
-{
-  return (double) atom->nmax * NLINEAGE * sizeof(double);
-}
-
-void FixEpiCellDivide::grow_arrays(int nmax)
-{
-  memory->grow(lineage, nmax, NLINEAGE, "fix_epicell_divide:lineage");
-  array_atom = lineage;
-}
-
-void FixEpiCellDivide::copy_arrays(int i, int j, int)
-{
-  for (int k = 0; k < NLINEAGE; k++) lineage[j][k] = lineage[i][k];
-}
-
 // Cells that exist before the fix (or are inserted by other commands) are generation 0,
 // their own mothers, born now, alive.
 void FixEpiCellDivide::set_arrays(int i)
 {
-  lineage[i][MOTHER] = atom->molecule[i];
-  lineage[i][GENERATION] = 0.0;
-  lineage[i][BIRTH] = update->ntimestep;
-  lineage[i][DWELL] = 0.0;
-  lineage[i][ALIVE] = 1.0;
-}
-
-int FixEpiCellDivide::pack_exchange(int i, double *buf)
-{
-  for (int k = 0; k < NLINEAGE; k++) buf[k] = lineage[i][k];
-  return NLINEAGE;
-}
-
-int FixEpiCellDivide::unpack_exchange(int nlocal, double *buf)
-{
-  for (int k = 0; k < NLINEAGE; k++) lineage[nlocal][k] = buf[k];
-  return NLINEAGE;
-}
-
-int FixEpiCellDivide::pack_restart(int i, double *buf)
-{
-  buf[0] = NLINEAGE + 1;
-  for (int k = 0; k < NLINEAGE; k++) buf[k + 1] = lineage[i][k];
-  return NLINEAGE + 1;
-}
-
-void FixEpiCellDivide::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < NLINEAGE; k++) lineage[nlocal][k] = extra[nlocal][m++];
-}
-
-int FixEpiCellDivide::size_restart(int)
-{
-  return NLINEAGE + 1;
-}
-
-int FixEpiCellDivide::maxsize_restart()
-{
-  return NLINEAGE + 1;
+  state[i][MOTHER] = atom->molecule[i];
+  state[i][GENERATION] = 0.0;
+  state[i][BIRTH] = update->ntimestep;
+  state[i][DWELL] = 0.0;
+  state[i][ALIVE] = 1.0;
 }

@@ -18,7 +18,7 @@ FixStyle(epicell/divide,FixEpiCellDivide);
 #ifndef EPICELL_FIX_DIVIDE_H
 #define EPICELL_FIX_DIVIDE_H
 
-#include "fix.h"
+#include "styles/fix_cell_state.h"
 
 #include <vector>
 
@@ -28,7 +28,7 @@ class RingTopology;
 
 namespace LAMMPS_NS {
 
-class FixEpiCellDivide : public Fix {
+class FixEpiCellDivide : public FixEpiCellState {
  public:
   FixEpiCellDivide(class LAMMPS *, int, char **);
   ~FixEpiCellDivide() override;
@@ -40,16 +40,7 @@ class FixEpiCellDivide : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  double memory_usage() override;
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
   void set_arrays(int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
-  int pack_restart(int, double *) override;
-  void unpack_restart(int, int) override;
-  int size_restart(int) override;
-  int maxsize_restart() override;
 
   // per-atom columns (each bead carries its cell's values)
   enum { MOTHER, GENERATION, BIRTH, DWELL, ALIVE, NLINEAGE };
@@ -63,7 +54,6 @@ class FixEpiCellDivide : public Fix {
   };
 
  private:
-  double **lineage;
   std::vector<double> adiv, adeath, pdeath, dwell;
   std::vector<int> typeset;
   Settings settings;

@@ -23,7 +23,7 @@ static const char cmd[] = "fix epicell/pressure";
      type <T or range> <P0> <Pmax> <rate>            explicit, repeatable
    Units: pressure nN/um (2D), rate nN/um/us. */
 FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr), ring(nullptr), energy_local(0.0), area_local(0.0),
+    FixEpiCellState(lmp, narg, arg, NSTATE), ring(nullptr), energy_local(0.0), area_local(0.0),
     vector_step(-1)
 {
   if (atom->molecular != Atom::MOLECULAR)
@@ -81,26 +81,12 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
   vector_flag = 1;
   size_vector = 4;
   extvector = 0;
-  peratom_flag = 1;
-  size_peratom_cols = NSTATE;
-  peratom_freq = 1;
-  create_attribute = 1;
-  restart_peratom = 1;
-  maxexchange = NSTATE;
-
   ring = new EpiCell::RingTopology(lmp, cmd);
-
-  grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  init_state();
 }
 
 FixEpiCellPressure::~FixEpiCellPressure()
 {
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(state);
   delete ring;
 }
 
@@ -253,63 +239,9 @@ void FixEpiCellPressure::set_state(int i, double p, bool grows)
   state[i][GROWING] = grows ? 1.0 : 0.0;
 }
 
-double FixEpiCellPressure::memory_usage()
-{
-  return (double) atom->nmax * NSTATE * sizeof(double);
-}
-
-void FixEpiCellPressure::grow_arrays(int nmax)
-{
-  memory->grow(state, nmax, NSTATE, "fix_epicell_pressure:state");
-  array_atom = state;
-}
-
-void FixEpiCellPressure::copy_arrays(int i, int j, int)
-{
-  for (int k = 0; k < NSTATE; k++) state[j][k] = state[i][k];
-}
-
 void FixEpiCellPressure::set_arrays(int i)
 {
   const int t = atom->type[i];
   state[i][PRESSURE] = typeset[t] ? p0[t] : 0.0;
   state[i][GROWING] = 1.0;
-}
-
-int FixEpiCellPressure::pack_exchange(int i, double *buf)
-{
-  for (int k = 0; k < NSTATE; k++) buf[k] = state[i][k];
-  return NSTATE;
-}
-
-int FixEpiCellPressure::unpack_exchange(int nlocal, double *buf)
-{
-  for (int k = 0; k < NSTATE; k++) state[nlocal][k] = buf[k];
-  return NSTATE;
-}
-
-int FixEpiCellPressure::pack_restart(int i, double *buf)
-{
-  buf[0] = NSTATE + 1;
-  for (int k = 0; k < NSTATE; k++) buf[k + 1] = state[i][k];
-  return NSTATE + 1;
-}
-
-void FixEpiCellPressure::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < NSTATE; k++) state[nlocal][k] = extra[nlocal][m++];
-}
-
-int FixEpiCellPressure::size_restart(int)
-{
-  return NSTATE + 1;
-}
-
-int FixEpiCellPressure::maxsize_restart()
-{
-  return NSTATE + 1;
 }

@@ -12,7 +12,7 @@ FixStyle(epicell/pressure,FixEpiCellPressure);
 #ifndef EPICELL_FIX_PRESSURE_H
 #define EPICELL_FIX_PRESSURE_H
 
-#include "fix.h"
+#include "styles/fix_cell_state.h"
 
 #include <vector>
 
@@ -22,7 +22,7 @@ class RingTopology;
 
 namespace LAMMPS_NS {
 
-class FixEpiCellPressure : public Fix {
+class FixEpiCellPressure : public FixEpiCellState {
  public:
   FixEpiCellPressure(class LAMMPS *, int, char **);
   ~FixEpiCellPressure() override;
@@ -36,16 +36,7 @@ class FixEpiCellPressure : public Fix {
   double compute_scalar() override;
   double compute_vector(int) override;
 
-  double memory_usage() override;
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
   void set_arrays(int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
-  int pack_restart(int, double *) override;
-  void unpack_restart(int, int) override;
-  int size_restart(int) override;
-  int maxsize_restart() override;
 
   // For fix epicell/divide: the state of local bead i (its cell's pressure and
   // whether that pressure still grows). Set every bead of a cell alike.
@@ -56,7 +47,6 @@ class FixEpiCellPressure : public Fix {
 
  private:
   enum { PRESSURE, GROWING, NSTATE };
-  double **state;
   std::vector<double> p0, pmax, rate;
   std::vector<int> typeset;
   EpiCell::RingTopology *ring;

@@ -34,6 +34,9 @@ class LammpsSession {
   LAMMPS_NS::LAMMPS *lmp_;
 };
 
+// A file name in /tmp private to this test process.
+std::string scratch_path(const std::string &name);
+
 // Writes a LAMMPS molecule template of a regular CCW ring cell (bead tags increase
 // counter-clockwise: the cell molecule convention) and returns its path.
 std::string write_ring_molecule(const std::string &name, int beads, double radius, int type,

@@ -154,7 +154,7 @@ TEST(Divide, HertwigRuleCutsAcrossTheLongAxis)
 
 TEST(Divide, RestartContinuesThroughDivisionsExactly)
 {
-  const std::string file = "/tmp/epicell_test_divide_restart.bin";
+  const std::string file = scratch_path("divide_restart.bin");
   const std::string fixes = "fix p all epicell/pressure type * 0 100 0.5";
   const std::string divide = "fix div all epicell/divide 50 pressure p type * 100 0 0 0 seed 9";
   std::map<LAMMPS_NS::tagint, std::array<double, 3>> straight;

@@ -144,7 +144,7 @@ TEST(Inputs, TemplateWorksWithFixDepositAndThePressureFixAdoptsNewCells)
 
 TEST(Restart, RunRestartRunEqualsOneLongRun)
 {
-  const std::string file = "/tmp/epicell_test_restart.bin";
+  const std::string file = scratch_path("restart.bin");
   const std::vector<std::string> dynamics = {
       "comm_modify vel yes cutoff 2.0", "fix nve all nve", "fix medium all viscous 100.0",
       "fix 2d all enforce2d"};
