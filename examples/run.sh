@@ -32,7 +32,8 @@ tissue_pictures() {    # $1: tag for file names
   analyse snapshot beads.dump.gz --unit10 --color-by 'c_cell[16]' --vmin 0 --vmax 150 \
     --label 'mean contact force (nN)' --mark-type 1 -o "$1-force.png" > /dev/null
   analyse areas beads.dump.gz --alive 'c_cell[3]' -o "$1-areas.png"
-  analyse forces contacts.dump.gz --dump beads.dump.gz -o "$1-forces.png"
+  # the last 10 frames pool enough contacts for the fits at the quick size
+  analyse forces contacts.dump.gz --dump beads.dump.gz --frame=-10: -o "$1-forces.png"
   analyse growth --log log.lammps --columns 'f_div[6]' 'f_div[8]' --labels stiff soft \
     --time-column v_time -o "$1-growth.png" > /dev/null
 }

@@ -42,6 +42,9 @@ def load(folder):
     run.update({k: np.asarray(contacts[c]) for k, c in CONTACT.items()})
     run["xy"] = np.column_stack([beads["xu"], beads["yu"]])
     run["thermo"] = thermo
+    # the last 10 frames pool enough contacts for distribution shapes at the quick size
+    run["fpool"] = np.concatenate([np.asarray(f.columns[CONTACT["fmag"]])
+                                   for f in dumps.read_local(folder / "contacts.dump.gz", slice(-10, None))])
     types = dict(zip(run["id"].astype(int), run["type"].astype(int)))
     run["ta"] = np.array([types.get(int(a), 0) for a in run["a"]])
     run["tb"] = np.array([types.get(int(b), 0) for b in run["b"]])
@@ -163,10 +166,10 @@ def report(size):
                  verdict(70 <= peak0 < 100 and ncol0 > ncol200, 50 <= peak0 < 100 or ncol0 > ncol200),
                  picture(fr / "mu0", "mu0-areas.png")))
 
-    e_mix, e_one = tail_excess(mu0["fmag"]), tail_excess(soft_only["fmag"])
+    e_mix, e_one = tail_excess(mu0["fpool"]), tail_excess(soft_only["fpool"])
     rows.append(("Forces: P(F) has a Gaussian core and an exponential tail; the tail vanishes in a one-type tissue (Figs. 4b, 6)",
                  f"share of contacts beyond mean + 2 sd (Gaussian 2.3%, exponential 5%): mixture {100 * e_mix:.1f}% "
-                 f"(n={len(mu0['fmag'])}), soft only {100 * e_one:.1f}% (n={len(soft_only['fmag'])})",
+                 f"(n={len(mu0['fpool'])}, last 10 frames), soft only {100 * e_one:.1f}% (n={len(soft_only['fpool'])})",
                  verdict(e_mix > e_one and e_one < 0.035, e_mix > e_one),
                  picture(fr / "mu0", "mu0-forces.png")))
 
