@@ -33,27 +33,92 @@ set_property(CACHE LAMMPS_SIZES PROPERTY STRINGS smallbig bigbig smallsmall)
 string(TOUPPER "${LAMMPS_SIZES}" LAMMPS_SIZES_UPPER)
 option(LAMMPS_MPI "Host LAMMPS is built with MPI (off: STUBS)" ON)
 
-# LAMMPS version as YYYYMMDD, for the compatibility layer (src/compat).
-file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _lmp_version_line REGEX "LAMMPS_VERSION")
-string(REGEX MATCH "\"([0-9]+) ([A-Za-z]+) ([0-9]+)\"" _m "${_lmp_version_line}")
-set(_day ${CMAKE_MATCH_1})
-set(_mon ${CMAKE_MATCH_2})
-set(_year ${CMAKE_MATCH_3})
+# LAMMPS version as YYYYMMDD, for the compatibility layer (src/compat). version.h holds
+#   #define LAMMPS_VERSION "29 Sep 2021"      (or "4 Feb 2025": the day may have one digit)
+#   #define LAMMPS_UPDATE "Update 2"          (stable releases only; may be absent)
+# Some builds carry a suffix in the string itself ("4 Feb 2025 - Update 1"); only the
+# leading date counts. Month names may be spelled out ("February").
+file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _lmp_version_line
+  REGEX "^[ \t]*#[ \t]*define[ \t]+LAMMPS_VERSION[ \t]")
+file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _lmp_update_line
+  REGEX "^[ \t]*#[ \t]*define[ \t]+LAMMPS_UPDATE[ \t]")
+string(REGEX MATCH "\"[ \t]*([0-9]+)[ \t]+([A-Za-z]+)[ \t]+([0-9][0-9][0-9][0-9])" _m
+  "${_lmp_version_line}")
+set(_day "${CMAKE_MATCH_1}")
+set(_mon "${CMAKE_MATCH_2}")
+set(_year "${CMAKE_MATCH_3}")
 set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
-list(FIND _months "${_mon}" _mi)
-if(_mi LESS 0 OR NOT _year)
-  message(FATAL_ERROR "Cannot read the LAMMPS version from ${LAMMPS_SOURCE_DIR}/version.h")
+set(_mi -1)
+if(_mon)
+  string(SUBSTRING "${_mon}" 0 3 _mon3)
+  string(TOLOWER "${_mon3}" _mon3)
+  foreach(_i RANGE 11)
+    list(GET _months ${_i} _name)
+    string(TOLOWER "${_name}" _name)
+    if(_name STREQUAL _mon3)
+      set(_mi ${_i})
+    endif()
+  endforeach()
+endif()
+if(_mi LESS 0 OR NOT _year OR NOT _day OR _day GREATER 31)
+  message(FATAL_ERROR "Cannot read the LAMMPS version from ${LAMMPS_SOURCE_DIR}/version.h "
+    "(LAMMPS_VERSION line: '${_lmp_version_line}')")
 endif()
 math(EXPR _mi "${_mi} + 1")
 math(EXPR EPICELL_LAMMPS_VERSION "${_year} * 10000 + ${_mi} * 100 + ${_day}")
-message(STATUS "LAMMPS version ${_day} ${_mon} ${_year} (${EPICELL_LAMMPS_VERSION}), sizes ${LAMMPS_SIZES}")
+set(EPICELL_LAMMPS_UPDATE "")
+if(_lmp_update_line MATCHES "\"([^\"]*)\"")
+  set(EPICELL_LAMMPS_UPDATE "${CMAKE_MATCH_1}")
+elseif(_lmp_version_line MATCHES "[0-9][0-9][0-9][0-9][ \t-]+([A-Za-z][^\"]*)\"")
+  set(EPICELL_LAMMPS_UPDATE "${CMAKE_MATCH_1}")
+endif()
+
+# API features of the host, read from its headers (src/compat/epicell_compat.h falls
+# back to release dates when these are not given).
+file(STRINGS "${LAMMPS_SOURCE_DIR}/comm.h" _lmp_comm_pair REGEX "forward_comm\\(class Pair \\*")
+file(STRINGS "${LAMMPS_SOURCE_DIR}/utils.h" _lmp_logical REGEX "[ \t]logical\\(")
+file(STRINGS "${LAMMPS_SOURCE_DIR}/neighbor.h" _lmp_add_request REGEX "[ \t\*]add_request\\(")
+set(EPICELL_HAVE_COMM_OVERLOADS 0)
+if(_lmp_comm_pair)
+  set(EPICELL_HAVE_COMM_OVERLOADS 1)
+endif()
+set(EPICELL_HAVE_NEIGH_ADD_REQUEST 0)
+if(_lmp_add_request)
+  set(EPICELL_HAVE_NEIGH_ADD_REQUEST 1)
+endif()
+set(EPICELL_HAVE_UTILS_LOGICAL 0)
+if(_lmp_logical)
+  set(EPICELL_HAVE_UTILS_LOGICAL 1)
+endif()
+# both came with feature release 24 Mar 2022: say so when a header disagrees
+set(_after_20220324 0)
+if(EPICELL_LAMMPS_VERSION GREATER_EQUAL 20220324)
+  set(_after_20220324 1)
+endif()
+foreach(_f COMM_OVERLOADS NEIGH_ADD_REQUEST)
+  if(NOT EPICELL_HAVE_${_f} EQUAL _after_20220324)
+    message(WARNING "LAMMPS ${EPICELL_LAMMPS_VERSION}: its headers give EPICELL_HAVE_${_f}="
+      "${EPICELL_HAVE_${_f}}, unlike the 24 Mar 2022 release date; using the headers")
+  endif()
+endforeach()
+if(EPICELL_LAMMPS_UPDATE)
+  set(_update " ${EPICELL_LAMMPS_UPDATE}")
+else()
+  set(_update "")
+endif()
+message(STATUS "LAMMPS version ${_day} ${_mon} ${_year}${_update} (${EPICELL_LAMMPS_VERSION}), "
+  "sizes ${LAMMPS_SIZES}; API: comm overloads ${EPICELL_HAVE_COMM_OVERLOADS}, "
+  "neighbor add_request ${EPICELL_HAVE_NEIGH_ADD_REQUEST}, utils::logical ${EPICELL_HAVE_UTILS_LOGICAL}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(lammps_headers INTERFACE)
 target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}")
 target_compile_definitions(lammps_headers INTERFACE LAMMPS_${LAMMPS_SIZES_UPPER}
-  EPICELL_LAMMPS_VERSION=${EPICELL_LAMMPS_VERSION})
+  EPICELL_LAMMPS_VERSION=${EPICELL_LAMMPS_VERSION}
+  EPICELL_HAVE_COMM_OVERLOADS=${EPICELL_HAVE_COMM_OVERLOADS}
+  EPICELL_HAVE_NEIGH_ADD_REQUEST=${EPICELL_HAVE_NEIGH_ADD_REQUEST}
+  EPICELL_HAVE_UTILS_LOGICAL=${EPICELL_HAVE_UTILS_LOGICAL})
 if(LAMMPS_MPI)
   set(MPI_CXX_SKIP_MPICXX TRUE)
   find_package(MPI REQUIRED COMPONENTS CXX)

@@ -79,13 +79,14 @@ case "$scene" in
       -var mu 0 -var cycles $cycles -log log.lammps && tissue_pictures soft-only)
     ;;
   tumour)
-    if [ "$size" = paper ]; then n=331 k=7 half=90 cycles=4; else n=61 k=4 half=40 cycles=3; fi
+    # the circular wall closes 1.3 um outside the hexagonal patch
+    if [ "$size" = paper ]; then n=331 k=7 half=90 arena=84.5 cycles=4; else n=61 k=4 half=45 arena=38.5 cycles=3; fi
     cells data --layout cluster --count $n --cluster $k --min-gap 0.3 \
       --box -$half $half -$half $half -o cells.data
     for mu in 0 200; do
       mkdir -p "mu$mu"
       (cd "mu$mu" && lammps "$here/tumour/in.tumour" -var data ../cells.data \
-        -var mu $mu -var cycles $cycles -log log.lammps && tissue_pictures "mu$mu" &&
+        -var mu $mu -var cycles $cycles -var arena $arena -log log.lammps && tissue_pictures "mu$mu" &&
         analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
           --label 'membrane strain' -o "mu$mu-strain.png" > /dev/null &&
         analyse orientation beads.dump.gz --type 2 -o "mu$mu-orientation.png")
@@ -93,4 +94,4 @@ case "$scene" in
     ;;
   *) echo "unknown scene '$scene' (single-cell two-cells mixture friction tumour)" >&2; exit 2 ;;
 esac
-echo "[$scene/$size] done: $(ls "$out" | grep -c png) pictures in $out" >&2
+echo "[$scene/$size] done: $(find "$out" -name "*.png" | wc -l) pictures in $out" >&2

@@ -11,9 +11,15 @@
 
 #include "bond.h"
 #include "comm.h"
+#include "compute.h"
 #include "error.h"
+#include "fix.h"
+#include "force.h"
 #include "lammps.h"
 #include "modify.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair.h"
 #include "utils.h"
 
 #include <string>
@@ -39,13 +45,27 @@
 // old name of the macro above
 #define EPICELL_NEW_COMM_API EPICELL_HAVE_COMM_OVERLOADS
 
-// utils::logical() (yes/no, on/off, true/false, 1/0) came with lammps PR #2951, after
-// 29 Sep 2021 (which lacks it); feature release 27 Oct 2021 is the first with it.
+// utils::logical() (yes/no, on/off, true/false, 1/0) came with lammps PR #2951 (opened
+// 20 Sep 2021), after 29 Sep 2021 (which lacks it); 4 Feb 2025 has it. The first release
+// with it is presumably 27 Oct 2021 (not checked against that release: CMake reads
+// utils.h, so the date below is only a fallback).
 #ifndef EPICELL_HAVE_UTILS_LOGICAL
 #if EPICELL_LAMMPS_VERSION >= 20211027
 #define EPICELL_HAVE_UTILS_LOGICAL 1
 #else
 #define EPICELL_HAVE_UTILS_LOGICAL 0
+#endif
+#endif
+
+// Feature release 24 Mar 2022 also replaced Neighbor::request() + writing the public
+// NeighRequest members (pair, fix, compute, half, full, occasional, ...) by
+// Neighbor::add_request(style, NeighConst::REQ_* flags); 4 Feb 2025 makes the members
+// protected (doc/src/Developer_updating.rst: "versionchanged:: 24Mar2022").
+#ifndef EPICELL_HAVE_NEIGH_ADD_REQUEST
+#if EPICELL_LAMMPS_VERSION >= 20220324
+#define EPICELL_HAVE_NEIGH_ADD_REQUEST 1
+#else
+#define EPICELL_HAVE_NEIGH_ADD_REQUEST 0
 #endif
 #endif
 
@@ -108,6 +128,66 @@ inline void reverse_comm_pair(LAMMPS_NS::Comm *comm, LAMMPS_NS::Pair *pair)
   comm->reverse_comm(pair);
 #else
   comm->reverse_comm_pair(pair);
+#endif
+}
+
+// ---- neighbor list requests -------------------------------------------------------
+
+// Flags for request_neighbor_list(), combined with |: the NeighConst::REQ_* values.
+#if EPICELL_HAVE_NEIGH_ADD_REQUEST
+enum NeighFlags : int {
+  REQ_DEFAULT = LAMMPS_NS::NeighConst::REQ_DEFAULT,    // half list, built every reneighboring
+  REQ_FULL = LAMMPS_NS::NeighConst::REQ_FULL,
+  REQ_GHOST = LAMMPS_NS::NeighConst::REQ_GHOST,
+  REQ_SIZE = LAMMPS_NS::NeighConst::REQ_SIZE,
+  REQ_OCCASIONAL = LAMMPS_NS::NeighConst::REQ_OCCASIONAL    // built by neighbor->build_one()
+};
+#else
+enum NeighFlags : int {
+  REQ_DEFAULT = 0,
+  REQ_FULL = 1 << 0,
+  REQ_GHOST = 1 << 1,
+  REQ_SIZE = 1 << 2,
+  REQ_OCCASIONAL = 1 << 4
+};
+#endif
+
+// Requests a neighbor list for a Pair, Fix or Compute (call in its init() / init_style();
+// the list arrives in init_list()). `instance` is the style's instance_me (used by the
+// old API only). cutoff > 0 asks for that cutoff instead of the force cutoff + skin.
+template <class Style>
+inline void request_neighbor_list(LAMMPS_NS::Neighbor *neighbor, Style *style, int instance,
+                                  int flags = REQ_DEFAULT, double cutoff = 0.0)
+{
+#if EPICELL_HAVE_NEIGH_ADD_REQUEST
+  (void) instance;
+  auto *req = neighbor->add_request(style, flags);
+  if (cutoff > 0.0) req->set_cutoff(cutoff);
+#else
+  const int irequest = neighbor->request(style, instance);
+  LAMMPS_NS::NeighRequest *req = neighbor->requests[irequest];
+  if constexpr (std::is_base_of_v<LAMMPS_NS::Pair, Style>) {
+    // pair = 1 is the default
+  } else if constexpr (std::is_base_of_v<LAMMPS_NS::Fix, Style>) {
+    req->pair = 0;
+    req->fix = 1;
+  } else {
+    static_assert(std::is_base_of_v<LAMMPS_NS::Compute, Style>,
+                  "request_neighbor_list: a Pair, Fix or Compute requests neighbor lists");
+    req->pair = 0;
+    req->compute = 1;
+  }
+  if (flags & REQ_FULL) {
+    req->half = 0;
+    req->full = 1;
+  }
+  if (flags & REQ_GHOST) req->ghost = 1;
+  if (flags & REQ_SIZE) req->size = 1;
+  if (flags & REQ_OCCASIONAL) req->occasional = 1;
+  if (cutoff > 0.0) {
+    req->cut = 1;
+    req->cutoff = cutoff;
+  }
 #endif
 }
 
@@ -179,13 +259,29 @@ template <class B> inline void bond_extra_init(B *bond, int n)
   }
 }
 
-// In the bond style's destructor (also when copymode is set: svector is per instance).
+// In the bond style's destructor: Bond::~Bond() does not free svector (as BPM styles do,
+// free it unconditionally).
 template <class B> inline void bond_extra_free(B *bond)
 {
   if constexpr (detail::has_single_extra<B>::value) {
     delete[] bond->svector;
     bond->svector = nullptr;
     bond->single_extra = 0;
+  }
+}
+
+// In the bond style's settings() (bond_style line; also called for a sub-style of
+// bond_style hybrid, before BondHybrid sizes its own svector): as a sub-style of
+// hybrid, export nothing. BondHybrid::copy_svector() of 4 Feb 2025 (and of every
+// release before lammps PR #4809, Dec 2025) loops with the condition
+// `this_style->single_extra` instead of `l < ...`, so any Bond::single() call
+// (compute bond/local engpot/force/fx/b1, bond_write) on a hybrid with a sub-style
+// of single_extra > 0 runs off the end of svector and crashes. With this guard,
+// compute bond/local b1 under hybrid is a clean error instead.
+template <class B> inline void bond_extra_hybrid_guard(B *bond, LAMMPS_NS::LAMMPS *lmp)
+{
+  if constexpr (detail::has_single_extra<B>::value) {
+    if (lmp->force->bond != bond) bond_extra_free(bond);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "styles/bond_epicell_membrane.h"
 
+#include "compat/epicell_compat.h"
 #include "styles/epicell_params.h"
 
 #include "atom.h"
@@ -19,10 +20,13 @@ static const char cmd[] = "bond_coeff for bond style epicell/membrane";
 BondEpiCellMembrane::BondEpiCellMembrane(LAMMPS *lmp) : Bond(lmp), k(nullptr), l0(nullptr)
 {
   reinitflag = 1;
+  // LAMMPS versions with per-bond extras: compute bond/local ... b1 is the strain
+  EpiCell::bond_extra_init(this, 1);
 }
 
 BondEpiCellMembrane::~BondEpiCellMembrane()
 {
+  EpiCell::bond_extra_free(this);
   if (allocated && !copymode) {
     memory->destroy(setflag);
     memory->destroy(k);
@@ -64,6 +68,13 @@ void BondEpiCellMembrane::compute(int eflag, int vflag)
     }
     if (evflag) ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
   }
+}
+
+void BondEpiCellMembrane::settings(int narg, char **arg)
+{
+  if (narg > 0)
+    error->all(FLERR, "bond_style epicell/membrane takes no arguments (got '{}')", arg[0]);
+  EpiCell::bond_extra_hybrid_guard(this, lmp);
 }
 
 void BondEpiCellMembrane::allocate()
@@ -174,6 +185,7 @@ double BondEpiCellMembrane::single(int type, double rsq, int, int, double &fforc
   const double r = sqrt(rsq);
   const double dr = r - l0[type];
   fforce = r > 0.0 ? -k[type] * dr / r : 0.0;
+  EpiCell::bond_extra_set(this, 0, dr / l0[type]);
   return 0.5 * k[type] * dr * dr;
 }
 

@@ -20,6 +20,7 @@ class BondEpiCellMembrane : public Bond {
   BondEpiCellMembrane(class LAMMPS *);
   ~BondEpiCellMembrane() override;
   void compute(int, int) override;
+  void settings(int, char **) override;
   void coeff(int, char **) override;
   double equilibrium_distance(int) override;
   void write_restart(FILE *) override;

@@ -1,5 +1,7 @@
 #include "styles/compute_epicell_contact.h"
 
+#include "compat/epicell_compat.h"
+
 #include "styles/cell_contacts.h"
 #include "styles/cell_sums.h"
 #include "styles/pair_epicell_contact.h"
@@ -11,7 +13,6 @@
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
-#include "neigh_request.h"
 #include "neighbor.h"
 #include "update.h"
 
@@ -55,12 +56,8 @@ void ComputeEpiCellContact::init()
 
   // occasional full list: each owned bead sees every bead near it, so the beads in
   // contact with a cell are found (and counted once) on the bead's owner
-  const int irequest = neighbor->request(this, instance_me);
-  neighbor->requests[irequest]->pair = 0;
-  neighbor->requests[irequest]->compute = 1;
-  neighbor->requests[irequest]->half = 0;
-  neighbor->requests[irequest]->full = 1;
-  neighbor->requests[irequest]->occasional = 1;
+  EpiCell::request_neighbor_list(neighbor, this, instance_me,
+                                 EpiCell::REQ_FULL | EpiCell::REQ_OCCASIONAL);
 }
 
 void ComputeEpiCellContact::init_list(int, NeighList *ptr)

@@ -1,5 +1,6 @@
 #include "styles/epicell_params.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "utils.h"
@@ -52,6 +53,26 @@ std::vector<std::string> map_type_names(LAMMPS *lmp, const ParamFile &params, in
                       names[t], what, t, params.source());
   }
   return names;
+}
+
+int parse_file_keyword(LAMMPS *lmp, int narg, char **arg, int iarg, const std::string &command,
+                       const std::function<void(int, const ParamFile &, const std::string &)> &set)
+{
+  const int ntypes = lmp->atom->ntypes;
+  if (iarg + 2 + ntypes > narg)
+    lmp->error->all(FLERR, "{}: 'file' needs a file name and one cell-type name per atom type ({})",
+                    command, ntypes);
+  const auto params = load_param_file(lmp, arg[iarg + 1], command);
+  const auto names = map_type_names(lmp, params, ntypes, ntypes, &arg[iarg + 2], command, "atom");
+  for (int t = 1; t <= ntypes; t++) {
+    if (names[t] == "NULL") continue;
+    try {
+      set(t, params, names[t]);
+    } catch (ParamError &e) {
+      lmp->error->all(FLERR, "{}: {}", command, e.what());
+    }
+  }
+  return 2 + ntypes;
 }
 
 }    // namespace EpiCell

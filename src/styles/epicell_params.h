@@ -7,6 +7,7 @@
 #include "params/param_file.h"
 #include "pointers.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,13 @@ ParamFile load_param_file(LAMMPS_NS::LAMMPS *lmp, const std::string &path,
 std::vector<std::string> map_type_names(LAMMPS_NS::LAMMPS *lmp, const ParamFile &params,
                                         int ntypes, int narg, char **arg,
                                         const std::string &command, const char *what);
+
+// The `file <params> <name per atom type>` keyword of the fixes, at arg[iarg]: calls
+// set(type, params, name) for every type given a name (not NULL), turning a missing value
+// into an error that names `command`. Returns the number of arguments it used.
+int parse_file_keyword(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg, int iarg,
+                       const std::string &command,
+                       const std::function<void(int, const ParamFile &, const std::string &)> &set);
 
 }    // namespace EpiCell
 

@@ -239,22 +239,12 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
       parse_type(ilo, ihi, v[0], v[1], v[2], v[3]);
       iarg += 6;
     } else if (key == "file") {
-      if (iarg + 2 + ntypes > narg)
-        error->all(FLERR, "{}: 'file' needs a file name and one cell-type name per atom type ({})",
-                   cmd, ntypes);
-      const auto params = EpiCell::load_param_file(lmp, arg[iarg + 1], cmd);
-      const auto names =
-          EpiCell::map_type_names(lmp, params, ntypes, ntypes, &arg[iarg + 2], cmd, "atom");
-      for (int t = 1; t <= ntypes; t++) {
-        if (names[t] == "NULL") continue;
-        try {
-          parse_type(t, t, params.cell(names[t], "Adiv"), params.cell_or(names[t], "Adeath", 0.0),
-                     params.cell_or(names[t], "Pdeath", 0.0), params.cell_or(names[t], "dwell", 0.0));
-        } catch (EpiCell::ParamError &e) {
-          error->all(FLERR, "{}: {}", cmd, e.what());
-        }
-      }
-      iarg += 2 + ntypes;
+      iarg += EpiCell::parse_file_keyword(
+          lmp, narg, arg, iarg, cmd,
+          [this](int t, const EpiCell::ParamFile &params, const std::string &name) {
+            parse_type(t, t, params.cell(name, "Adiv"), params.cell_or(name, "Adeath", 0.0),
+                       params.cell_or(name, "Pdeath", 0.0), params.cell_or(name, "dwell", 0.0));
+          });
     } else if (key == "plane") {
       if (iarg + 2 > narg) error->all(FLERR, "{}: 'plane' needs random, long, short or angle", cmd);
       const std::string p = arg[iarg + 1];

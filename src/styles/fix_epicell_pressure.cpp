@@ -43,22 +43,12 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
                cmd);
   while (iarg < narg) {
     if (strcmp(arg[iarg], "file") == 0) {
-      if (iarg + 2 + ntypes > narg)
-        error->all(FLERR, "{}: 'file' needs a file name and one cell-type name per atom type ({})",
-                   cmd, ntypes);
-      const auto params = EpiCell::load_param_file(lmp, arg[iarg + 1], cmd);
-      const auto names =
-          EpiCell::map_type_names(lmp, params, ntypes, ntypes, &arg[iarg + 2], cmd, "atom");
-      for (int t = 1; t <= ntypes; t++) {
-        if (names[t] == "NULL") continue;
-        try {
-          parse_type(t, t, params.cell(names[t], "P0"), params.cell(names[t], "Pmax"),
-                     params.cell(names[t], "rate"));
-        } catch (EpiCell::ParamError &e) {
-          error->all(FLERR, "{}: {}", cmd, e.what());
-        }
-      }
-      iarg += 2 + ntypes;
+      iarg += EpiCell::parse_file_keyword(
+          lmp, narg, arg, iarg, cmd,
+          [this](int t, const EpiCell::ParamFile &params, const std::string &name) {
+            parse_type(t, t, params.cell(name, "P0"), params.cell(name, "Pmax"),
+                       params.cell(name, "rate"));
+          });
     } else if (strcmp(arg[iarg], "type") == 0) {
       if (iarg + 5 > narg) error->all(FLERR, "{}: expected 'type T P0 Pmax rate'", cmd);
       int ilo, ihi;

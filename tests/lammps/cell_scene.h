@@ -6,7 +6,10 @@
 
 #include "atom.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 #include <string>
@@ -19,6 +22,15 @@ constexpr double kCellMass = 1000.0;
 inline double rest_length(double radius = kRadius, int beads = kBeads)
 {
   return 2.0 * radius * std::sin(M_PI / beads);
+}
+
+// Prints a measured number with the test's output (and records it in the XML report),
+// so that logs show how far inside its tolerance a test passed.
+inline double measured(const std::string &name, double value)
+{
+  ::testing::Test::RecordProperty(name, std::to_string(value));
+  std::printf("[ measured ] %s = %.3e\n", name.c_str(), value);
+  return value;
 }
 
 // Adds one ring cell of `type` (bond type = type) centred at (x, y).

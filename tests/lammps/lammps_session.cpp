@@ -1,5 +1,7 @@
 #include "lammps_session.h"
 
+#include "compat/epicell_compat.h"
+
 #include "atom.h"
 #include "compute.h"
 #include "fix.h"
@@ -11,6 +13,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace EpiCell::Test {
 
@@ -50,17 +53,15 @@ double LammpsSession::thermo(const std::string &keyword)
 
 double LammpsSession::fix_value(const std::string &id, int index)
 {
-  const int ifix = lmp_->modify->find_fix(id);
-  if (ifix < 0) throw std::runtime_error("no fix " + id);
-  auto *fix = lmp_->modify->fix[ifix];
+  auto *fix = EpiCell::find_fix(lmp_->modify, id);
+  if (!fix) throw std::runtime_error("no fix " + id);
   return index == 0 ? fix->compute_scalar() : fix->compute_vector(index - 1);
 }
 
 double LammpsSession::compute_value(const std::string &id, int index)
 {
-  const int ic = lmp_->modify->find_compute(id);
-  if (ic < 0) throw std::runtime_error("no compute " + id);
-  auto *c = lmp_->modify->compute[ic];
+  auto *c = EpiCell::find_compute(lmp_->modify, id);
+  if (!c) throw std::runtime_error("no compute " + id);
   if (index == 0) return c->compute_scalar();
   c->compute_vector();
   return c->vector[index - 1];
@@ -78,10 +79,16 @@ int LammpsSession::local(LAMMPS_NS::tagint tag) const
   return (i >= 0 && i < lmp_->atom->nlocal) ? i : -1;
 }
 
+// CTest runs test cases in parallel processes: each needs its own files.
+std::string scratch_path(const std::string &name)
+{
+  return "/tmp/epicell_test_" + std::to_string(getpid()) + "_" + name;
+}
+
 std::string write_ring_molecule(const std::string &name, int beads, double radius, int type,
                                 double cell_mass)
 {
-  const std::string path = "/tmp/epicell_test_" + name + ".mol";
+  const std::string path = scratch_path(name + ".mol");
   std::ofstream out(path);
   out << "# ring cell for tests: " << beads << " beads, radius " << radius << "\n\n";
   out << beads << " atoms\n" << beads << " bonds\n\nCoords\n\n";

@@ -31,7 +31,7 @@ TEST(CellMechanics, ForcesAreMinusTheEnergyGradientOnADeformedRing)
   LammpsSession s;
   one_cell(s, 1000.0, 37.0, false);
   jiggle(s, 0.08, 7);
-  EXPECT_LT(gradient_error(s, 1.0e-5), 1.0e-6);
+  EXPECT_LT(measured("gradient_error", gradient_error(s, 1.0e-5)), 1.0e-6);
 }
 
 TEST(CellMechanics, ForcesAreExactGradientsAcrossAPeriodicBoundary)
@@ -39,7 +39,7 @@ TEST(CellMechanics, ForcesAreExactGradientsAcrossAPeriodicBoundary)
   LammpsSession s;
   one_cell(s, 4000.0, 120.0, true, 28.5);    // the ring straddles x = +-30
   jiggle(s, 0.08, 11);
-  EXPECT_LT(gradient_error(s, 1.0e-5), 1.0e-6);
+  EXPECT_LT(measured("gradient_error", gradient_error(s, 1.0e-5)), 1.0e-6);
 }
 
 TEST(CellMechanics, PressureEnergyIsMinusPTimesTheShoelaceAreaAcrossPeriodicImages)
@@ -92,6 +92,7 @@ TEST_P(LaplaceLaw, IsolatedCellSettlesToTheDiscreteLaplaceRadius)
     s.cmd("run 2000 post no");
     area = s.fix_value("p", 4);
   }
+  measured("relative_area_error", std::fabs(area - expected) / expected);
   EXPECT_NEAR(area, expected, 0.005 * expected) << "K=" << c.K << " P=" << c.P;
   EXPECT_NEAR(area, expected, 1e-4 * expected) << "K=" << c.K << " P=" << c.P;
 }
@@ -163,7 +164,8 @@ TEST(CellMechanics, NveConservesKineticPlusBondMinusPressureEnergy)
     if (block >= 80) late += e / 20;
   }
   EXPECT_GT(kemax, 1e-4 * std::fabs(pe0)) << "the ring should vibrate";
-  EXPECT_LT(worst / std::fabs(e0), 1.0e-4);
+  EXPECT_LT(measured("energy_error_over_E0", worst / std::fabs(e0)), 1.0e-4);
+  measured("energy_drift_over_kemax", std::fabs(late - early) / kemax);
   EXPECT_LT(worst / kemax, 1.0e-2) << "error relative to the vibrational energy";
   EXPECT_LT(std::fabs(late - early) / kemax, 1.0e-3) << "secular drift";
 }

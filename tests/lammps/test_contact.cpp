@@ -116,7 +116,7 @@ TEST(Contact, ConservativeForcesAreMinusTheEnergyGradientAcrossRRAndRA)
   LammpsSession s;
   two_cells(s, 0.45, 4000, 1000, 60, 20, 0.0);    // bead gaps from ~0.3 to beyond rA
   jiggle(s, 0.12, 21);
-  EXPECT_LT(gradient_error(s, 1.0e-6), 1.0e-6);
+  EXPECT_LT(measured("gradient_error", gradient_error(s, 1.0e-6)), 1.0e-6);
 }
 
 TEST(Contact, SelfRepulsionOfACrumpledRingIsAnExactGradient)
@@ -133,7 +133,7 @@ TEST(Contact, SelfRepulsionOfACrumpledRingIsAnExactGradient)
   for (int i = 0; i < atom->nlocal; i++) atom->x[i][1] *= 0.06;
   s.cmd("run 0 post no");
   EXPECT_GT(s.thermo("epair"), 1.0) << "opposite sides should repel";
-  EXPECT_LT(gradient_error(s, 1.0e-6), 1.0e-6);
+  EXPECT_LT(measured("gradient_error", gradient_error(s, 1.0e-6)), 1.0e-6);
 }
 
 TEST(Contact, FrictionOfSlidingMembranesMatchesMuTimesTangentialVelocity)
@@ -202,7 +202,7 @@ TEST(Contact, FrictionConservesMomentumAndNeverAddsEnergy)
   }
   EXPECT_LT(ke, 0.9 * ke0) << "friction should have dissipated energy";
   const double p = total_momentum(s, scale);
-  EXPECT_LT(std::fabs(p - p0), 1e-12 * scale);
+  EXPECT_LT(measured("momentum_change_over_scale", std::fabs(p - p0) / scale), 1e-12);
 }
 
 TEST(Contact, NewtonOnAndOffGiveTheSameForces)
@@ -227,7 +227,7 @@ TEST(Contact, NewtonOnAndOffGiveTheSameForces)
     fmax = std::max(fmax, std::fabs(forces["on"][k]));
     worst = std::max(worst, std::fabs(forces["on"][k] - forces["off"][k]));
   }
-  EXPECT_LT(worst / fmax, 1e-10);
+  EXPECT_LT(measured("newton_force_difference", worst / fmax), 1e-10);
   EXPECT_NEAR(forces["on_pe"][0], forces["off_pe"][0], 1e-10 * std::fabs(forces["on_pe"][0]));
   EXPECT_NEAR(forces["on_pe"][1], forces["off_pe"][1], 1e-10 * std::fabs(forces["on_pe"][1]));
 }

@@ -1,16 +1,11 @@
 """Computes epicell/cell, epicell/contact and epicell/strain report the same rows on 1
 and 4 ranks (newton on and off), each cell and each cell pair exactly once, with cells
 cut by processor and periodic boundaries."""
-import os
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from epicell2d import cells, dumps, lammpsio
-
-POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
-                                 Path(__file__).resolve().parents[2] / "potentials"))
+from conftest import grid_tissue, tissue_preamble
+from epicell2d import dumps
 STEPS = 300
 NCELLS = 9
 BEADS = 76
@@ -23,46 +18,11 @@ CONTACT = dict(a=0, b=1, fx=2, fy=3, fmag=4, ffx=5, ffy=6, contacts=7, length=8)
 
 @pytest.fixture(scope="module")
 def tissue(tmp_path_factory):
-    """3 x 3 cells, stiff and soft alternating, 0.3 um apart (inside the adhesion range),
-    in a periodic box, shifted so that rows and columns straddle the box edges."""
-    folder = tmp_path_factory.mktemp("tissue")
-    spacing = 2 * 4.0 + 0.3
-    grid = np.arange(3) * spacing + 1.0
-    centres = np.array([(x, y) for x in grid for y in grid])
-    types = np.array([cells.STIFF if k % 2 == 0 else cells.SOFT for k in range(NCELLS)])
-    path = folder / "tissue.data"
-    lammpsio.write_data(path, centres, types, box=(0.0, 3 * spacing, 0.0, 3 * spacing), wrap=True)
-    return path
+    return grid_tissue(tmp_path_factory.mktemp("tissue"))
 
 
 def script(data_file, newton):
-    params = POTENTIALS / "epicell2d.params"
-    return f"""
-units micro
-dimension 2
-atom_style bond
-boundary p p p
-newton {newton}
-processors * * 1
-atom_modify map array
-read_data {data_file}
-special_bonds lj 0.0 0.0 0.0
-bond_style epicell/membrane
-bond_coeff * file {params} stiff soft
-pair_style epicell/contact self yes
-pair_coeff * * file {params} stiff soft
-pair_coeff 1 2 1.0e4 0.5 100.0 0.75 200.0
-pair_coeff 2 2 1.0e4 0.5 100.0 0.75 200.0
-comm_modify vel yes cutoff 2.0
-neighbor 0.3 bin
-mass * {cells.bead_mass(1000.0, BEADS)}
-displace_atoms all random 0.06 0.06 0.0 8713 units box
-velocity all create 1.0e-3 4928 loop geom
-fix p all epicell/pressure type 1 100.0 100.0 0.0 type 2 24.2 40.0 0.01
-fix nve all nve
-fix medium all viscous 100.0
-fix 2d all enforce2d
-timestep 0.005
+    return tissue_preamble(data_file, newton) + f"""
 compute cell all epicell/cell pressure p
 compute contact all epicell/contact
 compute strain all epicell/strain

@@ -1,15 +1,11 @@
 """Forces, energies and short trajectories agree between 1, 2 and 4 MPI ranks, with
 rings cut by periodic and processor boundaries, for every EpiCell2D force term."""
-import os
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from epicell2d import cells, lammpsio
-
-POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
-                                 Path(__file__).resolve().parents[2] / "potentials"))
+from conftest import grid_tissue, tissue_preamble
 
 
 def read_sorted_dump(path):
@@ -23,33 +19,7 @@ def read_sorted_dump(path):
 
 
 def tissue_script(data_file, steps, newton="on"):
-    params = POTENTIALS / "epicell2d.params"
-    return f"""
-units micro
-dimension 2
-atom_style bond
-boundary p p p
-newton {newton}
-processors * * 1
-atom_modify map array
-read_data {data_file}
-special_bonds lj 0.0 0.0 0.0
-bond_style epicell/membrane
-bond_coeff * file {params} stiff soft
-pair_style epicell/contact self yes
-pair_coeff * * file {params} stiff soft
-pair_coeff 1 2 1.0e4 0.5 100.0 0.75 200.0
-pair_coeff 2 2 1.0e4 0.5 100.0 0.75 200.0
-comm_modify vel yes cutoff 2.0
-neighbor 0.3 bin
-mass * {cells.bead_mass(1000.0, 76)}
-displace_atoms all random 0.06 0.06 0.0 8713 units box
-velocity all create 1.0e-3 4928 loop geom
-fix p all epicell/pressure type 1 100.0 100.0 0.0 type 2 24.2 40.0 0.01
-fix nve all nve
-fix medium all viscous 100.0
-fix 2d all enforce2d
-timestep 0.005
+    return tissue_preamble(data_file, newton) + f"""
 thermo_style custom step pe ebond epair f_p press pxx pyy pxy
 thermo_modify format float %.17g
 thermo {max(steps, 1)}
@@ -62,18 +32,7 @@ run 0
 
 @pytest.fixture(scope="module")
 def tissue(tmp_path_factory):
-    """A 3 x 3 grid of cells, stiff and soft alternating, with rest gaps of 0.3 um (inside
-    the adhesion range) in a periodic box; shifted so that rows and columns of cells
-    straddle the box edges."""
-    folder = tmp_path_factory.mktemp("tissue")
-    spacing = 2 * 4.0 + 0.3
-    side = 3 * spacing
-    grid = np.arange(3) * spacing + 1.0
-    centres = np.array([(x, y) for x in grid for y in grid])
-    types = np.array([cells.STIFF if k % 2 == 0 else cells.SOFT for k in range(9)])
-    path = folder / "tissue.data"
-    lammpsio.write_data(path, centres, types, box=(0.0, side, 0.0, side), wrap=True)
-    return path
+    return grid_tissue(tmp_path_factory.mktemp("tissue"))
 
 
 def thermo_last(folder):

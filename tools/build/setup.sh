@@ -90,12 +90,31 @@ ensure_deb_src() {
   fi
   if [ -f "$src_list" ] && cmp -s "$tmp" "$src_list"; then rm -f "$tmp"; return; fi
   log "writing deb-src entries for: ${suites[*]} ($src_list)"
+  src_backup=$(mktemp)
+  if [ -f "$src_list" ]; then cp "$src_list" "$src_backup"; else rm -f "$src_backup"; fi
   as_root install -m 644 "$tmp" "$src_list"
   rm -f "$tmp"
   need_update=1
 }
+# An entry apt cannot fetch (a misspelt suite) would break every later apt-get update on
+# this machine: put the previous entries back and stop.
+apt_update() {
+  if as_root apt-get update -q >&2; then
+    [ -n "$src_backup" ] && rm -f "$src_backup"
+    return 0
+  fi
+  if [ -n "$src_backup" ]; then
+    log "apt-get update failed with the new deb-src entries: restoring the previous $src_list"
+    if [ -f "$src_backup" ]; then as_root install -m 644 "$src_backup" "$src_list"; rm -f "$src_backup"
+    else as_root rm -f "$src_list"; fi
+    as_root apt-get update -q >&2 || true
+  fi
+  echo "setup.sh: apt-get update failed (suite '$suite' unknown to the mirror?)" >&2
+  exit 1
+}
 
 need_update=0
+src_backup=
 this_suite=$(. /etc/os-release; echo "${VERSION_CODENAME:-bookworm}")
 suite=${suite:-$this_suite}
 ensure_deb_src "$this_suite" "$suite"
@@ -105,7 +124,7 @@ have_sources_index() {
 }
 if [ ${#missing[@]} -gt 0 ] || [ "$need_update" = 1 ] || ! have_sources_index "$suite"; then
   log "apt-get update"
-  as_root apt-get update -q >&2
+  apt_update
 fi
 if [ ${#missing[@]} -gt 0 ]; then
   log "installing: ${missing[*]}"
@@ -146,6 +165,8 @@ jobs=${EPICELL_BUILD_JOBS:-$(nproc)}
 log "building LAMMPS $version into $prefix (10-20 minutes on 2 cores, niced)"
 work="$cache/src-$version"
 rm -rf "$work"; mkdir -p "$work"
+# let apt's sandbox user write the download (else apt warns and downloads as root)
+if [ "$(id -u)" = 0 ] && getent passwd _apt >/dev/null; then chown _apt "$work"; fi
 # For another suite's package apt may fail on one file (e.g. the .dsc) after it has
 # fetched, and checked against the Sources index, the orig tarball: that is enough, as
 # the build uses the upstream tree only.

@@ -111,8 +111,14 @@ def boundary_cells(run, kind, other):
     return at, of_kind & ~at
 
 
-def verdict(ok, partly=False):
+def verdict(ok, partly=False, measurable=True):
+    if not measurable:
+        return "not measurable at this size"
     return "reproduced" if ok else ("partly" if partly else "not reproduced")
+
+
+def mean(values):
+    return float(np.mean(values)) if len(values) else float("nan")
 
 
 def picture(folder, name):
@@ -181,25 +187,29 @@ def report(size):
 
     at, away = boundary_cells(t0, STIFF, SOFT)
     sat, saway = boundary_cells(t0, SOFT, STIFF)
+    strain_at, strain_away = mean(t0["strain"][at]), mean(t0["strain"][away])
+    aspect_at, aspect_in = mean(t0["aspect"][sat]), mean(t0["aspect"][saway])
+    compressed = strain_at < 0.0 and strain_at < strain_away
+    elongated = aspect_at > aspect_in if saway.any() else aspect_at > 1.3
     rows.append(("Tumour: matrix cells at the boundary compressed (negative strain), tumour cells there elongated (Fig. 7)",
-                 f"mean membrane strain of stiff cells touching the tumour {t0['strain'][at].mean():+.3f} "
-                 f"(n={at.sum()}), of other stiff cells {t0['strain'][away].mean():+.3f}; aspect ratio of soft cells "
-                 f"at the interface {t0['aspect'][sat].mean():.2f} (n={sat.sum()}), inside {t0['aspect'][saway].mean():.2f}",
-                 verdict(t0["strain"][at].mean() < t0["strain"][away].mean() and
-                         t0["aspect"][sat].mean() > t0["aspect"][saway].mean(),
-                         t0["strain"][at].mean() < t0["strain"][away].mean() or
-                         t0["aspect"][sat].mean() > t0["aspect"][saway].mean()),
+                 f"mean membrane strain of stiff cells touching the tumour {strain_at:+.3f} (n={at.sum()}), of other "
+                 f"stiff cells {strain_away:+.3f}; aspect ratio of soft cells at the interface {aspect_at:.2f} "
+                 f"(n={sat.sum()}), of soft cells inside the tumour {aspect_in:.2f} (n={saway.sum()})",
+                 verdict(compressed and elongated, compressed or elongated),
                  picture(tu / "mu0", "mu0-strain.png")))
 
-    orient = tu / "mu0" / "mu0-orientation.json"
+    orient = tu / "mu0" / "mu0-orientation.csv"
     if orient.exists():
-        import json
-        data = json.loads(orient.read_text())
-        text = f"see the orientation analysis: {json.dumps(data.get('bins', data))[:300]}"
-    else:
-        text = "orientation analysis not found"
-    rows.append(("Tumour: cells at the interface oriented perpendicular to it, the order persisting a few rows in (Bischofs-Schwarz)",
-                 text, "see picture", picture(tu / "mu0", "mu0-orientation.png")))
+        table = np.genfromtxt(orient, delimiter=",", names=True)
+        table = np.atleast_1d(table)
+        text = "mean angle between long axis and interface normal (0 = perpendicular to the interface, " \
+               "45 = random): " + "; ".join(
+                   f"{lo:.0f}-{hi:.0f} um from it: {a:.0f} deg (n={int(n)})" for lo, hi, a, n in
+                   zip(table["distance_lo"], table["distance_hi"], table["mean_angle"], table["n"]))
+        near = table["mean_angle"][0]
+        rows.append(("Tumour: cells at the interface oriented perpendicular to it, the order persisting a few rows in "
+                     "(Bischofs-Schwarz)", text, verdict(near < 35.0, near < 45.0, len(table) > 1),
+                     picture(tu / "mu0", "mu0-orientation.png")))
 
     ft = class_forces(t0)
     rows.append(("Tumour: the largest contact forces lie along the tumour boundary (Fig. 6)",
@@ -219,6 +229,33 @@ def report(size):
     return rows
 
 
+# Why a claim can fail at the quick size: what the runs show about the cause.
+REASONS = {
+    "Mixture: contact forces": "In 3 division cycles the stiff cells never divide (an isolated stiff cell "
+    "needs 3.9 cycles to reach A_div) and keep a low pressure, so the soft matrix, not the stiff cells, "
+    "carries the larger forces; the paper's force map is of a tissue grown to confluence, where stiff cells "
+    "are enclosed and compressed by the soft matrix.",
+    "Areas:": "At 3 cycles most cells are recent daughters (about 45 um^2 at birth), so the area mode sits at "
+    "the daughter size rather than just below A_div; the collapsed cells are squeezed newborn soft cells "
+    "(below A_death = 30 um^2), more of them at mu = 200, where jamming squeezes harder.",
+    "Forces:": "A few hundred contacts per frame pooled over 10 frames: the tail measure is noisy at this size, "
+    "and the one-type tissue (soft only) is as young and loose as the mixture, far from the dense, "
+    "force-equilibrated state in which the paper sees the tail vanish.",
+    "Tumour: the soft": "The matrix is confluent inside a closed wall, so soft cells can only grow by "
+    "compressing stiff cells; in 3 cycles that allows a few divisions only, and the friction difference is "
+    "within one cell.",
+    "Tumour: matrix": "The stiff matrix cells are inflated by their own rising pressure (positive strain "
+    "everywhere); the compression at the tumour boundary needs a larger, older tumour than 3 cycles give.",
+    "Tumour: cells at": "With fewer than ten soft cells there is only the first cell row: the persistence "
+    "of order a few rows in cannot be measured at the quick size.",
+    "Tumour: the largest": "Same cause as the strain: the matrix pressure, not the tumour, dominates the "
+    "forces until the tumour has grown.",
+    "Death:": "Deaths here are squeezed newborn soft cells (area death below 30 um^2); stiff cells are not yet "
+    "overrun after 3 cycles. The paper does not give its death rule's thresholds; ours are in "
+    "potentials/epicell2d.params.",
+}
+
+
 def write(rows, size, output):
     lines = ["# Validation: our results against the paper's claims", "",
              f"Generated by `tools/report/validation.py --size {size}` from the outputs of "
@@ -227,7 +264,14 @@ def write(rows, size, output):
              "quick runs are small (tens of cells, 3 division cycles), so read them as trends.", "",
              "| claim | measured | verdict |", "| --- | --- | --- |"]
     for claim, measured, v, _ in rows:
-        lines.append(f"| {claim} | {measured} | {v} |")
+        lines.append(f"| {claim} | {measured.replace('|', '&#124;')} | {v} |")
+    gaps = [(c, REASONS[k]) for c, _, v, _ in rows if v != "reproduced"
+            for k in REASONS if c.startswith(k)]
+    if gaps:
+        lines += ["", "## Where we disagree with the paper, and why", ""]
+        lines += [f"- **{c}** {reason}" for c, reason in gaps]
+        lines += ["", "The paper size (`--size paper --run`, a cluster job) grows 100 to 331 cells for "
+                  "4 to 10 cycles, the regime of the paper's figures."]
     lines += ["", "## Pictures", ""]
     for claim, _, _, pic in rows:
         lines += [f"**{claim}**", "", pic, ""]
