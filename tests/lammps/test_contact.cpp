@@ -300,3 +300,19 @@ INSTANTIATE_TEST_SUITE_P(StiffSoftPairs, Squeeze,
                            return std::string(c.K1 > 2000 ? "stiff" : "soft") + "_" +
                                (c.K2 > 2000 ? "stiff" : "soft");
                          });
+
+// compute pair/local reads single(): its energies add up to the pair energy and its
+// forces are the conservative pair forces.
+TEST(Contact, ComputePairLocalAgreesWithThePairEnergy)
+{
+  LammpsSession s;
+  two_cells(s, 0.35, 4000, 1000, 60, 20, 0.0);
+  jiggle(s, 0.05, 4);
+  s.cmd("compute pl all pair/local eng force dist");
+  s.cmd("compute sum all reduce sum c_pl[1]");
+  s.cmd("thermo_style custom step epair c_sum");
+  s.cmd("run 0 post no");
+  const double epair = s.thermo("epair");
+  ASSERT_GT(std::fabs(epair), 1.0) << "the cells should touch";
+  EXPECT_NEAR(s.compute_value("sum", 0), epair, 1e-10 * std::fabs(epair));
+}
