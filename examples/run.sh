@@ -35,7 +35,7 @@ tissue_pictures() {    # $1: tag for file names
   # the last 10 frames pool enough contacts for the fits at the quick size
   analyse forces contacts.dump.gz --dump beads.dump.gz --frame=-10: -o "$1-forces.png"
   analyse growth --log log.lammps --columns 'f_div[6]' 'f_div[8]' --labels stiff soft \
-    --time-column v_time -o "$1-growth.png" > /dev/null
+    --time-column Step --dt 0.005 -o "$1-growth.png" > /dev/null
 }
 
 case "$scene" in
