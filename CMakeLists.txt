@@ -3,7 +3,7 @@
 #   cmake -S . -B build -D LAMMPS_SOURCE_DIR=/path/to/lammps/src   (plugin convention)
 #   cmake --build build && ctest --test-dir build
 #
-# tools/build/setup.sh builds a matching LAMMPS from Debian's source package; its
+# tools/setup/setup.sh builds a matching LAMMPS from Debian's source package; its
 # prefix holds src/ (headers), lib/liblammps.so (for the in-process tests) and bin/lmp.
 cmake_minimum_required(VERSION 3.16)
 project(EpiCell2D VERSION 0.1 LANGUAGES CXX)
@@ -22,7 +22,7 @@ endif()
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS src/ folder whose headers the plugin is built against")
 if(NOT LAMMPS_SOURCE_DIR OR NOT EXISTS "${LAMMPS_SOURCE_DIR}/lammps.h")
   message(FATAL_ERROR "Set -D LAMMPS_SOURCE_DIR=<lammps>/src (found no lammps.h in "
-    "'${LAMMPS_SOURCE_DIR}'); tools/build/setup.sh --print-prefix builds one: use <prefix>/src")
+    "'${LAMMPS_SOURCE_DIR}'); tools/setup/setup.sh --print-prefix builds one: use <prefix>/src")
 endif()
 get_filename_component(LAMMPS_PREFIX "${LAMMPS_SOURCE_DIR}/.." ABSOLUTE)
 

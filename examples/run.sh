@@ -12,7 +12,7 @@ size=${2:-quick}
 ranks=${3:-$(nproc)}
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
-read -r lmp plugin < <(bash "$root/tools/build/plugin.sh")
+read -r lmp plugin < <(bash "$root/tools/setup/plugin.sh")
 cells() { "$py" "$root/tools/epicell-cells" "$@" 2>/dev/null; }
 analyse() { "$py" "$root/tools/epicell-analyse" "$@"; }
 lammps() {

@@ -4,7 +4,7 @@
 #   EPICELL_BUILD  build folder (default: build/ in the repository)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-prefix=$(bash "$root/tools/build/setup.sh" --print-prefix)
+prefix=$(bash "$root/tools/setup/setup.sh" --print-prefix)
 build=${EPICELL_BUILD:-$root/build}
 cmake -S "$root" -B "$build" -D LAMMPS_SOURCE_DIR="$prefix/src" -D CMAKE_BUILD_TYPE=Release >&2
 cmake --build "$build" -j"$(nproc)" >&2

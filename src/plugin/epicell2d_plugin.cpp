@@ -24,15 +24,19 @@ template <class Style> void *make_style(void *lmp)
   return new Style(static_cast<LAMMPS *>(lmp));
 }
 
-template <class Style> void *make_fix(void *lmp, int narg, char **arg)
+template <class Style> void *make_command_style(void *lmp, int narg, char **arg)
 {
   return new Style(static_cast<LAMMPS *>(lmp), narg, arg);
 }
 
-// computes take the same (lmp, narg, arg) arguments as fixes
-template <class Style> void *make_compute(void *lmp, int narg, char **arg)
+template <class Style> lammpsplugin_factory1 *factory1()
 {
-  return make_fix<Style>(lmp, narg, arg);
+  return reinterpret_cast<lammpsplugin_factory1 *>(&make_style<Style>);
+}
+
+template <class Style> lammpsplugin_factory2 *factory2()
+{
+  return reinterpret_cast<lammpsplugin_factory2 *>(&make_command_style<Style>);
 }
 
 // A plugin built for other integer sizes than its host corrupts memory silently:
@@ -53,50 +57,43 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                     "this LAMMPS; rebuild the plugin with the host's -D LAMMPS_SIZES=...\n");
     return;
   }
+  struct Entry {
+    const char *style, *name, *info;
+    lammpsplugin_factory1 *v1;    // pair and bond styles: (lmp)
+    lammpsplugin_factory2 *v2;    // fixes and computes: (lmp, narg, arg)
+  };
+  const Entry entries[] = {
+      {"bond", "epicell/membrane", "EpiCell2D membrane spring (harmonic, K or membrane modulus)",
+       factory1<BondEpiCellMembrane>(), nullptr},
+      {"pair", "epicell/contact", "EpiCell2D cell-cell repulsion, adhesion and tangential friction",
+       factory1<PairEpiCellContact>(), nullptr},
+      {"compute", "epicell/cell",
+       "EpiCell2D per-cell values: area, shape, pressure, contacts, lineage", nullptr,
+       factory2<ComputeEpiCellCell>()},
+      {"compute", "epicell/contact",
+       "EpiCell2D cell-cell contact forces, one row per pair of cells in contact", nullptr,
+       factory2<ComputeEpiCellContact>()},
+      {"compute", "epicell/strain", "EpiCell2D membrane strain per ring bond and per bead",
+       nullptr, factory2<ComputeEpiCellStrain>()},
+      {"fix", "epicell/pressure", "EpiCell2D internal growth pressure of ring cells", nullptr,
+       factory2<FixEpiCellPressure>()},
+      {"fix", "epicell/divide", "EpiCell2D division, death and topology insertion of ring cells",
+       nullptr, factory2<FixEpiCellDivide>()},
+  };
+
   auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
-  lammpsplugin_t plugin;
-  plugin.version = LAMMPS_VERSION;
-  plugin.author = "EpiCell2D developers";
-  plugin.handle = handle;
-
-  plugin.style = "bond";
-  plugin.name = "epicell/membrane";
-  plugin.info = "EpiCell2D membrane spring (harmonic, K or membrane modulus)";
-  plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&make_style<BondEpiCellMembrane>);
-  register_plugin(&plugin, lmp);
-
-  plugin.style = "pair";
-  plugin.name = "epicell/contact";
-  plugin.info = "EpiCell2D cell-cell repulsion, adhesion and tangential friction";
-  plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&make_style<PairEpiCellContact>);
-  register_plugin(&plugin, lmp);
-
-  plugin.style = "compute";
-  plugin.name = "epicell/cell";
-  plugin.info = "EpiCell2D per-cell values: area, shape, pressure, contacts, lineage";
-  plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&make_compute<ComputeEpiCellCell>);
-  register_plugin(&plugin, lmp);
-
-  plugin.name = "epicell/contact";
-  plugin.info = "EpiCell2D cell-cell contact forces, one row per pair of cells in contact";
-  plugin.creator.v2 =
-      reinterpret_cast<lammpsplugin_factory2 *>(&make_compute<ComputeEpiCellContact>);
-  register_plugin(&plugin, lmp);
-
-  plugin.name = "epicell/strain";
-  plugin.info = "EpiCell2D membrane strain per ring bond and per bead";
-  plugin.creator.v2 =
-      reinterpret_cast<lammpsplugin_factory2 *>(&make_compute<ComputeEpiCellStrain>);
-  register_plugin(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "epicell/pressure";
-  plugin.info = "EpiCell2D internal growth pressure of ring cells";
-  plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&make_fix<FixEpiCellPressure>);
-  register_plugin(&plugin, lmp);
-
-  plugin.name = "epicell/divide";
-  plugin.info = "EpiCell2D division, death and topology insertion of ring cells";
-  plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&make_fix<FixEpiCellDivide>);
-  register_plugin(&plugin, lmp);
+  for (const Entry &e : entries) {
+    lammpsplugin_t plugin;
+    plugin.version = LAMMPS_VERSION;
+    plugin.author = "EpiCell2D developers";
+    plugin.handle = handle;
+    plugin.style = e.style;
+    plugin.name = e.name;
+    plugin.info = e.info;
+    if (e.v1)
+      plugin.creator.v1 = e.v1;
+    else
+      plugin.creator.v2 = e.v2;
+    register_plugin(&plugin, lmp);
+  }
 }

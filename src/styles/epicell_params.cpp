@@ -75,4 +75,15 @@ int parse_file_keyword(LAMMPS *lmp, int narg, char **arg, int iarg, const std::s
   return 2 + ntypes;
 }
 
+int first_unset_type(LAMMPS *lmp, int groupbit, const std::vector<int> &typeset)
+{
+  int missing = 0;
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    if ((lmp->atom->mask[i] & groupbit) && !typeset[lmp->atom->type[i]])
+      missing = lmp->atom->type[i];
+  int any;
+  MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, lmp->world);
+  return any;
+}
+
 }    // namespace EpiCell

@@ -29,6 +29,10 @@ int parse_file_keyword(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg, int iarg,
                        const std::string &command,
                        const std::function<void(int, const ParamFile &, const std::string &)> &set);
 
+// The first atom type of a bead in `groupbit` whose `typeset` entry is 0 (0 if none),
+// over all ranks: a type the command was given no values for. Collective.
+int first_unset_type(LAMMPS_NS::LAMMPS *lmp, int groupbit, const std::vector<int> &typeset);
+
 }    // namespace EpiCell
 
 #endif

@@ -338,12 +338,7 @@ void FixEpiCellDivide::init()
     error->all(FLERR, "{}: 'pressure {}' is not a fix epicell/pressure", cmd, pressure_id);
   pressure = static_cast<FixEpiCellPressure *>(f);
 
-  int missing = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && !typeset[atom->type[i]]) missing = atom->type[i];
-  int any;
-  MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any)
+  if (const int any = EpiCell::first_unset_type(lmp, groupbit, typeset))
     error->all(FLERR, "{}: atom type {} is in the group but has no division area; add 'type {} "
                "Adiv Adeath Pdeath dwell' or name it in 'file'", cmd, any, any);
 

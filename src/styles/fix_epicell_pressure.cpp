@@ -103,12 +103,7 @@ int FixEpiCellPressure::setmask()
 
 void FixEpiCellPressure::init()
 {
-  int missing = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && !typeset[atom->type[i]]) missing = atom->type[i];
-  int any;
-  MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any)
+  if (const int any = EpiCell::first_unset_type(lmp, groupbit, typeset))
     error->all(FLERR, "{}: atom type {} is in group {} but has no growth law; add 'type {} P0 "
                "Pmax rate' or name it in 'file'", cmd, any, group->names[igroup], any);
 }

@@ -95,7 +95,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if not args.lmp or not args.plugin:
         ap.error("give --lmp and --plugin (or set EPICELL_LMP, EPICELL_PLUGIN; "
-                 "`bash tools/build/plugin.sh` prints both)")
+                 "`bash tools/setup/plugin.sh` prints both)")
 
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)

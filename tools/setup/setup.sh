@@ -2,7 +2,7 @@
 # Installs every Debian package the project needs and builds a LAMMPS with the
 # PLUGIN package from Debian's own source package, cached outside the repository.
 #
-# usage: tools/build/setup.sh [--print-prefix]
+# usage: tools/setup/setup.sh [--print-prefix]
 #   EPICELL_CACHE  cache folder (default /var/cache/epicell2d); the LAMMPS build goes to
 #                  $EPICELL_CACHE/lammps-<debian version>, reused when it is complete.
 #   EPICELL_LAMMPS_SUITE  Debian suite whose source package to build (default: this
