@@ -9,6 +9,9 @@
 #include "pair.h"
 #include "geometry/ring_geometry.h"
 
+#include "compat/epicell_compat.h"
+#include "compute.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -309,10 +312,13 @@ TEST(Contact, ComputePairLocalAgreesWithThePairEnergy)
   two_cells(s, 0.35, 4000, 1000, 60, 20, 0.0);
   jiggle(s, 0.05, 4);
   s.cmd("compute pl all pair/local eng force dist");
-  s.cmd("compute sum all reduce sum c_pl[1]");
-  s.cmd("thermo_style custom step epair c_sum");
   s.cmd("run 0 post no");
   const double epair = s.thermo("epair");
   ASSERT_GT(std::fabs(epair), 1.0) << "the cells should touch";
-  EXPECT_NEAR(s.compute_value("sum", 0), epair, 1e-10 * std::fabs(epair));
+  // summed here: compute reduce takes local input only on newer LAMMPS versions
+  auto *pl = EpiCell::find_compute(s.lmp()->modify, "pl");
+  pl->compute_local();
+  double sum = 0.0;
+  for (int k = 0; k < pl->size_local_rows; k++) sum += pl->array_local[k][0];
+  EXPECT_NEAR(sum, epair, 1e-10 * std::fabs(epair));
 }
