@@ -33,7 +33,8 @@ tissue_pictures() {    # $1: tag for file names
     --label 'mean contact force (nN)' --mark-type 1 -o "$1-force.png" > /dev/null
   analyse areas beads.dump.gz --alive 'c_cell[3]' -o "$1-areas.png"
   # the last 10 frames pool enough contacts for the fits at the quick size
-  analyse forces contacts.dump.gz --dump beads.dump.gz --frame=-10: -o "$1-forces.png"
+  # contacts with collapsed, interpenetrating dead cells reach thousands of nN: counted, left out
+  analyse forces contacts.dump.gz --dump beads.dump.gz --frame=-10: --max-force 600 -o "$1-forces.png"
   analyse growth --log log.lammps --columns 'f_div[6]' 'f_div[8]' --labels stiff soft \
     --time-column Step --dt 0.005 -o "$1-growth.png" > /dev/null
 }
@@ -56,14 +57,14 @@ case "$scene" in
     done
     ;;
   mixture)
-    if [ "$size" = paper ]; then n=100 r=64 cycles=6; else n=24 r=34 cycles=3; fi
+    if [ "$size" = paper ]; then n=100 r=64 cycles=6; else n=24 r=34 cycles=5; fi
     cells data --layout random --count $n --fraction-soft 0.5 --region disc:$r \
       --box -300 300 -300 300 --seed 4 -o cells.data
     lammps "$here/mixture/in.mixture" -var data cells.data -var cycles $cycles -log log.lammps
     tissue_pictures mixture
     ;;
   friction)
-    if [ "$size" = paper ]; then n=100 r=64 cycles=10; else n=24 r=34 cycles=3; fi
+    if [ "$size" = paper ]; then n=100 r=64 cycles=10; else n=24 r=34 cycles=5; fi
     cells data --layout random --count $n --fraction-soft 0.5 --region disc:$r \
       --box -300 300 -300 300 --seed 4 -o cells.data
     for mu in 0 200; do
@@ -80,7 +81,7 @@ case "$scene" in
     ;;
   tumour)
     # the circular wall closes 1.3 um outside the hexagonal patch
-    if [ "$size" = paper ]; then n=331 k=7 half=90 arena=84.5 cycles=4; else n=61 k=4 half=45 arena=38.5 cycles=3; fi
+    if [ "$size" = paper ]; then n=331 k=7 half=90 arena=84.5 cycles=6; else n=61 k=4 half=45 arena=38.5 cycles=5; fi
     cells data --layout cluster --count $n --cluster $k --min-gap 0.3 \
       --box -$half $half -$half $half -o cells.data
     for mu in 0 200; do

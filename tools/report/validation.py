@@ -20,6 +20,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 from epicell2d import dumps  # noqa: E402
 
 STIFF, SOFT = 1, 2
+MAX_FORCE = 600.0    # nN
 CELL = {"id": "c_cell[1]", "type": "c_cell[2]", "alive": "c_cell[3]", "area": "c_cell[4]",
         "aspect": "c_cell[12]", "strain": "c_cell[13]", "fmean": "c_cell[16]"}
 CONTACT = {"a": "c_contact[1]", "b": "c_contact[2]", "fmag": "c_contact[5]"}
@@ -43,8 +44,11 @@ def load(folder):
     run["xy"] = np.column_stack([beads["xu"], beads["yu"]])
     run["thermo"] = thermo
     # the last 10 frames pool enough contacts for distribution shapes at the quick size
-    run["fpool"] = np.concatenate([np.asarray(f.columns[CONTACT["fmag"]])
-                                   for f in dumps.read_local(folder / "contacts.dump.gz", slice(-10, None))])
+    pool = np.concatenate([np.asarray(f.columns[CONTACT["fmag"]])
+                           for f in dumps.read_local(folder / "contacts.dump.gz", slice(-10, None))])
+    # as the pictures (examples/run.sh): contacts with collapsed, interpenetrating dead cells
+    # reach thousands of nN and are left out of the distribution's shape
+    run["fpool"] = pool[pool <= MAX_FORCE]
     types = dict(zip(run["id"].astype(int), run["type"].astype(int)))
     run["ta"] = np.array([types.get(int(a), 0) for a in run["a"]])
     run["tb"] = np.array([types.get(int(b), 0) for b in run["b"]])
@@ -182,7 +186,7 @@ def report(size):
     e_mix, e_one = tail_excess(mu0["fpool"]), tail_excess(soft_only["fpool"])
     rows.append(("Forces: P(F) has a Gaussian core and an exponential tail; the tail vanishes in a one-type tissue (Figs. 4b, 6)",
                  f"share of contacts beyond mean + 2 sd (Gaussian 2.3%, exponential 5%): mixture {100 * e_mix:.1f}% "
-                 f"(n={len(mu0['fpool'])}, last 10 frames), soft only {100 * e_one:.1f}% (n={len(soft_only['fpool'])})",
+                 f"(n={len(mu0['fpool'])}, last 10 frames, F <= {MAX_FORCE:g} nN), soft only {100 * e_one:.1f}% (n={len(soft_only['fpool'])})",
                  verdict(e_mix > e_one and e_one < 0.035, e_mix > e_one),
                  picture(fr / "mu0", "mu0-forces.png")))
 
@@ -233,44 +237,48 @@ def report(size):
                  "dead (stiff, soft): " + "; ".join(f"{k}: {v}" for k, v in dead.items()),
                  verdict(any(v[0] > 0 for v in dead.values()), any(sum(v) > 0 for v in dead.values())),
                  picture(fr / "mu0", "mu0-types.png")))
-    return rows
+    return rows, mu0["thermo"]["Step"][-1] * 0.005 / CYCLE_US
 
 
 # Why a claim can fail at the quick size: what the runs show about the cause.
 REASONS = {
-    "Mixture: contact forces": "In 3 division cycles the stiff cells never divide (an isolated stiff cell "
-    "needs 3.9 cycles to reach A_div) and keep a low pressure, so the soft matrix, not the stiff cells, "
-    "carries the larger forces; the paper's force map is of a tissue grown to confluence, where stiff cells "
-    "are enclosed and compressed by the soft matrix.",
-    "Areas:": "At 3 cycles most cells are recent daughters (about 45 um^2 at birth), so the area mode sits at "
-    "the daughter size rather than just below A_div; the collapsed cells are squeezed newborn soft cells "
-    "(below A_death = 30 um^2), more of them at mu = 200, where jamming squeezes harder.",
-    "Forces:": "A few hundred contacts per frame pooled over 10 frames: the tail measure is noisy at this size, "
-    "and the one-type tissue (soft only) is as young and loose as the mixture, far from the dense, "
-    "force-equilibrated state in which the paper sees the tail vanish.",
-    "Tumour: the soft": "The matrix is confluent inside a closed wall and its stiff cells, whose pressure has "
-    "risen to about 66 nN/um after 3 cycles without any of them dividing (they need about 96), squeeze the "
-    "soft daughters (born at P0 = 0 with about 45 um^2) below A_death = 30 um^2: at this size every soft "
-    "division is followed by a death, at both frictions. The paper's tumour grows in a matrix whose cells "
-    "divide and restart at low pressure, a later stage than 3 cycles reach.",
+    "Mixture: contact forces": "Our open tissue is compressed from its own growth: contact forces rise "
+    "toward its centre, whatever the cell type, and the stiff cells (which divide only after about four "
+    "cycles, at P = 96 nN/um) are still few and young; the paper's force map is of an older tissue in "
+    "which the soft matrix has enclosed and compressed the stiff cells.",
+    "Areas:": "The growing tissue is dense: most cells are compressed daughters of 40-60 um^2 and few are "
+    "free to reach A_div, so the mode sits well below 100 um^2. Cells below 35 um^2 are squeezed cells "
+    "and the collapsed dead ones (A_death = 20 um^2); there are more of them at mu = 200, where jamming "
+    "squeezes harder, while the paper has more collapsed cells at mu = 0.",
+    "Forces:": "Both tissues are far from the force-equilibrated state of the paper's figures: the tail "
+    "measure is small in both, and larger in the one-type tissue, which has grown further (all its cells "
+    "divide fast), so its centre is more compressed.",
+    "Tumour: the soft": "The matrix is confluent inside a closed wall and its stiff cells, whose pressure "
+    "rises to about 94 nN/um without any of them dividing yet (they need about 96), squeeze the soft "
+    "daughters (born at P0 = 0): the few soft divisions are matched by deaths at both frictions. The "
+    "paper's tumour grows in a matrix whose cells divide and restart at low pressure, a later stage.",
     "Tumour: matrix": "The stiff matrix cells are inflated by their own rising pressure (positive strain "
     "everywhere) and the tumour has not grown (see above), so nothing compresses the matrix at its boundary.",
     "Tumour: cells at": "With fewer than ten soft cells there is only the first cell row: the persistence "
     "of order a few rows in cannot be measured at the quick size.",
     "Tumour: the largest": "Same cause as the strain: the matrix pressure, not the tumour, dominates the "
     "forces until the tumour has grown.",
-    "Death:": "Deaths here are squeezed newborn soft cells (area death below 30 um^2); stiff cells are not yet "
-    "overrun after 3 cycles. The paper does not give its death rule's thresholds; ours are in "
+    "Death:": "Deaths here are squeezed soft cells collapsing below A_death = 20 um^2; no stiff cell has "
+    "been overrun in these runs. The paper does not give its death rule's thresholds; ours are in "
     "potentials/epicell2d.params.",
 }
 
 
-def write(rows, size, output):
+CYCLE_US = 985.0    # an isolated soft cell's division cycle (examples/README.md)
+
+
+def write(rows, size, output, cycles):
     lines = ["# Validation: our results against the paper's claims", "",
              f"Generated by `tools/report/validation.py --size {size}` from the outputs of "
-             f"`examples/run.sh friction {size}` and `examples/run.sh tumour {size}`. "
+             f"`examples/run.sh friction {size}` and `examples/run.sh tumour {size}`: "
+             f"{cycles:.1f} division cycles ({cycles * CYCLE_US:.0f} us). "
              "Verdicts are mechanical tests of each claim on these runs (the code is in the script); "
-             "quick runs are small (tens of cells, 3 division cycles), so read them as trends.", "",
+             "quick runs are small (tens to hundreds of cells), so read them as trends.", "",
              "| claim | measured | verdict |", "| --- | --- | --- |"]
     for claim, measured, v, _ in rows:
         lines.append(f"| {claim} | {measured.replace('|', '&#124;')} | {v} |")
@@ -296,8 +304,8 @@ def main(argv=None):
     if args.run:
         for scene in ("friction", "tumour"):
             subprocess.run(["bash", str(ROOT / "examples" / "run.sh"), scene, args.size], check=True)
-    rows = report(args.size)
-    write(rows, args.size, args.output)
+    rows, cycles = report(args.size)
+    write(rows, args.size, args.output, cycles)
     for claim, measured, v, _ in rows:
         print(f"[{v}] {claim}\n    {measured}")
 
