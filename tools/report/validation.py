@@ -250,9 +250,9 @@ REASONS = {
     "free to reach A_div, so the mode sits well below 100 um^2. Cells below 35 um^2 are squeezed cells "
     "and the collapsed dead ones (A_death = 20 um^2); there are more of them at mu = 200, where jamming "
     "squeezes harder, while the paper has more collapsed cells at mu = 0.",
-    "Forces:": "Both tissues are far from the force-equilibrated state of the paper's figures: the tail "
-    "measure is small in both, and larger in the one-type tissue, which has grown further (all its cells "
-    "divide fast), so its centre is more compressed.",
+    "Forces:": "Both tissues show the Gaussian core and the exponential tail (see the picture), but the "
+    "one-type tissue keeps its tail: it is still growing and compressed toward its centre, far from the "
+    "force-equilibrated dense state in which the paper sees the tail vanish.",
     "Tumour: the soft": "The matrix is confluent inside a closed wall and its stiff cells, whose pressure "
     "rises to about 94 nN/um without any of them dividing yet (they need about 96), squeeze the soft "
     "daughters (born at P0 = 0): the few soft divisions are matched by deaths at both frictions. The "
