@@ -139,8 +139,10 @@ void FixEpiCellPressure::apply_forces(int vflag)
   imageint *image = atom->image;
   const int nlocal = atom->nlocal;
 
-  energy_local = 0.0;
-  area_local = 0.0;
+  // Unwrapping inlined (Domain::unmap is an out-of-line call per bead) and the sums kept
+  // in locals, so the loop carries no dependency through memory.
+  const double *h = domain->h;
+  double energy = 0.0, area = 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (!std::isfinite(x[i][0]) || !std::isfinite(x[i][1]))
@@ -156,17 +158,23 @@ void FixEpiCellPressure::apply_forces(int vflag)
 
     // A = sum_i xu_i x d_i / 2 over the ring, with d_i the closest-image bond vector:
     // this bead's share, in unwrapped coordinates, so that shares add up across ranks.
-    double xu[3];
-    domain->unmap(x[i], image[i], xu);
-    const double share = 0.5 * (xu[0] * (x[in][1] - x[i][1]) - xu[1] * (x[in][0] - x[i][0]));
-    area_local += share;
-    energy_local -= p * share;
+    const imageint img = image[i];
+    const int xbox = (img & IMGMASK) - IMGMAX;
+    const int ybox = (img >> IMGBITS & IMGMASK) - IMGMAX;
+    const int zbox = (img >> IMG2BITS) - IMGMAX;
+    const double xu0 = x[i][0] + h[0] * xbox + h[5] * ybox + h[4] * zbox;
+    const double xu1 = x[i][1] + h[1] * ybox + h[3] * zbox;
+    const double share = 0.5 * (xu0 * (x[in][1] - x[i][1]) - xu1 * (x[in][0] - x[i][0]));
+    area += share;
+    energy -= p * share;
 
     if (evflag) {
-      double v[6] = {fx * xu[0], fy * xu[1], 0.0, fx * xu[1], 0.0, 0.0};
+      double v[6] = {fx * xu0, fy * xu1, 0.0, fx * xu1, 0.0, 0.0};
       v_tally(i, v);
     }
   }
+  energy_local = energy;
+  area_local = area;
   vector_step = -1;
 }
 
