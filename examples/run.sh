@@ -3,7 +3,8 @@
 #   examples/run.sh SCENE [quick|paper] [ranks]
 #   SCENE: single-cell two-cells mixture friction tumour
 # Output goes to examples/SCENE/out/SIZE/ (quick: minutes on 2 cores; paper: the cell
-# counts of the paper's figures, hours to days: run it on a cluster).
+# counts of the paper's figures, hours on 2 cores: better on a cluster). The size goes to
+# the input scripts as -var size; they read the cells from examples/data/.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -19,7 +20,7 @@ lammps() {
   local input=$1; shift
   mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$lmp" -in "$input" \
     -var plugin "$plugin" -var params "$root/potentials/epicell2d.params" \
-    -var common "$here/common" -screen none "$@"
+    -var common "$here/common" -var data_dir "$here/data" -var size "$size" -screen none "$@"
 }
 out=$here/$scene/out/$size
 mkdir -p "$out"
@@ -56,38 +57,26 @@ case "$scene" in
       analyse snapshot "$pair.dump" -o "$pair.png" > /dev/null
     done
     ;;
-  mixture)
-    if [ "$size" = paper ]; then n=100 r=64 cycles=6; else n=24 r=34 cycles=5; fi
-    cells data --layout random --count $n --fraction-soft 0.5 --region disc:$r \
-      --box -300 300 -300 300 --seed 4 -o cells.data
-    lammps "$here/mixture/in.mixture" -var data cells.data -var cycles $cycles -log log.lammps
+  mixture)     # quick: 24 cells, 5 cycles; paper: 100 cells, 6 cycles (in.mixture)
+    lammps "$here/mixture/in.mixture" -log log.lammps
     tissue_pictures mixture
     ;;
-  friction)
-    if [ "$size" = paper ]; then n=100 r=64 cycles=10; else n=24 r=34 cycles=5; fi
-    cells data --layout random --count $n --fraction-soft 0.5 --region disc:$r \
-      --box -300 300 -300 300 --seed 4 -o cells.data
+  friction)    # quick: 24 cells, 5 cycles; paper: 100 cells, 10 cycles (in.friction)
     for mu in 0 200; do
       mkdir -p "mu$mu"
-      (cd "mu$mu" && lammps "$here/friction/in.friction" -var data ../cells.data \
-        -var mu $mu -var cycles $cycles -log log.lammps && tissue_pictures "mu$mu")
+      (cd "mu$mu" && lammps "$here/friction/in.friction" -var mu $mu -log log.lammps &&
+        tissue_pictures "mu$mu")
     done
     # the same cells all soft: a one-type tissue, for the force distribution's tail
-    cells data --layout random --count $n --fraction-soft 1.0 --region disc:$r \
-      --box -300 300 -300 300 --seed 4 -o soft-only.data
     mkdir -p soft-only
-    (cd soft-only && lammps "$here/friction/in.friction" -var data ../soft-only.data \
-      -var mu 0 -var cycles $cycles -log log.lammps && tissue_pictures soft-only)
+    (cd soft-only && lammps "$here/friction/in.friction" -var tissue soft -var mu 0 \
+      -log log.lammps && tissue_pictures soft-only)
     ;;
-  tumour)
-    # the circular wall closes 1.3 um outside the hexagonal patch
-    if [ "$size" = paper ]; then n=331 k=7 half=90 arena=84.5 cycles=6; else n=61 k=4 half=45 arena=38.5 cycles=5; fi
-    cells data --layout cluster --count $n --cluster $k --min-gap 0.3 \
-      --box -$half $half -$half $half -o cells.data
+  tumour)      # quick: 61 cells (4 soft), 5 cycles; paper: 331 (7 soft), 6 (in.tumour)
     for mu in 0 200; do
       mkdir -p "mu$mu"
-      (cd "mu$mu" && lammps "$here/tumour/in.tumour" -var data ../cells.data \
-        -var mu $mu -var cycles $cycles -var arena $arena -log log.lammps && tissue_pictures "mu$mu" &&
+      (cd "mu$mu" && lammps "$here/tumour/in.tumour" -var mu $mu -log log.lammps &&
+        tissue_pictures "mu$mu" &&
         analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
           --label 'membrane strain' -o "mu$mu-strain.png" > /dev/null &&
         analyse orientation beads.dump.gz --type 2 -o "mu$mu-orientation.png")

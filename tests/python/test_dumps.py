@@ -4,6 +4,7 @@ and the thermo tables of log files. Synthetic files are written in LAMMPS's
 own layout, rings known exactly, so what is read back can be compared."""
 
 import gzip
+import zlib
 
 import numpy as np
 import pytest
@@ -123,10 +124,24 @@ def test_bad_selection_is_refused():
         dumps.parse_selection("first")
 
 
-@pytest.mark.parametrize("cut", ["rows", "header"])
+@pytest.mark.parametrize("cut", ["rows", "header", "gzip"])
 def test_truncated_last_frame_is_dropped(tmp_path, capsys, cut):
     """A simulation still writing its last frame: cut among its rows, or
     right after its TIMESTEP line."""
+    if cut == "gzip":  # a run stopped by an error: the gzip stream has no end
+        path = tmp_path / "stopped.dump.gz"
+        synthetic.write_dump(path, frames())
+        whole = gzip.decompress(path.read_bytes())
+        last = whole.rindex(b"ITEM: TIMESTEP")
+        packed = gzip.compress(whole, mtime=0)
+        # the shortest prefix of the stream that unpacks into the last frame's rows
+        cut = next(k for k in range(len(packed))
+                   if len(zlib.decompressobj(31).decompress(packed[:k])) > last + 200)
+        assert last + 200 < len(whole)
+        path.write_bytes(packed[:cut])
+        assert [f.timestep for f in dumps.read_dump(path)] == [0, 500]
+        assert "incomplete; dropped" in capsys.readouterr().err
+        return
     path = tmp_path / "running.dump"
     synthetic.write_dump(path, frames())
     text = path.read_text()

@@ -102,7 +102,8 @@ def progress_bar(label, width=30, stream=None):
 def _raw_frames(path, progress=False):
     """Frames as text: dicts with the header items and ``names``/``rows``
     (the data lines, unparsed). A truncated last frame, as a running
-    simulation leaves, is dropped with a warning."""
+    simulation leaves (or one that stopped on an error, leaving a gzip
+    stream without its end), is dropped with a warning."""
     text, raw = _open(path)
     total = max(os.path.getsize(path), 1)
     update, finish = progress_bar(Path(path).name) if progress else (None, None)
@@ -127,7 +128,7 @@ def _raw_frames(path, progress=False):
                 item["box"] = parse_box(words[2:], [next(lines) for _ in range(3)])
             elif words[0] in ("ATOMS", "ENTRIES"):
                 rows = list(itertools.islice(lines, count))
-                if len(rows) < count:
+                if len(rows) < count or (rows and not rows[-1].endswith("\n")):
                     raise StopIteration
                 item.update(kind="atoms" if words[0] == "ATOMS" else "entries", names=words[1:],
                             rows=rows, index=index)
@@ -137,7 +138,7 @@ def _raw_frames(path, progress=False):
                 item, count, index = {}, 0, index + 1
             else:
                 raise ValueError(f"{path}: unknown dump item {' '.join(words)!r}")
-    except StopIteration:  # the file ended inside a frame
+    except (StopIteration, EOFError):  # the file (or its gzip stream) ended inside a frame
         print(f"warning: {path}: the last frame (timestep {item.get('timestep')}) is incomplete; dropped",
               file=sys.stderr)
     finally:

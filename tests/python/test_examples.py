@@ -1,0 +1,83 @@
+"""The examples' sizes: examples/data/make.sh rewrites the committed starting
+cells exactly, and each tissue scene's `-var size quick|paper` starts from the
+cell counts and runs for the division cycles its README gives (the paper's
+figures at paper size). The LAMMPS part needs EPICELL_LMP and EPICELL_PLUGIN;
+it is skipped without them."""
+
+import gzip
+import os
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from test_lammps_dump import lammps_env
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+CYCLE_STEPS = 197000  # one division cycle, 985 us at dt = 0.005 us (examples/README.md)
+
+
+def test_make_script_rewrites_the_committed_data(tmp_path):
+    subprocess.run(["bash", str(EXAMPLES / "data" / "make.sh"), str(tmp_path)], check=True, timeout=600)
+    made = sorted(p.name for p in tmp_path.glob("*.data.gz"))
+    committed = sorted(p.name for p in (EXAMPLES / "data").glob("*.data.gz"))
+    assert made == committed and len(made) == 6
+    for name in made:
+        assert gzip.decompress((tmp_path / name).read_bytes()) == \
+            gzip.decompress((EXAMPLES / "data" / name).read_bytes()), name
+
+
+def run_scene(tmp_path, script, *args):
+    lmp, plugin = os.environ.get("EPICELL_LMP"), os.environ.get("EPICELL_PLUGIN")
+    if not lmp or not plugin or not Path(lmp).exists() or not Path(plugin).exists():
+        pytest.skip("EPICELL_LMP and EPICELL_PLUGIN name no lmp binary and plugin")
+    scene = EXAMPLES / script
+    log = tmp_path / "log.lammps"
+    result = subprocess.run([lmp, "-in", str(scene), "-var", "plugin", plugin, "-log", str(log),
+                             "-screen", "none", *args], cwd=scene.parent, env=lammps_env(lmp),
+                            capture_output=True, text=True, timeout=600)
+    return result, log.read_text() if log.exists() else ""
+
+
+def first_thermo_row(log):
+    lines = log.splitlines()
+    head = next(i for i, line in enumerate(lines) if line.split()[:1] == ["Step"])
+    return dict(zip(lines[head].split(), map(float, lines[head + 1].split())))
+
+
+# script, extra -var, size, cycles, living stiff, living soft at the start
+SCENES = [
+    ("mixture/in.mixture", [], "quick", 5, 12, 12),
+    ("mixture/in.mixture", [], "paper", 6, 50, 50),
+    ("friction/in.friction", ["-var", "mu", "200"], "quick", 5, 12, 12),
+    ("friction/in.friction", ["-var", "mu", "200"], "paper", 10, 50, 50),
+    ("friction/in.friction", ["-var", "tissue", "soft", "-var", "mu", "0"], "paper", 10, 0, 100),
+    ("tumour/in.tumour", ["-var", "mu", "0"], "quick", 5, 57, 4),
+    ("tumour/in.tumour", ["-var", "mu", "200"], "paper", 6, 324, 7),
+]
+
+
+@pytest.mark.parametrize("script, extra, size, cycles, stiff, soft", SCENES,
+                         ids=[f"{s.split('/')[0]}-{z}-{'-'.join(e[1::2])}" for s, e, z, *_ in SCENES])
+def test_scene_size_sets_cells_and_length(tmp_path, script, extra, size, cycles, stiff, soft):
+    # the run's length at this size, without running it
+    result, log = run_scene(tmp_path, script, "-var", "size", size, *extra, "-skiprun")
+    assert result.returncode == 0, result.stdout + result.stderr + log
+    runs = re.findall(r"^run\s+(\d+)\s*$", log, re.M)
+    assert runs == [str(cycles * CYCLE_STEPS)]
+    # and its cells: a few steps of the real thing
+    result, log = run_scene(tmp_path, script, "-var", "size", size, *extra, "-var", "cycles", "0.0002")
+    assert result.returncode == 0, result.stdout + result.stderr + log
+    row = first_thermo_row(log)
+    assert (row["f_div[6]"], row["f_div[8]"]) == (stiff, soft)
+    assert row["Atoms"] == 76 * (stiff + soft)
+    assert f"data/{'soft' if 'soft' in extra else script.split('/')[0].replace('friction', 'mixture')}-{size}.data.gz" in log
+
+
+def test_unknown_size_is_refused(tmp_path):
+    result, log = run_scene(tmp_path, "tumour/in.tumour", "-var", "size", "huge")
+    assert result.returncode != 0
+    assert "in.tumour: -var size huge is not a scene size (use -var size quick or -var size paper)" in log
+    assert "read_data" not in log.split("is not a scene size")[1]   # stopped before reading cells
