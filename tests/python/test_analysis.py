@@ -3,6 +3,8 @@ the Gaussian-core + exponential-tail fit of P(F), the snapshot drawing (one
 polygon per cell, colours by class), the long-axis and interface-orientation
 analysis, and the small statistics helpers."""
 
+import warnings
+
 import numpy as np
 import pytest
 from matplotlib import colors
@@ -58,6 +60,25 @@ def test_fit_density_matches_histogram():
     big = fit["density"] > 0.005
     np.testing.assert_allclose(model[big], fit["density"][big], rtol=0.25)
     assert np.sum(fit["density"] * np.diff(fit["edges"])) == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_fit_of_a_small_monotone_sample_stays_finite(seed):
+    """A few hundred contacts of a class whose histogram only falls (no core peak),
+    as the stiff-soft class of a small tumour: the core's peak stays within a span
+    of its bins, every number finite, no overflow on the way."""
+    rng = np.random.default_rng(seed)
+    samples = rng.exponential(60.0, 206)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fit = stats.fit_gauss_exp(samples)
+    span = fit["edges"][-1] - fit["edges"][0]
+    assert fit["edges"][0] - span <= fit["F0"] <= fit["edges"][-1]
+    assert 0.5 * fit["bin_width"] <= fit["s"] <= 2 * span
+    assert all(np.isfinite(fit[k]) for k in ("a", "F0", "s", "b", "F1", "crossover", "deviance"))
+    # the fitted density still describes the sample: it integrates to about one
+    grid = np.linspace(fit["edges"][0], fit["edges"][-1], 20001)
+    assert np.trapz(stats.gauss_exp_density(grid, fit), grid) == pytest.approx(1.0, abs=0.1)
 
 
 def test_fit_refuses_too_few_bins():

@@ -7,6 +7,7 @@ it is skipped without them."""
 import gzip
 import os
 import re
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -33,9 +34,21 @@ def run_scene(tmp_path, script, *args):
     lmp, plugin = os.environ.get("EPICELL_LMP"), os.environ.get("EPICELL_PLUGIN")
     if not lmp or not plugin or not Path(lmp).exists() or not Path(plugin).exists():
         pytest.skip("EPICELL_LMP and EPICELL_PLUGIN name no lmp binary and plugin")
-    scene = EXAMPLES / script
+    # the repository's layout, with the scene folders as copies so that the dumps land in
+    # tmp_path: the scripts run as a user runs them, from their folder, with their defaults
+    tree = tmp_path / "repo"
+    if not tree.exists():
+        (tree / "examples").mkdir(parents=True)
+        (tree / "potentials").symlink_to(ROOT / "potentials")
+        for shared in ("common", "data"):
+            (tree / "examples" / shared).symlink_to(EXAMPLES / shared)
+        for folder in ("mixture", "friction", "tumour"):
+            (tree / "examples" / folder).mkdir()
+            for source in (EXAMPLES / folder).glob("in.*"):
+                shutil.copy(source, tree / "examples" / folder / source.name)
+    scene = tree / "examples" / script
     log = tmp_path / "log.lammps"
-    result = subprocess.run([lmp, "-in", str(scene), "-var", "plugin", plugin, "-log", str(log),
+    result = subprocess.run([lmp, "-in", scene.name, "-var", "plugin", plugin, "-log", str(log),
                              "-screen", "none", *args], cwd=scene.parent, env=lammps_env(lmp),
                             capture_output=True, text=True, timeout=600)
     return result, log.read_text() if log.exists() else ""

@@ -91,7 +91,12 @@ def _fit_gauss(edges, counts):
     def nll(p):
         return _multinomial_nll(counts, _gauss_bin_probability(edges, p[0], np.exp(p[1])))
 
-    result = optimize.minimize(nll, [mean, np.log(std)], method="Nelder-Mead",
+    # a core: its peak no further than a span outside its bins, its width between half a bin
+    # and two spans (else a monotone histogram sends the peak off to -infinity)
+    width, span = np.diff(edges).mean(), edges[-1] - edges[0]
+    bounds = [(edges[0] - span, edges[-1]), (np.log(0.5 * width), np.log(2.0 * span))]
+    start = [np.clip(mean, *bounds[0]), np.clip(np.log(std), *bounds[1])]
+    result = optimize.minimize(nll, start, method="Nelder-Mead", bounds=bounds,
                                options={"xatol": 1e-6 * std, "fatol": 1e-9, "maxiter": 2000})
     f0, s = result.x[0], np.exp(result.x[1])
     probability = _gauss_bin_probability(edges, f0, s)
@@ -149,7 +154,13 @@ def _refine(edges, counts, start, crossover=None):
     p0 = np.array([np.log(start["a"]), start["F0"], np.log(start["s"]),
                    np.log(start["b"]) - fc / start["F1"], np.log(start["F1"]), fc])
     free = slice(None) if crossover is None else slice(0, 5)
+    # the same limits as the profiled fits, amplitudes kept where exp() and n * exp() are finite
+    width, span = np.diff(edges).mean(), edges[-1] - edges[0]
+    bounds = [(-300.0, 300.0), (edges[0] - span, edges[-1]), (np.log(0.5 * width), np.log(2.0 * span)),
+              (-300.0, 300.0), (np.log(width / 100.0), np.log(100.0 * span)), (edges[1], edges[-2])][free]
+    p0 = np.r_[[np.clip(v, lo, hi) for v, (lo, hi) in zip(p0[free], bounds)], p0[len(bounds):]]
     result = optimize.minimize(lambda q: nll(np.r_[q, p0[len(q):]]), p0[free], method="Nelder-Mead",
+                               bounds=bounds,
                                options={"xatol": 1e-7, "fatol": 1e-9, "maxiter": 20000, "maxfev": 20000,
                                         "adaptive": True})
     p = np.r_[result.x, p0[len(result.x):]] if result.fun <= nll(p0) else p0

@@ -2,13 +2,19 @@
 """Holds the scenes' results against the paper's claims, claim by claim, and writes
 examples/VALIDATION.md (numbers, verdicts, and the pictures examples/run.sh drew).
 
-    tools/report/validation.py [--size quick|paper] [--run] [-o examples/VALIDATION.md]
+    tools/report/validation.py [--size quick|paper] [--run] [--keep] [-o FILE]
 
---run first runs `examples/run.sh friction` and `examples/run.sh tumour` at that size
-(quick: about an hour on 2 cores; paper: a cluster job); without it the report reads
-the outputs already in examples/*/out/SIZE/.
+The mixture claims (Fig. 2) come from examples/mixture, the friction, area and force
+claims (Figs. 3, 4) from examples/friction, the tumour claims (Figs. 5-7) from
+examples/tumour, each from its outputs in examples/SCENE/out/SIZE/; a scene not run at
+that size is reported as such. --run first runs the three scenes at that size (quick:
+about half an hour on 2 cores; paper: many hours there, a cluster job). --keep copies
+the runs' pictures and logs into examples/SCENE/expected/ (quick) or expected/paper/, the
+copies the report links. The report goes to examples/VALIDATION.md (quick) or
+examples/VALIDATION-paper.md (paper) unless -o says otherwise.
 """
 import argparse
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -125,51 +131,118 @@ def mean(values):
     return float(np.mean(values)) if len(values) else float("nan")
 
 
+def expected_dir(folder):
+    """examples/SCENE/expected[/paper] for a run folder examples/SCENE/out/SIZE[/RUN]."""
+    scene, _, size = folder.relative_to(ROOT / "examples").parts[:3]
+    base = ROOT / "examples" / scene / "expected"
+    return base if size == "quick" else base / size
+
+
 def picture(folder, name):
-    """A link for the report: the scene's committed expected/ copy when it is the same
-    picture (quick size), else the run's own output."""
+    """A link for the report: the committed expected/ copy of the picture when there is
+    one (see --keep), else the run's own output."""
     examples = ROOT / "examples"
     path = folder / name
-    scene, size = path.relative_to(examples).parts[:3:2]
-    expected = examples / scene / "expected" / name
-    if size == "quick" and expected.exists():
-        path = expected
+    kept = expected_dir(folder) / name
+    if kept.exists():
+        path = kept
     return f"![{name}]({path.relative_to(examples)})" if path.exists() else f"(no {name})"
 
 
-def report(size):
-    fr = ROOT / "examples" / "friction" / "out" / size
-    tu = ROOT / "examples" / "tumour" / "out" / size
-    mu0, mu200, soft_only = load(fr / "mu0"), load(fr / "mu200"), load(fr / "soft-only")
-    t0, t200 = load(tu / "mu0"), load(tu / "mu200")
-    rows = []
+def keep(folder, tag):
+    """Copies a run's pictures and log into expected/ under the run's tag."""
+    target = expected_dir(folder)
+    target.mkdir(parents=True, exist_ok=True)
+    for png in folder.glob("*.png"):
+        shutil.copy2(png, target / png.name)
+    shutil.copy2(folder / "log.lammps", target / f"{tag}.log")
 
+
+def ran(folder):
+    return all((folder / f).exists() for f in ("cells.dump.gz", "contacts.dump.gz", "beads.dump.gz", "log.lammps"))
+
+
+def not_run(claim, scene, size):
+    return (claim, f"not run at this size (`bash examples/run.sh {scene} {size}`)", "not run", "")
+
+
+CLAIMS = {
+    "mixture": ["Mixture: soft cells form the matrix, stiff cells dendrite-like networks (Fig. 2b)",
+                "Mixture: contact forces concentrate on stiff cells and stiff/soft boundaries (Fig. 2c)"],
+    "friction": ["Friction: more cells and fewer pores at mu = 0 than at mu = 200 after the same time (Fig. 3)",
+                 "Areas: peak just below A_div = 100 um^2; a collapsed-cell peak near 20 um^2 at mu = 0 only (Fig. 4a)",
+                 "Forces: P(F) has a Gaussian core and an exponential tail; the tail vanishes in a one-type tissue (Figs. 4b, 6)"],
+    "tumour": ["Tumour: the soft cluster grows faster at mu = 0 (Fig. 5)",
+               "Tumour: matrix cells at the boundary compressed (negative strain), tumour cells there elongated (Fig. 7)",
+               "Tumour: cells at the interface oriented perpendicular to it, the order persisting a few rows in "
+               "(Bischofs-Schwarz)",
+               "Tumour: the largest contact forces lie along the tumour boundary (Fig. 6)"],
+}
+DEATH = "Death: cells die where stiff cells are overrun (Fig. 2b)"
+RUNS = {"mixture": ["."], "friction": ["mu0", "mu200", "soft-only"], "tumour": ["mu0", "mu200"]}
+
+
+def report(size, keep_pictures=False):
+    """Rows (claim, measured, verdict, picture) and the runs' length in division cycles."""
+    runs, rows, dead, cycles = {}, [], {}, []
+    for scene, names in RUNS.items():
+        folders = [ROOT / "examples" / scene / "out" / size / n for n in names]
+        if not all(ran(f) for f in folders):
+            rows += [not_run(c, scene, size) for c in CLAIMS[scene]]
+            continue
+        runs[scene] = [load(f) for f in folders]
+        cycles.append((scene, runs[scene][0]["thermo"]["Step"][-1] * 0.005 / CYCLE_US))
+        if keep_pictures:
+            for f, n in zip(folders, names):
+                keep(f.resolve(), "log" if n == "." else n)
+        rows += globals()[f"{scene}_rows"](folders, *runs[scene])
+        for f, n, r in zip(folders, names, runs[scene]):
+            if n != "soft-only":
+                dead[f"{scene}{'' if n == '.' else ' ' + n.replace('mu', 'mu = ')}"] = (
+                    int(((r["alive"] == 0) & (r["type"] == STIFF)).sum()),
+                    int(((r["alive"] == 0) & (r["type"] == SOFT)).sum()))
+    if dead:
+        rows.append((DEATH, "dead (stiff, soft): " + "; ".join(f"{k}: {v}" for k, v in dead.items()),
+                     verdict(any(v[0] > 0 for v in dead.values()), any(sum(v) > 0 for v in dead.values())),
+                     picture(ROOT / "examples" / "mixture" / "out" / size, "mixture-types.png")))
+    return rows, cycles
+
+
+def mixture_rows(folders, mix):
+    rows = []
+    fr = folders[0]
+    mu0 = mix
     soft_ids = mu0["id"][(mu0["type"] == SOFT) & (mu0["alive"] > 0)]
     stiff_ids = mu0["id"][(mu0["type"] == STIFF) & (mu0["alive"] > 0)]
     soft_parts = components(soft_ids, mu0["a"], mu0["b"])
     stiff_parts = components(stiff_ids, mu0["a"], mu0["b"])
     matrix = soft_parts[0] / max(len(soft_ids), 1) if len(soft_parts) else 0.0
-    rows.append(("Mixture: soft cells form the matrix, stiff cells dendrite-like networks (Fig. 2b)",
+    rows.append((CLAIMS["mixture"][0],
                  f"largest connected soft cluster holds {100 * matrix:.0f}% of {len(soft_ids)} soft cells; "
                  f"the {len(stiff_ids)} stiff cells form {len(stiff_parts)} clusters "
                  f"(largest {stiff_parts[0] if len(stiff_parts) else 0})",
-                 verdict(matrix > 0.8, matrix > 0.5), picture(fr / "mu0", "mu0-types.png")))
+                 verdict(matrix > 0.8, matrix > 0.5), picture(fr, "mixture-types.png")))
 
     f = class_forces(mu0)
     per_type = {t: mu0["fmean"][(mu0["type"] == t) & (mu0["alive"] > 0)].mean() for t in (STIFF, SOFT)}
-    rows.append(("Mixture: contact forces concentrate on stiff cells and stiff/soft boundaries (Fig. 2c)",
+    rows.append((CLAIMS["mixture"][1],
                  f"mean per-cell contact force: stiff {per_type[STIFF]:.1f} nN, soft {per_type[SOFT]:.1f} nN; "
                  f"mean |F_ab|: stiff-stiff {f['stiff-stiff'][0]:.1f} (n={f['stiff-stiff'][1]}), "
                  f"stiff-soft {f['stiff-soft'][0]:.1f} (n={f['stiff-soft'][1]}), "
                  f"soft-soft {f['soft-soft'][0]:.1f} nN (n={f['soft-soft'][1]})",
                  verdict(per_type[STIFF] > per_type[SOFT] and f["stiff-soft"][0] > f["soft-soft"][0],
                          per_type[STIFF] > per_type[SOFT] or f["stiff-soft"][0] > f["soft-soft"][0]),
-                 picture(fr / "mu0", "mu0-force.png")))
+                 picture(fr, "mixture-force.png")))
+    return rows
 
+
+def friction_rows(folders, mu0, mu200, soft_only):
+    rows = []
+    fr = folders[0].parent
     n0 = int((mu0["alive"] > 0).sum())
     n200 = int((mu200["alive"] > 0).sum())
     p0, p200 = porosity(mu0), porosity(mu200)
-    rows.append(("Friction: more cells and fewer pores at mu = 0 than at mu = 200 after the same time (Fig. 3)",
+    rows.append((CLAIMS["friction"][0],
                  f"living cells {n0} (mu = 0) against {n200} (mu = 200); porosity (1 - cell area / convex hull) "
                  f"{p0:.3f} against {p200:.3f}",
                  verdict(n0 > n200 and p0 < p200, n0 > n200 or p0 < p200),
@@ -177,22 +250,27 @@ def report(size):
 
     peak0, ncol0, med0 = area_peaks(mu0)
     peak200, ncol200, _ = area_peaks(mu200)
-    rows.append(("Areas: peak just below A_div = 100 um^2; a collapsed-cell peak near 20 um^2 at mu = 0 only (Fig. 4a)",
+    rows.append((CLAIMS["friction"][1],
                  f"living-cell area mode {peak0:.0f}-{peak0 + 5:.0f} um^2 (mu = 0), {peak200:.0f}-{peak200 + 5:.0f} "
                  f"(mu = 200); cells below 35 um^2: {ncol0} at mu = 0 (median {med0:.1f} um^2), {ncol200} at mu = 200",
                  verdict(70 <= peak0 < 100 and ncol0 > ncol200, 50 <= peak0 < 100 or ncol0 > ncol200),
                  picture(fr / "mu0", "mu0-areas.png")))
 
     e_mix, e_one = tail_excess(mu0["fpool"]), tail_excess(soft_only["fpool"])
-    rows.append(("Forces: P(F) has a Gaussian core and an exponential tail; the tail vanishes in a one-type tissue (Figs. 4b, 6)",
+    rows.append((CLAIMS["friction"][2],
                  f"share of contacts beyond mean + 2 sd (Gaussian 2.3%, exponential 5%): mixture {100 * e_mix:.1f}% "
                  f"(n={len(mu0['fpool'])}, last 10 frames, F <= {MAX_FORCE:g} nN), soft only {100 * e_one:.1f}% (n={len(soft_only['fpool'])})",
                  verdict(e_mix > e_one and e_one < 0.035, e_mix > e_one),
                  picture(fr / "mu0", "mu0-forces.png")))
+    return rows
 
+
+def tumour_rows(folders, t0, t200):
+    rows = []
+    tu = folders[0].parent
     s0 = int(t0["thermo"]["f_div[8]"][-1])
     s200 = int(t200["thermo"]["f_div[8]"][-1])
-    rows.append(("Tumour: the soft cluster grows faster at mu = 0 (Fig. 5)",
+    rows.append((CLAIMS["tumour"][0],
                  f"soft cells at the end: {s0} (mu = 0) against {s200} (mu = 200)",
                  verdict(s0 > s200), picture(tu / "mu0", "mu0-types.png")))
 
@@ -202,7 +280,7 @@ def report(size):
     aspect_at, aspect_in = mean(t0["aspect"][sat]), mean(t0["aspect"][saway])
     compressed = strain_at < 0.0 and strain_at < strain_away
     elongated = aspect_at > aspect_in if saway.any() else aspect_at > 1.3
-    rows.append(("Tumour: matrix cells at the boundary compressed (negative strain), tumour cells there elongated (Fig. 7)",
+    rows.append((CLAIMS["tumour"][1],
                  f"mean membrane strain of stiff cells touching the tumour {strain_at:+.3f} (n={at.sum()}), of other "
                  f"stiff cells {strain_away:+.3f}; aspect ratio of soft cells at the interface {aspect_at:.2f} "
                  f"(n={sat.sum()}), of soft cells inside the tumour {aspect_in:.2f} (n={saway.sum()})",
@@ -218,30 +296,26 @@ def report(size):
                    f"{lo:.0f}-{hi:.0f} um from it: {a:.0f} deg (n={int(n)})" for lo, hi, a, n in
                    zip(table["distance_lo"], table["distance_hi"], table["mean_angle"], table["n"]))
         near = table["mean_angle"][0]
-        rows.append(("Tumour: cells at the interface oriented perpendicular to it, the order persisting a few rows in "
-                     "(Bischofs-Schwarz)", text, verdict(near < 35.0, near < 45.0, len(table) > 1),
+        rows.append((CLAIMS["tumour"][2], text, verdict(near < 35.0, near < 45.0, len(table) > 1),
                      picture(tu / "mu0", "mu0-orientation.png")))
+    else:    # epicell-analyse orientation found no soft cell at an interface
+        rows.append((CLAIMS["tumour"][2], "no orientation table (mu0-orientation.csv)",
+                     verdict(False, measurable=False), ""))
 
     ft = class_forces(t0)
-    rows.append(("Tumour: the largest contact forces lie along the tumour boundary (Fig. 6)",
+    rows.append((CLAIMS["tumour"][3],
                  f"mean |F_ab|: stiff-soft {ft['stiff-soft'][0]:.1f} nN (n={ft['stiff-soft'][1]}), stiff-stiff "
                  f"{ft['stiff-stiff'][0]:.1f} (n={ft['stiff-stiff'][1]}), soft-soft {ft['soft-soft'][0]:.1f} "
                  f"(n={ft['soft-soft'][1]})",
                  verdict(ft["stiff-soft"][0] > max(ft["stiff-stiff"][0], ft["soft-soft"][0])),
                  picture(tu / "mu0", "mu0-force.png")))
 
-    dead = {name: (int(((r["alive"] == 0) & (r["type"] == STIFF)).sum()),
-                   int(((r["alive"] == 0) & (r["type"] == SOFT)).sum()))
-            for name, r in (("mixture mu = 0", mu0), ("mixture mu = 200", mu200), ("tumour mu = 0", t0))}
-    rows.append(("Death: cells die where stiff cells are overrun (Fig. 2b)",
-                 "dead (stiff, soft): " + "; ".join(f"{k}: {v}" for k, v in dead.items()),
-                 verdict(any(v[0] > 0 for v in dead.values()), any(sum(v) > 0 for v in dead.values())),
-                 picture(fr / "mu0", "mu0-types.png")))
-    return rows, mu0["thermo"]["Step"][-1] * 0.005 / CYCLE_US
+    return rows
 
 
-# Why a claim can fail at the quick size: what the runs show about the cause.
-REASONS = {
+# Why a claim fails at a size: what the runs show about the cause (written after looking
+# at the runs' pictures; a claim that passes needs none).
+REASONS = {"quick": {
     "Mixture: contact forces": "Our open tissue is compressed from its own growth: contact forces rise "
     "toward its centre, whatever the cell type, and the stiff cells (which divide only after about four "
     "cycles, at P = 96 nN/um) are still few and young; the paper's force map is of an older tissue in "
@@ -266,32 +340,36 @@ REASONS = {
     "Death:": "Deaths here are squeezed soft cells collapsing below A_death = 20 um^2; no stiff cell has "
     "been overrun in these runs. The paper does not give its death rule's thresholds; ours are in "
     "potentials/epicell2d.params.",
-}
+}}
 
 
 CYCLE_US = 985.0    # an isolated soft cell's division cycle (examples/README.md)
 
 
 def write(rows, size, output, cycles):
+    ran_what = ", ".join(f"`examples/run.sh {scene} {size}` ({c:.1f} division cycles, {c * CYCLE_US:.0f} us)"
+                         for scene, c in cycles) or "no scene"
     lines = ["# Validation: our results against the paper's claims", "",
-             f"Generated by `tools/report/validation.py --size {size}` from the outputs of "
-             f"`examples/run.sh friction {size}` and `examples/run.sh tumour {size}`: "
-             f"{cycles:.1f} division cycles ({cycles * CYCLE_US:.0f} us). "
-             "Verdicts are mechanical tests of each claim on these runs (the code is in the script); "
-             "quick runs are small (tens to hundreds of cells), so read them as trends.", "",
-             "| claim | measured | verdict |", "| --- | --- | --- |"]
+             f"Generated by `tools/report/validation.py --size {size}` from the outputs of {ran_what}. "
+             "Verdicts are mechanical tests of each claim on these runs (the code is in the script)"
+             + ("; quick runs are small (tens to hundreds of cells), so read them as trends." if size == "quick"
+                else "; the paper size has the cell counts of the paper's figures (examples/README.md)."),
+             "", "| claim | measured | verdict |", "| --- | --- | --- |"]
     for claim, measured, v, _ in rows:
         lines.append(f"| {claim} | {measured.replace('|', '&#124;')} | {v} |")
-    gaps = [(c, REASONS[k]) for c, _, v, _ in rows if v != "reproduced"
-            for k in REASONS if c.startswith(k)]
+    reasons = REASONS.get(size, {})
+    gaps = [(c, reasons[k]) for c, _, v, _ in rows if v not in ("reproduced", "not run")
+            for k in reasons if c.startswith(k)]
     if gaps:
         lines += ["", "## Where we disagree with the paper, and why", ""]
         lines += [f"- **{c}** {reason}" for c, reason in gaps]
-        lines += ["", "The paper size (`--size paper --run`, a cluster job) grows 100 to 331 cells for "
-                  "4 to 10 cycles, the regime of the paper's figures."]
+    if size == "quick":
+        lines += ["", "The paper size (`--size paper`, examples/VALIDATION-paper.md) grows 100 to 331 cells "
+                  "for 6 to 10 cycles, the regime of the paper's figures."]
     lines += ["", "## Pictures", ""]
     for claim, _, _, pic in rows:
-        lines += [f"**{claim}**", "", pic, ""]
+        if pic:
+            lines += [f"**{claim}**", "", pic, ""]
     Path(output).write_text("\n".join(lines) + "\n")
 
 
@@ -299,13 +377,18 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--size", choices=("quick", "paper"), default="quick")
     ap.add_argument("--run", action="store_true", help="run the scenes first")
-    ap.add_argument("-o", "--output", default=str(ROOT / "examples" / "VALIDATION.md"))
+    ap.add_argument("--keep", action="store_true",
+                    help="copy the runs' pictures and logs into examples/SCENE/expected[/paper]")
+    ap.add_argument("-o", "--output", help="default examples/VALIDATION.md (quick), "
+                    "examples/VALIDATION-paper.md (paper)")
     args = ap.parse_args(argv)
+    output = args.output or str(ROOT / "examples" / ("VALIDATION.md" if args.size == "quick"
+                                                      else f"VALIDATION-{args.size}.md"))
     if args.run:
-        for scene in ("friction", "tumour"):
+        for scene in RUNS:
             subprocess.run(["bash", str(ROOT / "examples" / "run.sh"), scene, args.size], check=True)
-    rows, cycles = report(args.size)
-    write(rows, args.size, args.output, cycles)
+    rows, cycles = report(args.size, args.keep)
+    write(rows, args.size, output, cycles)
     for claim, measured, v, _ in rows:
         print(f"[{v}] {claim}\n    {measured}")
 

@@ -1,0 +1,50 @@
+"""The validation report's measures (tools/report/validation.py) on inputs with
+known answers, and its handling of scenes that were not run."""
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+spec = importlib.util.spec_from_file_location("validation", ROOT / "tools" / "report" / "validation.py")
+validation = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(validation)
+
+
+def test_tail_share_separates_gaussian_from_exponential():
+    rng = np.random.default_rng(3)
+    # beyond mean + 2 sd: 1 - Phi(2) = 2.28% for a Gaussian, exp(-3) = 4.98% for an exponential
+    assert validation.tail_excess(rng.normal(100.0, 15.0, 200000)) == pytest.approx(0.0228, abs=0.002)
+    assert validation.tail_excess(rng.exponential(40.0, 200000)) == pytest.approx(np.exp(-3.0), abs=0.002)
+
+
+def test_components_of_the_contact_graph():
+    # cells 1-2-3 touch in a chain, 4-5 touch, 6 is alone; 7 is not among the ids
+    a, b = np.array([1, 2, 4, 3, 6]), np.array([2, 3, 5, 7, 7])
+    assert validation.components([1, 2, 3, 4, 5, 6], a, b).tolist() == [3, 2, 1]
+
+
+def test_area_peaks_and_boundary_cells():
+    run = {"area": np.array([92.0, 94.0, 96.0, 60.0, 20.0, 22.0]), "alive": np.array([1, 1, 1, 1, 0, 0])}
+    peak, collapsed, median = validation.area_peaks(run)
+    assert peak == 90.0 and collapsed == 2 and median == pytest.approx(21.0)
+    run = {"id": np.array([1, 2, 3, 4]), "type": np.array([1, 1, 2, 2]),
+           "a": np.array([1, 2, 3]), "b": np.array([3, 4, 4]),
+           "ta": np.array([1, 1, 2]), "tb": np.array([2, 2, 2])}
+    at, away = validation.boundary_cells(run, 1, 2)
+    assert at.tolist() == [True, True, False, False] and not away.any()
+    at, away = validation.boundary_cells(run, 2, 1)
+    assert at.tolist() == [False, False, True, True]
+
+
+def test_scenes_not_run_are_reported_as_such(tmp_path):
+    rows, cycles = validation.report("nosuchsize")
+    assert cycles == [] and len(rows) == sum(len(c) for c in validation.CLAIMS.values())
+    assert {v for _, _, v, _ in rows} == {"not run"}
+    out = tmp_path / "report.md"
+    validation.write(rows, "nosuchsize", out, cycles)
+    text = out.read_text()
+    assert text.count("| not run |") == len(rows)
+    assert "Where we disagree" not in text
