@@ -25,6 +25,8 @@ lammps() {
 out=$here/$scene/out/$size
 mkdir -p "$out"
 cd "$out"
+# a run folder starts empty of an earlier run's results, so no stale picture survives a failure
+fresh() { rm -f -- *.png *.csv *.json *.dump.gz *.log; }
 echo "[$scene/$size] in $out" >&2
 
 tissue_pictures() {    # $1: tag for file names
@@ -58,27 +60,33 @@ case "$scene" in
     done
     ;;
   mixture)     # quick: 24 cells, 5 cycles; paper: 100 cells, 6 cycles (in.mixture)
+    fresh
     lammps "$here/mixture/in.mixture" -log log.lammps
     tissue_pictures mixture
     ;;
   friction)    # quick: 24 cells, 5 cycles; paper: 100 cells, 10 cycles (in.friction)
     for mu in 0 200; do
       mkdir -p "mu$mu"
-      (cd "mu$mu" && lammps "$here/friction/in.friction" -var mu $mu -log log.lammps &&
+      (cd "mu$mu" && fresh && lammps "$here/friction/in.friction" -var mu $mu -log log.lammps &&
         tissue_pictures "mu$mu")
     done
     # the same cells all soft: a one-type tissue, for the force distribution's tail
     mkdir -p soft-only
-    (cd soft-only && lammps "$here/friction/in.friction" -var tissue soft -var mu 0 \
+    (cd soft-only && fresh && lammps "$here/friction/in.friction" -var tissue soft -var mu 0 \
       -log log.lammps && tissue_pictures soft-only)
     ;;
   tumour)      # quick: 61 cells (4 soft), 5 cycles; paper: 331 (7 soft), 6 (in.tumour)
+    # the strain close-up (Fig. 7): the tumour and the first matrix rows around it
+    zoom=25; [ "$size" = paper ] && zoom=45
     for mu in 0 200; do
       mkdir -p "mu$mu"
-      (cd "mu$mu" && lammps "$here/tumour/in.tumour" -var mu $mu -log log.lammps &&
+      (cd "mu$mu" && fresh && lammps "$here/tumour/in.tumour" -var mu $mu -log log.lammps &&
         tissue_pictures "mu$mu" &&
         analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
           --label 'membrane strain' -o "mu$mu-strain.png" > /dev/null &&
+        analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
+          --limits -$zoom $zoom -$zoom $zoom --label 'membrane strain' \
+          -o "mu$mu-strain-closeup.png" > /dev/null &&
         analyse orientation beads.dump.gz --type 2 -o "mu$mu-orientation.png")
     done
     ;;

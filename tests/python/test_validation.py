@@ -30,13 +30,16 @@ def test_area_peaks_and_boundary_cells():
     run = {"area": np.array([92.0, 94.0, 96.0, 60.0, 20.0, 22.0]), "alive": np.array([1, 1, 1, 1, 0, 0])}
     peak, collapsed, median = validation.area_peaks(run)
     assert peak == 90.0 and collapsed == 2 and median == pytest.approx(21.0)
-    run = {"id": np.array([1, 2, 3, 4]), "type": np.array([1, 1, 2, 2]),
-           "a": np.array([1, 2, 3]), "b": np.array([3, 4, 4]),
-           "ta": np.array([1, 1, 2]), "tb": np.array([2, 2, 2])}
+    # stiff 1, 2 and 5 (dead); soft 3, 4; 1-3, 2-4, 3-4 and 5-3 touch; 6 is a stiff cell alone
+    run = {"id": np.array([1, 2, 3, 4, 5, 6]), "type": np.array([1, 1, 2, 2, 1, 1]),
+           "alive": np.array([1, 1, 1, 1, 0, 1]),
+           "a": np.array([1, 2, 3, 3]), "b": np.array([3, 4, 4, 5]),
+           "ta": np.array([1, 1, 2, 2]), "tb": np.array([2, 2, 2, 1])}
     at, away = validation.boundary_cells(run, 1, 2)
-    assert at.tolist() == [True, True, False, False] and not away.any()
+    assert at.tolist() == [True, True, False, False, False, False]
+    assert away.tolist() == [False, False, False, False, False, True]
     at, away = validation.boundary_cells(run, 2, 1)
-    assert at.tolist() == [False, False, True, True]
+    assert at.tolist() == [False, False, True, True, False, False] and not away.any()
 
 
 def test_scenes_not_run_are_reported_as_such(tmp_path):

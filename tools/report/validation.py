@@ -108,7 +108,7 @@ def area_peaks(run):
 
 
 def boundary_cells(run, kind, other):
-    """Cells of `kind` touching a cell of `other`, and the rest."""
+    """Living cells of `kind` touching a cell of `other`, and the other living ones."""
     touching = set()
     for a, b, ta, tb in zip(run["a"], run["b"], run["ta"], run["tb"]):
         if ta == kind and tb == other:
@@ -116,7 +116,7 @@ def boundary_cells(run, kind, other):
         if tb == kind and ta == other:
             touching.add(int(b))
     ids = run["id"].astype(int)
-    of_kind = run["type"] == kind
+    of_kind = (run["type"] == kind) & (run["alive"] > 0)
     at = of_kind & np.isin(ids, list(touching))
     return at, of_kind & ~at
 
@@ -159,7 +159,11 @@ def keep(folder, tag):
 
 
 def ran(folder):
-    return all((folder / f).exists() for f in ("cells.dump.gz", "contacts.dump.gz", "beads.dump.gz", "log.lammps"))
+    """A finished run: its dumps, and a log that LAMMPS closed (a run still going, or one
+    stopped by an error, has no "Total wall time")."""
+    log = folder / "log.lammps"
+    return all((folder / f).exists() for f in ("cells.dump.gz", "contacts.dump.gz", "beads.dump.gz")) and \
+        log.exists() and "Total wall time" in log.read_text()
 
 
 def not_run(claim, scene, size):
