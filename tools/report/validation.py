@@ -149,13 +149,15 @@ def picture(folder, name):
     return f"![{name}]({path.relative_to(examples)})" if path.exists() else f"(no {name})"
 
 
-def keep(folder, tag):
-    """Copies a run's pictures and log into expected/ under the run's tag."""
+def keep(folder, logname, wanted=()):
+    """Copies a run's log, and those of its pictures that expected/ already holds or that
+    are in `wanted`, into expected/ (quick) or expected/paper/."""
     target = expected_dir(folder)
     target.mkdir(parents=True, exist_ok=True)
     for png in folder.glob("*.png"):
-        shutil.copy2(png, target / png.name)
-    shutil.copy2(folder / "log.lammps", target / f"{tag}.log")
+        if png.name in wanted or (target / png.name).exists():
+            shutil.copy2(png, target / png.name)
+    shutil.copy2(folder / "log.lammps", target / logname)
 
 
 def ran(folder):
@@ -196,10 +198,15 @@ def report(size, keep_pictures=False):
             continue
         runs[scene] = [load(f) for f in folders]
         cycles.append((scene, runs[scene][0]["thermo"]["Step"][-1] * 0.005 / CYCLE_US))
-        if keep_pictures:
+        scene_rows = globals()[f"{scene}_rows"](folders, *runs[scene])
+        if keep_pictures:    # the pictures the report shows, and the run's own set
+            wanted = {pic.split("/")[-1].rstrip(")") for _, _, _, pic in scene_rows if pic}
+            wanted |= {f"{'mixture' if n == '.' else n}-{kind}.png" for n in names
+                       for kind in ("types", "force", "areas", "forces", "growth", "strain-closeup")}
             for f, n in zip(folders, names):
-                keep(f.resolve(), "log" if n == "." else n)
-        rows += globals()[f"{scene}_rows"](folders, *runs[scene])
+                keep(f.resolve(), "log.lammps" if n == "." else f"{n}.log", wanted)
+            scene_rows = globals()[f"{scene}_rows"](folders, *runs[scene])    # links to the copies
+        rows += scene_rows
         for f, n, r in zip(folders, names, runs[scene]):
             if n != "soft-only":
                 dead[f"{scene}{'' if n == '.' else ' ' + n.replace('mu', 'mu = ')}"] = (
@@ -289,7 +296,7 @@ def tumour_rows(folders, t0, t200):
                  f"stiff cells {strain_away:+.3f}; aspect ratio of soft cells at the interface {aspect_at:.2f} "
                  f"(n={sat.sum()}), of soft cells inside the tumour {aspect_in:.2f} (n={saway.sum()})",
                  verdict(compressed and elongated, compressed or elongated),
-                 picture(tu / "mu0", "mu0-strain.png")))
+                 picture(tu / "mu0", "mu0-strain-closeup.png")))
 
     orient = tu / "mu0" / "mu0-orientation.csv"
     if orient.exists():
@@ -331,18 +338,25 @@ REASONS = {"quick": {
     "Forces:": "Both tissues show the Gaussian core and the exponential tail (see the picture), but the "
     "one-type tissue keeps its tail: it is still growing and compressed toward its centre, far from the "
     "force-equilibrated dense state in which the paper sees the tail vanish.",
-    "Tumour: the soft": "The matrix is confluent inside a closed wall and its stiff cells, whose pressure "
-    "rises to about 94 nN/um without any of them dividing yet (they need about 96), squeeze the soft "
-    "daughters (born at P0 = 0): the few soft divisions are matched by deaths at both frictions. The "
-    "paper's tumour grows in a matrix whose cells divide and restart at low pressure, a later stage.",
-    "Tumour: matrix": "The stiff matrix cells are inflated by their own rising pressure (positive strain "
-    "everywhere) and the tumour has not grown (see above), so nothing compresses the matrix at its boundary.",
-    "Tumour: cells at": "With fewer than ten soft cells there is only the first cell row: the persistence "
-    "of order a few rows in cannot be measured at the quick size.",
-    "Tumour: the largest": "Same cause as the strain: the matrix pressure, not the tumour, dominates the "
-    "forces until the tumour has grown.",
-    "Death:": "Deaths here are squeezed soft cells collapsing below A_death = 20 um^2; no stiff cell has "
-    "been overrun in these runs. The paper does not give its death rule's thresholds; ours are in "
+    "Tumour: the soft": "Every cell follows the same pressure ramp (P0 = 0 at birth, 0.025 nN/um/us up to "
+    "Pmax = 100 nN/um), so a soft cell gains room only from neighbours at lower pressure. Around the tumour "
+    "the original stiff cells sit at their Laplace size at full pressure (the large round cells, about "
+    "100 um^2), and the soft daughters, born at P = 0 inside that ring, are squeezed: the 4 soft cells divide "
+    "once by 2000 us and again only when the matrix itself starts dividing (after 4000 us), ending at 12 at "
+    "both frictions, with 4 squeezed soft cells dead in each run. Five cycles end as the tissue reaches the "
+    "wall, before the confluent stage the paper compares.",
+    "Tumour: matrix": "The soft cells at the interface are the elongated ones, as in the paper (aspect ratio "
+    "about 2 against 1.6 inside). The stiff cells touching the tumour are the old matrix cells at full "
+    "pressure (strain about +0.19, against +0.15 for the other stiff cells, many of which are newborn): the "
+    "small tumour has not pushed them; their membranes are stretched by their own pressure.",
+    "Tumour: cells at": "A tumour of about a dozen cells is one to two rows deep: all its cells lie within "
+    "10 um of the interface, so there is one distance bin (mean angle about 50 deg, close to random) and no "
+    "second row to test the persistence.",
+    "Tumour: the largest": "At this stage the largest contacts are between soft cells squeezed inside the "
+    "tumour and between matrix cells, not along the interface: the tumour has not yet grown against the "
+    "matrix (see above).",
+    "Death:": "Deaths here are squeezed soft cells (newborn daughters at low pressure) collapsing below "
+    "A_death = 20 um^2; no stiff cell has been overrun in these runs. The paper does not give its death rule's thresholds; ours are in "
     "potentials/epicell2d.params.",
 }}
 
