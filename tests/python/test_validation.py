@@ -24,6 +24,12 @@ def test_components_of_the_contact_graph():
     # cells 1-2-3 touch in a chain, 4-5 touch, 6 is alone; 7 is not among the ids
     a, b = np.array([1, 2, 4, 3, 6]), np.array([2, 3, 5, 7, 7])
     assert validation.components([1, 2, 3, 4, 5, 6], a, b).tolist() == [3, 2, 1]
+    # counting only 1, 4, 5, 6: 3 and 2 join the chain but do not count
+    assert validation.components([1, 2, 3, 4, 5, 6], a, b, count=[1, 4, 5, 6]).tolist() == [2, 1, 1]
+    # 1 and 4 touch only through 2 (say, a dead cell): one component when 2 is in ids
+    a, b = np.array([1, 2]), np.array([2, 4])
+    assert validation.components([1, 4], a, b).tolist() == [1, 1]
+    assert validation.components([1, 2, 4], a, b, count=[1, 4]).tolist() == [2]
 
 
 def test_area_peaks_and_boundary_cells():

@@ -61,8 +61,9 @@ def load(folder):
     return run
 
 
-def components(ids, a, b):
-    """Connected components (as sizes) of the contact graph restricted to `ids`."""
+def components(ids, a, b, count=None):
+    """Connected components of the contact graph restricted to `ids`, as their sizes
+    (largest first); with `count`, a component's size is how many of `count` it holds."""
     parent = {int(i): int(i) for i in ids}
 
     def find(x):
@@ -74,7 +75,8 @@ def components(ids, a, b):
     for p, q in zip(a.astype(int), b.astype(int)):
         if p in parent and q in parent:
             parent[find(p)] = find(q)
-    roots = [find(i) for i in parent]
+    counted = set(int(i) for i in (ids if count is None else count))
+    roots = [find(i) for i in parent if i in counted]
     return np.sort(np.unique(roots, return_counts=True)[1])[::-1] if roots else np.array([])
 
 
@@ -209,12 +211,17 @@ def report(size, keep_pictures=False):
         rows += scene_rows
         for f, n, r in zip(folders, names, runs[scene]):
             if n != "soft-only":
-                dead[f"{scene}{'' if n == '.' else ' ' + n.replace('mu', 'mu = ')}"] = (
-                    int(((r["alive"] == 0) & (r["type"] == STIFF)).sum()),
-                    int(((r["alive"] == 0) & (r["type"] == SOFT)).sum()))
+                dead[f"{scene}{'' if n == '.' else ' ' + n.replace('mu', 'mu = ')}"] = tuple(
+                    (int(((r["alive"] == 0) & (r["type"] == t)).sum()), int((r["type"] == t).sum()))
+                    for t in (STIFF, SOFT))
     if dead:
-        rows.append((DEATH, "dead (stiff, soft): " + "; ".join(f"{k}: {v}" for k, v in dead.items()),
-                     verdict(any(v[0] > 0 for v in dead.values()), any(sum(v) > 0 for v in dead.values())),
+        # the paper's deaths are overrun stiff cells: stiff cells die more often than soft ones
+        def share(d, n):
+            return d / n if n else 0.0
+        text = "dead of all cells, stiff and soft: " + "; ".join(
+            f"{k}: stiff {ds}/{ns}, soft {dd}/{nd}" for k, ((ds, ns), (dd, nd)) in dead.items())
+        more = [share(*st) > share(*so) for st, so in dead.values()]
+        rows.append((DEATH, text, verdict(all(more), any(st[0] > 0 for st, _ in dead.values())),
                      picture(ROOT / "examples" / "mixture" / "out" / size, "mixture-types.png")))
     return rows, cycles
 
@@ -225,11 +232,15 @@ def mixture_rows(folders, mix):
     mu0 = mix
     soft_ids = mu0["id"][(mu0["type"] == SOFT) & (mu0["alive"] > 0)]
     stiff_ids = mu0["id"][(mu0["type"] == STIFF) & (mu0["alive"] > 0)]
-    soft_parts = components(soft_ids, mu0["a"], mu0["b"])
+    # the matrix: living soft cells touching directly or through the collapsed dead cells
+    # between them (dead cells hold no pressure and fill the seams of the matrix)
+    dead_ids = mu0["id"][mu0["alive"] == 0]
+    soft_parts = components(np.r_[soft_ids, dead_ids], mu0["a"], mu0["b"], count=soft_ids)
     stiff_parts = components(stiff_ids, mu0["a"], mu0["b"])
     matrix = soft_parts[0] / max(len(soft_ids), 1) if len(soft_parts) else 0.0
     rows.append((CLAIMS["mixture"][0],
-                 f"largest connected soft cluster holds {100 * matrix:.0f}% of {len(soft_ids)} soft cells; "
+                 f"largest connected soft cluster (through the {len(dead_ids)} dead cells between them) holds "
+                 f"{100 * matrix:.0f}% of {len(soft_ids)} soft cells; "
                  f"the {len(stiff_ids)} stiff cells form {len(stiff_parts)} clusters "
                  f"(largest {stiff_parts[0] if len(stiff_parts) else 0})",
                  verdict(matrix > 0.8, matrix > 0.5), picture(fr, "mixture-types.png")))
