@@ -48,6 +48,11 @@ def test_area_peaks_and_boundary_cells():
     assert at.tolist() == [False, False, True, True, False, False] and not away.any()
 
 
+def test_a_count_is_clearly_larger_only_beyond_its_noise():
+    assert not validation.clearly_more(17, 16) and not validation.clearly_more(135, 129)
+    assert validation.clearly_more(40, 20) and not validation.clearly_more(20, 40)
+
+
 def test_scenes_not_run_are_reported_as_such(tmp_path):
     rows, cycles = validation.report("nosuchsize")
     assert cycles == [] and len(rows) == sum(len(c) for c in validation.CLAIMS.values())

@@ -129,6 +129,11 @@ def verdict(ok, partly=False, measurable=True):
     return "reproduced" if ok else ("partly" if partly else "not reproduced")
 
 
+def clearly_more(n, m):
+    """Counts of one run each: n exceeds m by more than the counting noise sqrt(n + m)."""
+    return n - m > np.sqrt(n + m)
+
+
 def mean(values):
     return float(np.mean(values)) if len(values) else float("nan")
 
@@ -267,7 +272,7 @@ def friction_rows(folders, mu0, mu200, soft_only):
     rows.append((CLAIMS["friction"][0],
                  f"living cells {n0} (mu = 0) against {n200} (mu = 200); porosity (1 - cell area / convex hull) "
                  f"{p0:.3f} against {p200:.3f}",
-                 verdict(n0 > n200 and p0 < p200, n0 > n200 or p0 < p200),
+                 verdict(clearly_more(n0, n200) and p0 < p200, n0 > n200 or p0 < p200),
                  picture(fr / "mu200", "mu200-types.png")))
 
     peak0, ncol0, med0 = area_peaks(mu0)
@@ -294,7 +299,7 @@ def tumour_rows(folders, t0, t200):
     s200 = int(t200["thermo"]["f_div[8]"][-1])
     rows.append((CLAIMS["tumour"][0],
                  f"soft cells at the end: {s0} (mu = 0) against {s200} (mu = 200)",
-                 verdict(s0 > s200), picture(tu / "mu0", "mu0-types.png")))
+                 verdict(clearly_more(s0, s200), s0 > s200), picture(tu / "mu0", "mu0-types.png")))
 
     at, away = boundary_cells(t0, STIFF, SOFT)
     sat, saway = boundary_cells(t0, SOFT, STIFF)
@@ -342,6 +347,9 @@ REASONS = {"quick": {
     "toward its centre, whatever the cell type, and the stiff cells (which divide only after about four "
     "cycles, at P = 96 nN/um) are still few and young; the paper's force map is of an older tissue in "
     "which the soft matrix has enclosed and compressed the stiff cells.",
+    "Friction:": "The direction is the paper's (more living cells and lower porosity at mu = 0), but the "
+    "difference in cells, 6, is within the counting noise of one run of each at this size (sqrt(264) = 16): "
+    "the paper size (100 cells, 10 cycles) is the test.",
     "Areas:": "The growing tissue is dense: most cells are compressed daughters of 40-60 um^2 and few are "
     "free to reach A_div, so the mode sits well below 100 um^2. Cells below 35 um^2 are squeezed cells "
     "and the collapsed dead ones (A_death = 20 um^2); there are more of them at mu = 200, where jamming "
@@ -369,6 +377,32 @@ REASONS = {"quick": {
     "Death:": "Deaths here are squeezed soft cells (newborn daughters at low pressure) collapsing below "
     "A_death = 20 um^2; no stiff cell has been overrun in these runs. The paper does not give its death rule's thresholds; ours are in "
     "potentials/epicell2d.params.",
+}, "paper": {
+    "Mixture: contact forces": "The force map (the picture) has its largest per-cell means, 120-150 nN, in "
+    "soft cells wedged between stiff clusters, but averaged by type the stiff cells carry less (54 against "
+    "67 nN) and stiff-soft pairs are the weakest (49 nN): the stiff cells sit at full pressure as round "
+    "balloons that touch their neighbours along short arcs, while the soft matrix, dividing and squeezed, "
+    "presses hardest on itself. The paper's stiff cells are compressed into the dendrites; ours keep "
+    "their Laplace size.",
+    "Tumour: the soft": "Inside the hexagonal patch the stiff cells start at contact, reach full pressure "
+    "after about four cycles and then sit as round balloons just below A_div, touching their neighbours; "
+    "only the outer rows, which have room toward the wall, divide. The 7 soft cells grow to 16-17 at both "
+    "frictions (6 squeezed soft daughters dead in each run): born at P0 = 0 between matrix cells at "
+    "Pmax, they are held in place, so friction makes no difference at this stage. Growing the tumour out "
+    "of this needs the matrix to yield, which ours does not do before it is confluent.",
+    "Tumour: matrix": "The stiff cells touching the tumour are stretched (+0.37, more than the +0.28 of the "
+    "others, many of which are newborn rim cells): they are full-pressure balloons that nothing compresses. "
+    "The soft cells at the interface are only slightly more elongated than those inside (1.84 against 1.74).",
+    "Tumour: cells at": "The soft cells at the interface are oriented at random (47 deg, 45 = random); the "
+    "second row (2 cells) is too small to say more. The paper's alignment comes from a tumour pushing "
+    "against the matrix, which ours does not do yet (see above).",
+    "Tumour: the largest": "The largest contacts are between the full-pressure matrix cells (61 nN on "
+    "average); the stiff-soft pairs at the interface are the weakest (38 nN), as the tumour is not pushing.",
+    "Death:": "Nearly all deaths are soft cells: daughters born at P0 = 0 inside a tissue at up to "
+    "Pmax = 100 nN/um are squeezed below A_death = 20 um^2 (they then collapse further, to 5-10 um^2, "
+    "thinner than the paper's 20 um^2 peak). Stiff cells at full pressure resist being overrun, so the "
+    "paper's picture (stiff cells overrun and interpenetrated) needs a death rule or pressure law that "
+    "the paper does not give.",
 }}
 
 
