@@ -205,14 +205,14 @@ def report(size, keep_pictures=False):
             continue
         runs[scene] = [load(f) for f in folders]
         cycles.append((scene, runs[scene][0]["thermo"]["Step"][-1] * 0.005 / CYCLE_US))
-        scene_rows = globals()[f"{scene}_rows"](folders, *runs[scene])
+        scene_rows = SCENE_ROWS[scene](folders, *runs[scene])
         if keep_pictures:    # the pictures the report shows, and the run's own set
             wanted = {pic.split("/")[-1].rstrip(")") for _, _, _, pic in scene_rows if pic}
             wanted |= {f"{'mixture' if n == '.' else n}-{kind}.png" for n in names
                        for kind in ("types", "force", "areas", "forces", "growth", "strain-closeup")}
             for f, n in zip(folders, names):
                 keep(f.resolve(), "log.lammps" if n == "." else f"{n}.log", wanted)
-            scene_rows = globals()[f"{scene}_rows"](folders, *runs[scene])    # links to the copies
+            scene_rows = SCENE_ROWS[scene](folders, *runs[scene])    # links to the copies
         rows += scene_rows
         for f, n, r in zip(folders, names, runs[scene]):
             if n != "soft-only":
@@ -220,15 +220,20 @@ def report(size, keep_pictures=False):
                     (int(((r["alive"] == 0) & (r["type"] == t)).sum()), int((r["type"] == t).sum()))
                     for t in (STIFF, SOFT))
     if dead:
-        # the paper's deaths are overrun stiff cells: stiff cells die more often than soft ones
-        def share(d, n):
-            return d / n if n else 0.0
-        text = "dead of all cells, stiff and soft: " + "; ".join(
-            f"{k}: stiff {ds}/{ns}, soft {dd}/{nd}" for k, ((ds, ns), (dd, nd)) in dead.items())
-        more = [share(*st) > share(*so) for st, so in dead.values()]
-        rows.append((DEATH, text, verdict(all(more), any(st[0] > 0 for st, _ in dead.values())),
-                     picture(ROOT / "examples" / "mixture" / "out" / size, "mixture-types.png")))
+        rows.append(death_row(dead, size))
     return rows, cycles
+
+
+def death_row(dead, size):
+    """`dead`: run name -> ((dead, all) stiff, (dead, all) soft). The paper's deaths are
+    overrun stiff cells: reproduced when stiff cells die more often than soft ones."""
+    def share(d, n):
+        return d / n if n else 0.0
+    text = "dead of all cells, stiff and soft: " + "; ".join(
+        f"{k}: stiff {ds}/{ns}, soft {dd}/{nd}" for k, ((ds, ns), (dd, nd)) in dead.items())
+    more = [share(*st) > share(*so) for st, so in dead.values()]
+    return (DEATH, text, verdict(all(more), any(st[0] > 0 for st, _ in dead.values())),
+            picture(ROOT / "examples" / "mixture" / "out" / size, "mixture-types.png"))
 
 
 def mixture_rows(folders, mix):
@@ -338,6 +343,9 @@ def tumour_rows(folders, t0, t200):
                  picture(tu / "mu0", "mu0-force.png")))
 
     return rows
+
+
+SCENE_ROWS = {"mixture": mixture_rows, "friction": friction_rows, "tumour": tumour_rows}
 
 
 # Why a claim fails at a size: what the runs show about the cause (written after looking
