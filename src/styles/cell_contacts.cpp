@@ -13,7 +13,8 @@ using namespace LAMMPS_NS;
 namespace EpiCell {
 
 std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pair,
-                                       const PartialSums &extra, int nextra)
+                                       bigint step, const char *who, const PartialSums &extra,
+                                       int nextra)
 {
   enum { FCX, FCY, FFX, FFY, NCONTACT, RANK, NFIXED };
   const int width = NFIXED + nextra;
@@ -23,7 +24,7 @@ std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pa
   // over every rank that computed one of them; each such rank gets the totals back.
   // The lowest of those ranks (a min-reduced column) is the one that reports the pair.
   PartialSums partials;
-  for (const auto &kv : pair.contact_tally()) {
+  for (const auto &kv : pair.contact_tally(step, who)) {
     auto &v = partials[kv.first];
     v.assign(width, 0.0);
     v[FCX] = kv.second.fc[0];
@@ -75,12 +76,13 @@ PairEpiCellContact *find_contact_pair(LAMMPS *lmp)
 }
 
 std::unordered_map<tagint, std::array<double, 2>>
-cell_contact_sums(LAMMPS *lmp, const PairEpiCellContact &pair, const CellMap &cells)
+cell_contact_sums(LAMMPS *lmp, const PairEpiCellContact &pair, const CellMap &cells,
+                  bigint step, const char *who)
 {
   // every rank with a bead of a cell asks for its totals, so that every bead gets them
   PartialSums partials;
   for (const auto &kv : cells) partials[kv.first].assign(2, 0.0);
-  for (const auto &c : cell_contacts(lmp, pair)) {
+  for (const auto &c : cell_contacts(lmp, pair, step, who)) {
     const double f = std::hypot(c.fc[0], c.fc[1]);
     for (const tagint id : {c.a, c.b}) {
       auto &v = partials[id];

@@ -30,22 +30,24 @@ struct CellContact {
   std::vector<double> extra;
 };
 
-// Every cell pair in contact at the last force evaluation, each on exactly one rank (the
-// lowest-numbered rank that holds a share of its sums), with `nextra` more columns summed
-// per cell-pair key (PairEpiCellContact::contact_key) from `extra`. That rank holds
-// beads of both cells. Collective.
+// Every cell pair in contact at the force evaluation of `step`, each on exactly one rank
+// (the lowest-numbered rank that holds a share of its sums), with `nextra` more columns
+// summed per cell-pair key (PairEpiCellContact::contact_key) from `extra`. That rank
+// holds beads of both cells. An error naming `who` if that evaluation was not tallied.
+// Collective.
 std::vector<CellContact> cell_contacts(LAMMPS_NS::LAMMPS *lmp,
                                        const LAMMPS_NS::PairEpiCellContact &pair,
+                                       LAMMPS_NS::bigint step, const char *who,
                                        const PartialSums &extra = {}, int nextra = 0);
 
 // The pair style epicell/contact in use (alone or in pair hybrid), or nullptr.
 LAMMPS_NS::PairEpiCellContact *find_contact_pair(LAMMPS_NS::LAMMPS *lmp);
 
 // For every cell in `cells`: the sum over the cells b it touches of |F_ab| (conservative
-// force) and their number. Collective.
+// force) and their number, at the force evaluation of `step`. Collective.
 std::unordered_map<LAMMPS_NS::tagint, std::array<double, 2>>
 cell_contact_sums(LAMMPS_NS::LAMMPS *lmp, const LAMMPS_NS::PairEpiCellContact &pair,
-                  const CellMap &cells);
+                  const CellMap &cells, LAMMPS_NS::bigint step, const char *who);
 
 }    // namespace EpiCell
 

@@ -47,6 +47,7 @@ ComputeEpiCellCell::ComputeEpiCellCell(LAMMPS *lmp, int narg, char **arg) :
   peratom_flag = 1;
   size_peratom_cols = NCOLUMNS;
   local_flag = 1;
+  timeflag = 1;    // the pair tallies contacts on the steps outputs schedule (matchstep)
   size_local_rows = 0;
   size_local_cols = NCOLUMNS;
   ring = new EpiCell::RingTopology(lmp, cmd);
@@ -86,7 +87,7 @@ void ComputeEpiCellCell::init()
 
   pair = EpiCell::find_contact_pair(lmp);
   if (pair)
-    pair->add_contact_tally(this);
+    pair->add_contact_tally(this, [this](bigint step) { return matchstep(step) != 0; });
   else if (comm->me == 0)
     error->warning(FLERR, "{}: no pair_style epicell/contact, so the contact columns 14-16 are 0",
                    cmd);
@@ -109,7 +110,7 @@ void ComputeEpiCellCell::evaluate()
   const EpiCell::CellMap cells =
       EpiCell::cell_sums(lmp, *ring, groupbit, bead_pressure, NEXTRA, extra);
   std::unordered_map<tagint, std::array<double, 2>> contact;
-  if (pair) contact = EpiCell::cell_contact_sums(lmp, *pair, cells);
+  if (pair) contact = EpiCell::cell_contact_sums(lmp, *pair, cells, update->ntimestep, cmd);
 
   rows.clear();
   for (const auto &kv : cells) {

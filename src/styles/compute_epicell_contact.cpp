@@ -34,6 +34,7 @@ ComputeEpiCellContact::ComputeEpiCellContact(LAMMPS *lmp, int narg, char **arg) 
   if (!atom->molecule_flag || atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "{}: cells are molecules of bonded beads: use atom_style bond", cmd);
   local_flag = 1;
+  timeflag = 1;    // the pair tallies contacts on the steps outputs schedule (matchstep)
   size_local_rows = 0;
   size_local_cols = NCOLUMNS;
   ring = new EpiCell::RingTopology(lmp, cmd);
@@ -52,7 +53,7 @@ void ComputeEpiCellContact::init()
   if (!pair)
     error->all(FLERR, "{}: needs pair_style epicell/contact (alone or in pair_style hybrid), "
                "whose force evaluation tallies the contact forces", cmd);
-  pair->add_contact_tally(this);
+  pair->add_contact_tally(this, [this](bigint step) { return matchstep(step) != 0; });
 
   // occasional full list: each owned bead sees every bead near it, so the beads in
   // contact with a cell are found (and counted once) on the bead's owner
@@ -108,7 +109,7 @@ void ComputeEpiCellContact::compute_local()
 {
   invoked_local = update->ntimestep;
   EpiCell::require_whole_cells(lmp, *ring, igroup, cmd);
-  const auto contacts = EpiCell::cell_contacts(lmp, *pair, contact_membrane(), 1);
+  const auto contacts = EpiCell::cell_contacts(lmp, *pair, update->ntimestep, cmd, contact_membrane(), 1);
 
   // the reporting rank holds beads of both cells, as owned atoms or ghosts
   std::unordered_map<tagint, bool> member;

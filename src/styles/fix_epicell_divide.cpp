@@ -347,7 +347,8 @@ void FixEpiCellDivide::init()
     if (!contact_pair)
       error->all(FLERR, "{}: death by contact pressure (Pdeath > 0) needs pair_style "
                  "epicell/contact", cmd);
-    contact_pair->add_contact_tally(this);
+    // check_cells (pre_exchange of a multiple of N) reads the evaluation of the step before
+    contact_pair->add_contact_tally(this, [this](bigint step) { return (step + 1) % nevery == 0; });
   }
 }
 
@@ -373,7 +374,8 @@ void FixEpiCellDivide::check_cells()
   ring->update();
   const auto cells = EpiCell::cell_sums(lmp, *ring, groupbit, nullptr);
   std::unordered_map<tagint, std::array<double, 2>> contact;
-  if (any_pressure_death()) contact = EpiCell::cell_contact_sums(lmp, *contact_pair, cells);
+  if (any_pressure_death())
+    contact = EpiCell::cell_contact_sums(lmp, *contact_pair, cells, update->ntimestep - 1, cmd);
 
   // every rank holding beads of a cell sees the same totals, so all make the same call
   std::unordered_map<tagint, int> alive;

@@ -23,8 +23,7 @@ static const char cmd[] = "fix epicell/pressure";
      type <T or range> <P0> <Pmax> <rate>            explicit, repeatable
    Units: pressure nN/um (2D), rate nN/um/us. */
 FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
-    FixEpiCellState(lmp, narg, arg, NSTATE), ring(nullptr), energy_local(0.0), area_local(0.0),
-    vector_step(-1)
+    FixEpiCellState(lmp, narg, arg, NSTATE), ring(nullptr), vector_step(-1)
 {
   if (atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "{}: needs a molecular atom style with bonds (atom_style bond)", cmd);
@@ -98,7 +97,7 @@ void FixEpiCellPressure::parse_type(int ilo, int ihi, double p0_one, double pmax
 
 int FixEpiCellPressure::setmask()
 {
-  return POST_FORCE | MIN_POST_FORCE | END_OF_STEP;
+  return POST_FORCE | MIN_POST_FORCE | INITIAL_INTEGRATE;
 }
 
 void FixEpiCellPressure::init()
@@ -136,13 +135,11 @@ void FixEpiCellPressure::apply_forces(int vflag)
   double **x = atom->x;
   double **f = atom->f;
   int *mask = atom->mask;
-  imageint *image = atom->image;
   const int nlocal = atom->nlocal;
 
-  // Unwrapping inlined (Domain::unmap is an out-of-line call per bead) and the sums kept
-  // in locals, so the loop carries no dependency through memory.
-  const double *h = domain->h;
-  double energy = 0.0, area = 0.0;
+  // Forces only: the energy and area are summed when output asks (compute_scalar,
+  // compute_vector), from the same positions and pressures, as they do not change
+  // between this force evaluation and the end of the step.
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (!std::isfinite(x[i][0]) || !std::isfinite(x[i][1]))
@@ -155,30 +152,20 @@ void FixEpiCellPressure::apply_forces(int vflag)
     const double fy = 0.5 * p * (x[ip][0] - x[in][0]);
     f[i][0] += fx;
     f[i][1] += fy;
-
-    // A = sum_i xu_i x d_i / 2 over the ring, with d_i the closest-image bond vector:
-    // this bead's share, in unwrapped coordinates, so that shares add up across ranks.
-    const imageint img = image[i];
-    const int xbox = (img & IMGMASK) - IMGMAX;
-    const int ybox = (img >> IMGBITS & IMGMASK) - IMGMAX;
-    const int zbox = (img >> IMG2BITS) - IMGMAX;
-    const double xu0 = x[i][0] + h[0] * xbox + h[5] * ybox + h[4] * zbox;
-    const double xu1 = x[i][1] + h[1] * ybox + h[3] * zbox;
-    const double share = 0.5 * (xu0 * (x[in][1] - x[i][1]) - xu1 * (x[in][0] - x[i][0]));
-    area += share;
-    energy -= p * share;
-
     if (evflag) {
-      double v[6] = {fx * xu0, fy * xu1, 0.0, fx * xu1, 0.0, 0.0};
+      double xu[3];
+      domain->unmap(x[i], atom->image[i], xu);
+      double v[6] = {fx * xu[0], fy * xu[1], 0.0, fx * xu[1], 0.0, 0.0};
       v_tally(i, v);
     }
   }
-  energy_local = energy;
-  area_local = area;
   vector_step = -1;
 }
 
-void FixEpiCellPressure::end_of_step()
+// The pressure ramps at the start of each step, before that step's force evaluation: the
+// pressures of the last force evaluation stay in place until the step's output, and a
+// run continues (or restarts) exactly where the previous one stopped.
+void FixEpiCellPressure::initial_integrate(int)
 {
   const double dt = update->dt;
   int *mask = atom->mask;
@@ -190,10 +177,38 @@ void FixEpiCellPressure::end_of_step()
   }
 }
 
+// This rank's shares of the total area A = sum_i xu_i x d_i / 2 (d_i the closest-image
+// bond vector, xu unwrapped, so that shares add up across ranks) and of the energy
+// -sum_c P_c A_c.
+void FixEpiCellPressure::local_area_energy(double &area, double &energy)
+{
+  ring->update();
+  double **x = atom->x;
+  int *mask = atom->mask;
+  imageint *image = atom->image;
+  // unwrapping inlined (Domain::unmap is an out-of-line call per bead), sums in locals
+  const double *h = domain->h;
+  area = energy = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int in = ring->next(i);
+    const imageint img = image[i];
+    const int xbox = (img & IMGMASK) - IMGMAX;
+    const int ybox = (img >> IMGBITS & IMGMASK) - IMGMAX;
+    const int zbox = (img >> IMG2BITS) - IMGMAX;
+    const double xu0 = x[i][0] + h[0] * xbox + h[5] * ybox + h[4] * zbox;
+    const double xu1 = x[i][1] + h[1] * ybox + h[3] * zbox;
+    const double share = 0.5 * (xu0 * (x[in][1] - x[i][1]) - xu1 * (x[in][0] - x[i][0]));
+    area += share;
+    energy -= state[i][PRESSURE] * share;
+  }
+}
+
 double FixEpiCellPressure::compute_scalar()
 {
-  double energy;
-  MPI_Allreduce(&energy_local, &energy, 1, MPI_DOUBLE, MPI_SUM, world);
+  double local[2], energy;
+  local_area_energy(local[0], local[1]);
+  MPI_Allreduce(&local[1], &energy, 1, MPI_DOUBLE, MPI_SUM, world);
   return energy;
 }
 
@@ -203,6 +218,8 @@ void FixEpiCellPressure::reduce_vector()
   if (vector_step == update->ntimestep) return;
   ring->update();
   double local[4] = {0.0, 0.0, 0.0, 0.0};
+  double area_local, energy_local;
+  local_area_energy(area_local, energy_local);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit) || !ring->is_anchor(i)) continue;
     local[0] += 1.0;
@@ -219,7 +236,7 @@ void FixEpiCellPressure::reduce_vector()
 }
 
 /* 1: number of cells in the group, 2: mean cell pressure, 3: largest cell pressure,
-   4: total cell area (at the last force evaluation) */
+   4: total cell area (at the pressures and positions of the last force evaluation) */
 double FixEpiCellPressure::compute_vector(int n)
 {
   reduce_vector();

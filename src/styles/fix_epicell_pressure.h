@@ -32,7 +32,7 @@ class FixEpiCellPressure : public FixEpiCellState {
   void min_setup(int) override;
   void post_force(int) override;
   void min_post_force(int) override;
-  void end_of_step() override;
+  void initial_integrate(int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
 
@@ -50,12 +50,12 @@ class FixEpiCellPressure : public FixEpiCellState {
   std::vector<double> p0, pmax, rate;
   std::vector<int> typeset;
   EpiCell::RingTopology *ring;
-  double energy_local, area_local;
   bigint vector_step;
   double vector_values[4];
 
   void parse_type(int ilo, int ihi, double p0_one, double pmax_one, double rate_one);
   void apply_forces(int vflag);
+  void local_area_energy(double &area, double &energy);
   void reduce_vector();
 };
 

@@ -11,6 +11,7 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstring>
@@ -22,7 +23,8 @@ static const char coeff_cmd[] = "pair_coeff for pair style epicell/contact";
 
 PairEpiCellContact::PairEpiCellContact(LAMMPS *lmp) :
     Pair(lmp), kR(nullptr), rR(nullptr), kA(nullptr), rA(nullptr), mu(nullptr), cut(nullptr),
-    self_repulsion(0), any_friction(false), nmax_tangent(0),
+    well(nullptr), rmid(nullptr), self_repulsion(0), any_friction(false), tallied_at(-1),
+    nmax_tangent(0),
     tangent(nullptr), ring(nullptr)
 {
   writedata = 1;
@@ -42,6 +44,8 @@ PairEpiCellContact::~PairEpiCellContact()
     memory->destroy(rA);
     memory->destroy(mu);
     memory->destroy(cut);
+    memory->destroy(well);
+    memory->destroy(rmid);
   }
   memory->destroy(tangent);
   delete ring;
@@ -53,29 +57,14 @@ std::uint64_t PairEpiCellContact::contact_key(tagint a, tagint b)
   return (lo << 32) | (hi & 0xffffffffu);
 }
 
-double PairEpiCellContact::contact_force(int itype, int jtype, double r, double &energy) const
+const PairEpiCellContact::ContactMap &PairEpiCellContact::contact_tally(bigint step,
+                                                                       const char *who) const
 {
-  const double rr = rR[itype][jtype], ra = rA[itype][jtype], ka = kA[itype][jtype];
-  // adhesion well depth, so that U is continuous at rR and zero from rA on
-  const double well = 0.25 * ka * (ra - rr) * (ra - rr);
-  if (r < rr) {
-    const double d = rr - r;
-    energy = 0.5 * kR[itype][jtype] * d * d - well;
-    return kR[itype][jtype] * d;
-  }
-  if (r >= ra || ka == 0.0) {
-    energy = 0.0;
-    return 0.0;
-  }
-  const double rm = 0.5 * (rr + ra);
-  if (r < rm) {
-    const double d = r - rr;
-    energy = 0.5 * ka * d * d - well;
-    return -ka * d;
-  }
-  const double d = ra - r;
-  energy = -0.5 * ka * d * d;
-  return -ka * d;
+  if (tallied_at != step)
+    error->all(FLERR, "{}: the contact forces of step {} were not tallied ({} tallies them only "
+               "on the steps a dump, thermo or fix ave/* scheduled for this style); invoke it "
+               "from one of those, or 'run 0' first to use it between runs", who, step, cmd);
+  return contacts;
 }
 
 // Unit tangent of each owned bead's membrane, t_i ~ x_{i+1} - x_{i-1}, sent to ghosts.
@@ -102,8 +91,18 @@ void PairEpiCellContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (any_friction) compute_tangents();
-  const bool tally = !tally_requesters.empty();
-  if (tally) contacts.clear();
+  // tally only for a force evaluation somebody will read: the hash map costs a few per
+  // cent of a step, and outputs run every 10^4 steps
+  bool tally = false;
+  for (const auto &r : tally_requesters)
+    if (r.second(update->ntimestep)) {
+      tally = true;
+      break;
+    }
+  if (tally) {
+    contacts.clear();
+    tallied_at = update->ntimestep;
+  }
 
   double **x = atom->x;
   double **v = atom->v;
@@ -122,33 +121,35 @@ void PairEpiCellContact::compute(int eflag, int vflag)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
+    const tagint moli = molecule[i];
     const double xi = x[i][0], yi = x[i][1];
+    const double *cutsqi = cutsq[itype], *rRi = rR[itype], *kRi = kR[itype];
     int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    double fxi = 0.0, fyi = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
-      int j = jlist[jj];
-      j &= NEIGHMASK;
+      const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
       const double delx = xi - x[j][0], dely = yi - x[j][1];
       const double rsq = delx * delx + dely * dely;
-      if (rsq >= cutsq[itype][jtype]) continue;
+      if (rsq >= cutsqi[jtype]) continue;
 
-      const bool same_cell = molecule[i] == molecule[j];
-      if (same_cell && (!self_repulsion || rsq >= rR[itype][jtype] * rR[itype][jtype])) continue;
+      const bool same_cell = moli == molecule[j];
+      if (same_cell && (!self_repulsion || rsq >= rRi[jtype] * rRi[jtype])) continue;
 
       const double r = sqrt(rsq);
       double energy = 0.0;
       double fpair = 0.0;
       if (same_cell) {
-        const double d = rR[itype][jtype] - r;
-        fpair = kR[itype][jtype] * d;
-        energy = 0.5 * kR[itype][jtype] * d * d;
+        const double d = rRi[jtype] - r;
+        fpair = kRi[jtype] * d;
+        energy = 0.5 * kRi[jtype] * d * d;
       } else {
         fpair = contact_force(itype, jtype, r, energy);
       }
-      const double fx = r > 0.0 ? fpair * delx / r : 0.0;
-      const double fy = r > 0.0 ? fpair * dely / r : 0.0;
+      const double fr = r > 0.0 ? fpair / r : 0.0;
+      const double fx = fr * delx, fy = fr * dely;
 
       // friction along the shared tangent: the membranes of two facing CCW cells run
       // antiparallel, so t is the mean of t_i and -t_j (of t_j if they run alike)
@@ -157,20 +158,20 @@ void PairEpiCellContact::compute(int eflag, int vflag)
       if (!same_cell && mu_ij > 0.0 && r < rA[itype][jtype]) {
         const double sign = tangent[i][0] * tangent[j][0] + tangent[i][1] * tangent[j][1] > 0.0
             ? 1.0 : -1.0;
-        double tx = tangent[i][0] + sign * tangent[j][0];
-        double ty = tangent[i][1] + sign * tangent[j][1];
-        const double len = sqrt(tx * tx + ty * ty);
-        if (len > 0.0) {
-          tx /= len;
-          ty /= len;
+        const double tx = tangent[i][0] + sign * tangent[j][0];
+        const double ty = tangent[i][1] + sign * tangent[j][1];
+        const double lensq = tx * tx + ty * ty;
+        if (lensq > 0.0) {
+          // F = -mu (v . t) t with t the unit tangent: (v . T) T / |T|^2 for T unnormalised
           const double vt = (v[i][0] - v[j][0]) * tx + (v[i][1] - v[j][1]) * ty;
-          ffx = -mu_ij * vt * tx;
-          ffy = -mu_ij * vt * ty;
+          const double s = -mu_ij * vt / lensq;
+          ffx = s * tx;
+          ffy = s * ty;
         }
       }
 
-      f[i][0] += fx + ffx;
-      f[i][1] += fy + ffy;
+      fxi += fx + ffx;
+      fyi += fy + ffy;
       if (newton_pair || j < nlocal) {
         f[j][0] -= fx + ffx;
         f[j][1] -= fy + ffy;
@@ -178,8 +179,8 @@ void PairEpiCellContact::compute(int eflag, int vflag)
 
       if (tally && !same_cell && (j < nlocal || newton_pair || tag[i] < tag[j])) {
         // the force on the lower-ID cell
-        const double s = molecule[i] < molecule[j] ? 1.0 : -1.0;
-        auto &c = contacts[contact_key(molecule[i], molecule[j])];
+        const double s = moli < molecule[j] ? 1.0 : -1.0;
+        auto &c = contacts[contact_key(moli, molecule[j])];
         c.fc[0] += s * fx;
         c.fc[1] += s * fy;
         c.ff[0] += s * ffx;
@@ -191,6 +192,8 @@ void PairEpiCellContact::compute(int eflag, int vflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, eflag ? energy : 0.0, 0.0, fx + ffx, fy + ffy,
                      0.0, delx, dely, 0.0);
     }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
   }
 
   if (vflag_fdotr) virial_fdotr_compute();
@@ -210,6 +213,8 @@ void PairEpiCellContact::allocate()
   memory->create(rA, n + 1, n + 1, "pair:rA");
   memory->create(mu, n + 1, n + 1, "pair:mu");
   memory->create(cut, n + 1, n + 1, "pair:cut");
+  memory->create(well, n + 1, n + 1, "pair:well");
+  memory->create(rmid, n + 1, n + 1, "pair:rmid");
 }
 
 /* pair_style epicell/contact [self yes|no] */
@@ -321,6 +326,8 @@ double PairEpiCellContact::init_one(int i, int j)
                "explicitly (there is no mixing rule)", coeff_cmd, i, j);
   const bool reach = kA[i][j] > 0.0 || mu[i][j] > 0.0;
   cut[i][j] = reach ? rA[i][j] : rR[i][j];
+  well[i][j] = well[j][i] = 0.25 * kA[i][j] * (rA[i][j] - rR[i][j]) * (rA[i][j] - rR[i][j]);
+  rmid[i][j] = rmid[j][i] = 0.5 * (rR[i][j] + rA[i][j]);
   kR[j][i] = kR[i][j];
   rR[j][i] = rR[i][j];
   kA[j][i] = kA[i][j];

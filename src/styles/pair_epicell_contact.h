@@ -18,7 +18,8 @@ PairStyle(epicell/contact,PairEpiCellContact);
 #include "pair.h"
 
 #include <cstdint>
-#include <set>
+#include <functional>
+#include <map>
 #include <unordered_map>
 
 namespace EpiCell {
@@ -57,26 +58,59 @@ class PairEpiCellContact : public Pair {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  // Styles that report cell-cell contact forces switch the tally on; the map holds this
-  // rank's share of the last force evaluation, each bead pair counted once. Keyed by the
-  // requesting style and idempotent (as Pair::add_tally_callback): a style registers in
-  // every init() and deregisters from whatever pair is current in its destructor, so it
-  // never calls into a pair that a later pair_style command deleted.
-  void add_contact_tally(const void *requester) { tally_requesters.insert(requester); }
+  // Styles that report cell-cell contact forces switch the tally on, each with the steps
+  // whose force evaluation it reads (`when`): a compute the steps its outputs scheduled
+  // (Compute::matchstep, as LAMMPS does for energy tallies), fix epicell/divide the step
+  // before each check. The map holds this rank's share of the last tallied evaluation,
+  // each bead pair counted once. Keyed by the requesting style and idempotent (as
+  // Pair::add_tally_callback): a style registers in every init() and deregisters from
+  // whatever pair is current in its destructor, so it never calls into a pair that a
+  // later pair_style command deleted.
+  using TallyWhen = std::function<bool(bigint)>;
+  void add_contact_tally(const void *requester, TallyWhen when)
+  {
+    tally_requesters[requester] = std::move(when);
+  }
   void remove_contact_tally(const void *requester) { tally_requesters.erase(requester); }
-  const ContactMap &contact_tally() const { return contacts; }
+  // The tally of the force evaluation at `step`; an error that names `who` and the remedy
+  // if that evaluation was not tallied (nobody had asked for that step).
+  const ContactMap &contact_tally(bigint step, const char *who) const;
   static std::uint64_t contact_key(tagint a, tagint b);
 
   // Conservative force along r (positive pushes apart) and energy, for one type pair.
-  double contact_force(int itype, int jtype, double r, double &energy) const;
+  double contact_force(int itype, int jtype, double r, double &energy) const
+  {
+    const double rr = rR[itype][jtype], ra = rA[itype][jtype], ka = kA[itype][jtype];
+    if (r < rr) {
+      const double d = rr - r;
+      energy = 0.5 * kR[itype][jtype] * d * d - well[itype][jtype];
+      return kR[itype][jtype] * d;
+    }
+    if (r >= ra || ka == 0.0) {
+      energy = 0.0;
+      return 0.0;
+    }
+    if (r < rmid[itype][jtype]) {
+      const double d = r - rr;
+      energy = 0.5 * ka * d * d - well[itype][jtype];
+      return -ka * d;
+    }
+    const double d = ra - r;
+    energy = -0.5 * ka * d * d;
+    return -ka * d;
+  }
 
  protected:
   double **kR, **rR, **kA, **rA, **mu;
   double **cut;
+  // adhesion well depth kA (rA - rR)^2 / 4 (U continuous at rR, zero from rA on) and the
+  // tent's midpoint (rR + rA) / 2, set in init_one
+  double **well, **rmid;
   int self_repulsion;
   bool any_friction;
-  std::set<const void *> tally_requesters;
+  std::map<const void *, TallyWhen> tally_requesters;
   ContactMap contacts;
+  bigint tallied_at;
 
   int nmax_tangent;
   double **tangent;

@@ -311,6 +311,9 @@ TEST_P(WallSqueeze, ContactForceBalancesTheWallOnEachCell)
   s.cmd("fix nve all nve");
   s.cmd("fix medium all viscous 100.0");
   s.cmd("run 80000 post no");
+  // nothing asked for the contacts at step 80000, so they were not tallied: 'run 0' makes
+  // the computes current, as for any LAMMPS compute used between runs
+  s.cmd("run 0 post no");
 
   const auto rows = local_rows(s, "contact");
   ASSERT_EQ(rows.size(), 1u);
@@ -433,6 +436,48 @@ TEST(ContactCompute, ReplacingThePairStyleKeepsTheTallyGoing)
   ASSERT_EQ(after.size(), 1u);
   for (int k = Contact::A; k <= Contact::NCOLUMNS; k++) EXPECT_EQ(after[0][k], before[0][k]);
   EXPECT_EQ(rows_by_cell(s, "cell").at(1)[Cell::FTOTAL], before[0][Contact::FMAG]);
+}
+
+// The pair tallies contacts only for force evaluations an output scheduled (a dump
+// here, every 50 steps): there the rows are exact; at a step nothing asked for, reading
+// them is an error that names the compute and the remedy, never stale numbers.
+TEST(ContactCompute, RowsAreCurrentOnTheStepsAnOutputScheduled)
+{
+  LammpsSession s;
+  scene(s, 30.0, false, 200.0);
+  two_cells(s, 0.3);
+  bonds_and_pressure(s, 4000, 1000, 30.0, 10.0);
+  s.cmd("fix nve all nve");
+  s.cmd("fix medium all viscous 100.0");
+  s.cmd("dump d all local 50 " + scratch_path("scheduled.dump") + " c_contact[1] c_contact[3]");
+  s.cmd("run 100 post no");
+  auto rows = local_rows(s, "contact");
+  ASSERT_EQ(rows.size(), 1u);
+  const double F = rows[0][Contact::FMAG];
+  ASSERT_GT(F, 1.0) << "the cells should touch";
+  EXPECT_NEAR(rows[0][Contact::FX], s.compute_value("on_one", 1), 1e-10 * F);
+  EXPECT_NEAR(rows[0][Contact::FY], s.compute_value("on_one", 2), 1e-10 * F);
+
+  s.cmd("run 20 post no");    // ends at step 120: no dump
+  for (const std::string id : {"contact", "cell"}) {
+    try {
+      if (id == "contact")
+        compute(s, id)->compute_local();
+      else
+        compute(s, id)->compute_peratom();
+      ADD_FAILURE() << "compute " << id << " read contacts that were not tallied";
+    } catch (std::exception &e) {    // LAMMPS's own exception: called outside a command
+      const std::string what = e.what();
+      EXPECT_NE(what.find("compute epicell/" + id), std::string::npos) << what;
+      EXPECT_NE(what.find("step 120"), std::string::npos) << what;
+      EXPECT_NE(what.find("run 0"), std::string::npos) << what;
+    }
+  }
+  s.cmd("run 0 post no");
+  rows = local_rows(s, "contact");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_NEAR(rows[0][Contact::FX], s.compute_value("on_one", 1), 1e-10 * F);
+  s.cmd("undump d");
 }
 
 // Contact length: the mean over the two cells of the membrane length (half of each

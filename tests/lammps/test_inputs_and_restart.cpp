@@ -2,10 +2,15 @@
 // the errors users see for bad input.
 #include "cell_scene.h"
 
+#include "compat/epicell_compat.h"
+
 #include "atom.h"
 #include "bond.h"
+#include "compute.h"
 #include "force.h"
+#include "modify.h"
 #include "pair.h"
+#include "update.h"
 
 #include <gtest/gtest.h>
 
@@ -184,4 +189,53 @@ TEST(Restart, RunRestartRunEqualsOneLongRun)
     for (int k = 0; k < 2; k++)
       worst = std::max(worst, std::fabs(kv.second[k] - restarted.at(kv.first)[k]));
   EXPECT_LT(worst, 1e-10);
+}
+
+// The growth pressure ramps at the start of each step, so a run split in two is the one
+// long run: the second run's setup evaluates the forces with the pressures the long run
+// used at that step (ramping at the end of the step instead fed the second run's first
+// half-kick a pressure one step ahead). The energy reported with the positions is that
+// of the same pressures: -sum_c P_c A_c from compute epicell/cell.
+TEST(Restart, RunSplitInTwoEqualsOneRunWhileThePressureRamps)
+{
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> result[2];
+  for (int split = 0; split < 2; split++) {
+    LammpsSession s;
+    s.cmds(box_commands(30.0, 2, true));
+    add_cell(s, 1, -4.3, 0.0);
+    add_cell(s, 2, 4.3, 0.0);
+    s.cmd("bond_coeff * file " + params + " stiff soft");
+    s.cmd("pair_style epicell/contact self yes");
+    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+    s.cmd("fix p all epicell/pressure type 1 0 100 0.5 type 2 0 100 0.5");
+    // no velocity-dependent force (fix viscous, friction): those are re-evaluated at a
+    // run's setup with the full-step velocities and would part the two runs by themselves
+    s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
+    s.cmd("compute cell all epicell/cell pressure p");
+    s.cmd("thermo_style custom step pe f_p");
+    s.cmd("dump d all local 1000 " + scratch_path("cells.dump") + " c_cell[4] c_cell[6]");
+    if (split) {
+      s.cmd("run 1000 post no");
+      s.cmd("run 1000 post no");
+    } else {
+      s.cmd("run 2000 post no");
+    }
+    result[split] = state_by_tag(s);
+    EXPECT_NEAR(s.fix_value("p", 2), 0.5 * 2000 * 0.005, 1e-9) << "split " << split;
+
+    // -sum_c P_c A_c over the compute's per-cell rows (the dump made them current)
+    auto *c = EpiCell::find_compute(s.lmp()->modify, "cell");
+    ASSERT_EQ(c->invoked_local, s.lmp()->update->ntimestep);
+    double expected = 0.0;
+    for (int r = 0; r < c->size_local_rows; r++)
+      expected -= c->array_local[r][5] * c->array_local[r][3];    // pressure x area
+    ASSERT_EQ(c->size_local_rows, 2);
+    EXPECT_NEAR(s.fix_value("p", 0), expected, 1e-9 * std::fabs(expected));
+    s.cmd("undump d");
+  }
+  double worst = 0.0;
+  for (const auto &kv : result[0])
+    for (int k = 0; k < 2; k++)
+      worst = std::max(worst, std::fabs(kv.second[k] - result[1].at(kv.first)[k]));
+  EXPECT_LT(worst, 1e-12) << "the split run left the long run's trajectory";
 }

@@ -44,6 +44,7 @@ thermo_modify lost error
 thermo 5000
 run {steps}
 print "FINAL $(atoms) $(bonds) $(f_div[1]) $(f_div[2]) $(f_div[3]) $(f_div[5])"
+{"print 'BALANCE ${imbalance}'" if "balance" in extra else ""}
 dump d all custom 1 final.dump id mol type xu yu f_div[1] f_div[2] f_div[3]
 dump_modify d format float %.17g sort id
 run 0
@@ -76,6 +77,39 @@ def test_same_divisions_and_positions_on_1_2_and_4_ranks(run_lammps, tmp_path):
         assert events(other) == events(ref), "the same cells divided at the same steps"
         for col in ("xu", "yu"):
             assert np.abs(other[col] - ref[col]).max() < 1e-6, (np_, col)
+
+
+def test_load_balancing_moves_the_cuts_and_changes_no_division(run_lammps, tmp_path):
+    """fix balance (as the example scenes use it) shifts the processor cuts while the
+    cells divide: new beads still go to the rank that owns their position (a nonuniform
+    grid), so divisions and positions are those of the serial run, and the atoms end up
+    spread evenly where the uniform grid would leave most of them on one rank."""
+    data = tmp_path / "offcentre.data"
+    lammpsio.write_data(data, np.array([[7.0, 4.0]]), np.array([cells.SOFT]),
+                        box=(-20.0, 20.0, -20.0, 20.0))
+    serial = run_lammps(growth_script(data, 56000, 0.5, 100), 1, "serial")
+    ref = read_sorted_dump(serial / "final.dump")
+    counts = final_counts(serial)
+    assert counts[2] >= 8, f"grew only to {counts[2]} cells"
+    balance = ("fix bal all balance 1000 1.0 shift xy 10 1.0\n"
+               "variable imbalance equal f_bal")
+    x, y = ref["xu"], ref["yu"]
+    # the uniform grids of 2 ranks (cut at x = 0) and 4 ranks (cuts at x = 0 and y = 0)
+    uniform = {2: np.bincount((x >= 0).astype(int), minlength=2),
+               4: np.bincount((x >= 0).astype(int) * 2 + (y >= 0).astype(int), minlength=4)}
+    for np_ in (2, 4):
+        folder = run_lammps(growth_script(data, 56000, 0.5, 100, extra=balance), np_, f"bal{np_}")
+        assert final_counts(folder) == counts, np_
+        other = read_sorted_dump(folder / "final.dump")
+        assert np.array_equal(other["mol"], ref["mol"]), "the same daughters got the same IDs"
+        for col in ("xu", "yu"):
+            assert np.abs(other[col] - ref[col]).max() < 1e-6, (np_, col)
+        log = (folder / "log.lammps").read_text()
+        imbalance = float([l for l in log.splitlines() if l.startswith("BALANCE")][-1].split()[1])
+        before = uniform[np_].max() / uniform[np_].mean()
+        assert before > 1.3, f"the test's cell should sit off the uniform cuts ({before})"
+        assert imbalance < 1.2, f"{np_} ranks: max atoms per rank {imbalance} x the mean " \
+                                 f"(uniform grid: {before:.2f})"
 
 
 def test_a_tissue_grows_past_256_cells_without_losing_atoms_or_bonds(run_lammps, tmp_path):
