@@ -56,6 +56,21 @@ std::map<LAMMPS_NS::tagint, std::array<double, 4>> state_by_tag(LammpsSession &s
   return out;
 }
 
+const char growth[] = "fix p all epicell/pressure type 1 0 100 0.5 type 2 0 100 0.5";
+
+// A stiff and a soft cell side by side in a periodic box, membranes from the parameter
+// file, contact with friction mu, both growing at 0.5 nN/um/us from 0.
+void growing_pair(LammpsSession &s, double mu)
+{
+  s.cmds(box_commands(30.0, 2, true));
+  add_cell(s, 1, -4.3, 0.0);
+  add_cell(s, 2, 4.3, 0.0);
+  s.cmd("bond_coeff * file " + params + " stiff soft");
+  s.cmd("pair_style epicell/contact self yes");
+  s.cmd("pair_coeff * * 1e4 0.5 100 0.75 " + std::to_string(mu));
+  s.cmd(growth);
+}
+
 }    // namespace
 
 TEST(Inputs, ParameterFileSetsBondPairAndPressureCoefficients)
@@ -153,18 +168,11 @@ TEST(Restart, RunRestartRunEqualsOneLongRun)
   const std::vector<std::string> dynamics = {
       "comm_modify vel yes cutoff 2.0", "fix nve all nve", "fix medium all viscous 100.0",
       "fix 2d all enforce2d"};
-  const std::string growth = "fix p all epicell/pressure type 1 0 100 0.5 type 2 0 100 0.5";
   std::map<LAMMPS_NS::tagint, std::array<double, 4>> straight;
   double pressure_straight;
   {
     LammpsSession s;
-    s.cmds(box_commands(30.0, 2, true));
-    add_cell(s, 1, -4.3, 0.0);
-    add_cell(s, 2, 4.3, 0.0);
-    s.cmd("bond_coeff * file " + params + " stiff soft");
-    s.cmd("pair_style epicell/contact self yes");
-    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 200");
-    s.cmd(growth);
+    growing_pair(s, 200.0);
     s.cmds(dynamics);
     s.cmd("velocity all create 1e-3 77 loop geom");
     s.cmd("run 1000 post no");
@@ -201,13 +209,7 @@ TEST(Restart, RunSplitInTwoEqualsOneRunWhileThePressureRamps)
   std::map<LAMMPS_NS::tagint, std::array<double, 4>> result[2];
   for (int split = 0; split < 2; split++) {
     LammpsSession s;
-    s.cmds(box_commands(30.0, 2, true));
-    add_cell(s, 1, -4.3, 0.0);
-    add_cell(s, 2, 4.3, 0.0);
-    s.cmd("bond_coeff * file " + params + " stiff soft");
-    s.cmd("pair_style epicell/contact self yes");
-    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
-    s.cmd("fix p all epicell/pressure type 1 0 100 0.5 type 2 0 100 0.5");
+    growing_pair(s, 0.0);
     // no velocity-dependent force (fix viscous, friction): those are re-evaluated at a
     // run's setup with the full-step velocities and would part the two runs by themselves
     s.cmds({"fix nve all nve", "fix 2d all enforce2d"});

@@ -53,10 +53,30 @@ def test_a_count_is_clearly_larger_only_beyond_its_noise():
     assert validation.clearly_more(40, 20) and not validation.clearly_more(20, 40)
 
 
+def test_friction_reason_says_what_the_numbers_show():
+    within = validation.friction_reason(135, 127, 0.237, 0.225)
+    assert "difference, 8, is within the counting noise" in within and "sqrt(262) = 16" in within
+    assert "not the less porous one (0.237 against 0.225)" in within
+    assert "goes the paper's way (0.200 against 0.250)" in validation.friction_reason(135, 127, 0.2, 0.25)
+    fewer = validation.friction_reason(120, 127, 0.2, 0.25)
+    assert fewer.startswith("No more living cells at mu = 0 (120 against 127)")
+    assert "counting noise" not in validation.friction_reason(200, 100, 0.3, 0.25)
+
+
+def test_a_report_row_may_bring_its_own_reason(tmp_path):
+    rows = [("Friction: claim", "measured", "partly", None, "computed reason"),
+            ("Death: claim", "measured", "reproduced", None)]
+    out = tmp_path / "report.md"
+    validation.write(rows, "quick", out, [])
+    text = out.read_text()
+    assert "- **Friction: claim** computed reason" in text
+    assert "**Death: claim**" not in text.split("## Where we disagree")[1].split("## Pictures")[0]
+
+
 def test_scenes_not_run_are_reported_as_such(tmp_path):
     rows, cycles = validation.report("nosuchsize")
     assert cycles == [] and len(rows) == sum(len(c) for c in validation.CLAIMS.values())
-    assert {v for _, _, v, _ in rows} == {"not run"}
+    assert {v for _, _, v, *_ in rows} == {"not run"}
     out = tmp_path / "report.md"
     validation.write(rows, "nosuchsize", out, cycles)
     text = out.read_text()

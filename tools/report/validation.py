@@ -8,7 +8,7 @@ The mixture claims (Fig. 2) come from examples/mixture, the friction, area and f
 claims (Figs. 3, 4) from examples/friction, the tumour claims (Figs. 5-7) from
 examples/tumour, each from its outputs in examples/SCENE/out/SIZE/; a scene not run at
 that size is reported as such. --run first runs the three scenes at that size (quick:
-about half an hour on 2 cores; paper: many hours there, a cluster job). --keep copies
+about 17 minutes on 2 cores; paper: many hours there, a cluster job). --keep copies
 the runs' pictures and logs into examples/SCENE/expected/ (quick) or expected/paper/, the
 copies the report links. The report goes to examples/VALIDATION.md (quick) or
 examples/VALIDATION-paper.md (paper) unless -o says otherwise.
@@ -268,6 +268,24 @@ def mixture_rows(folders, mix):
     return rows
 
 
+def friction_reason(n0, n200, p0, p200):
+    """Why the friction claim falls short, from the numbers themselves (they change from run
+    to run at the quick size, so no fixed text would stay true)."""
+    parts = []
+    if n0 > n200 and not clearly_more(n0, n200):
+        parts.append(f"More living cells at mu = 0, as in the paper, but the difference, {n0 - n200}, is within "
+                     f"the counting noise of one run of each (sqrt({n0 + n200}) = {np.sqrt(n0 + n200):.0f})")
+    elif n0 <= n200:
+        parts.append(f"No more living cells at mu = 0 ({n0} against {n200})")
+    if p0 >= p200:
+        parts.append(f"the mu = 0 tissue is not the less porous one ({p0:.3f} against {p200:.3f}): its pores "
+                     "are the gaps a growing, not yet confluent tissue leaves at its rim, which differ "
+                     "between runs by a few hundredths")
+    else:
+        parts.append(f"the porosity goes the paper's way ({p0:.3f} against {p200:.3f})")
+    return "; ".join(parts) + ". The paper size (100 cells, 10 cycles) is the test."
+
+
 def friction_rows(folders, mu0, mu200, soft_only):
     rows = []
     fr = folders[0].parent
@@ -278,7 +296,7 @@ def friction_rows(folders, mu0, mu200, soft_only):
                  f"living cells {n0} (mu = 0) against {n200} (mu = 200); porosity (1 - cell area / convex hull) "
                  f"{p0:.3f} against {p200:.3f}",
                  verdict(clearly_more(n0, n200) and p0 < p200, n0 > n200 or p0 < p200),
-                 picture(fr / "mu200", "mu200-types.png")))
+                 picture(fr / "mu200", "mu200-types.png"), friction_reason(n0, n200, p0, p200)))
 
     peak0, ncol0, med0 = area_peaks(mu0)
     peak200, ncol200, _ = area_peaks(mu200)
@@ -355,9 +373,6 @@ REASONS = {"quick": {
     "toward its centre, whatever the cell type, and the stiff cells (which divide only after about four "
     "cycles, at P = 96 nN/um) are still few and young; the paper's force map is of an older tissue in "
     "which the soft matrix has enclosed and compressed the stiff cells.",
-    "Friction:": "The direction is the paper's (more living cells and lower porosity at mu = 0), but the "
-    "difference in cells, 6, is within the counting noise of one run of each at this size (sqrt(264) = 16): "
-    "the paper size (100 cells, 10 cycles) is the test.",
     "Areas:": "The growing tissue is dense: most cells are compressed daughters of 40-60 um^2 and few are "
     "free to reach A_div, so the mode sits well below 100 um^2. Cells below 35 um^2 are squeezed cells "
     "and the collapsed dead ones (A_death = 20 um^2); there are more of them at mu = 200, where jamming "
@@ -426,11 +441,15 @@ def write(rows, size, output, cycles):
              + ("; quick runs are small (tens to hundreds of cells), so read them as trends." if size == "quick"
                 else "; the paper size has the cell counts of the paper's figures (examples/README.md)."),
              "", "| claim | measured | verdict |", "| --- | --- | --- |"]
-    for claim, measured, v, _ in rows:
+    for claim, measured, v, *_ in rows:
         lines.append(f"| {claim} | {measured.replace('|', '&#124;')} | {v} |")
+    # a row may bring its own reason, computed from its numbers (row[4]); else REASONS
     reasons = REASONS.get(size, {})
-    gaps = [(c, reasons[k]) for c, _, v, _ in rows if v not in ("reproduced", "not run")
-            for k in reasons if c.startswith(k)]
+    gaps = []
+    for claim, _, v, _, *own in rows:
+        if v in ("reproduced", "not run"):
+            continue
+        gaps += [(claim, own[0])] if own else [(claim, reasons[k]) for k in reasons if claim.startswith(k)]
     if gaps:
         lines += ["", "## Where we disagree with the paper, and why", ""]
         lines += [f"- **{c}** {reason}" for c, reason in gaps]
@@ -438,7 +457,7 @@ def write(rows, size, output, cycles):
         lines += ["", "The paper size (`--size paper`, examples/VALIDATION-paper.md) grows 100 to 331 cells "
                   "for 6 to 10 cycles, the regime of the paper's figures."]
     lines += ["", "## Pictures", ""]
-    for claim, _, _, pic in rows:
+    for claim, _, _, pic, *_ in rows:
         if pic:
             lines += [f"**{claim}**", "", pic, ""]
     Path(output).write_text("\n".join(lines) + "\n")
@@ -460,7 +479,7 @@ def main(argv=None):
             subprocess.run(["bash", str(ROOT / "examples" / "run.sh"), scene, args.size], check=True)
     rows, cycles = report(args.size, args.keep)
     write(rows, args.size, output, cycles)
-    for claim, measured, v, _ in rows:
+    for claim, measured, v, *_ in rows:
         print(f"[{v}] {claim}\n    {measured}")
 
 
