@@ -402,8 +402,8 @@ REASONS = {"quick": {
     "potentials/epicell2d.params.",
 }, "paper": {
     "Mixture: contact forces": "The force map (the picture) has its largest per-cell means, 120-150 nN, in "
-    "soft cells wedged between stiff clusters, but averaged by type the stiff cells carry less (54 against "
-    "67 nN) and stiff-soft pairs are the weakest (49 nN): the stiff cells sit at full pressure as round "
+    "soft cells wedged between stiff clusters, but averaged by type the stiff cells carry less (58 against "
+    "62 nN) and stiff-soft pairs are the weakest (47 nN): the stiff cells sit at full pressure as round "
     "balloons that touch their neighbours along short arcs, while the soft matrix, dividing and squeezed, "
     "presses hardest on itself. The paper's stiff cells are compressed into the dendrites; ours keep "
     "their Laplace size.",
