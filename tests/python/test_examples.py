@@ -94,3 +94,28 @@ def test_unknown_size_is_refused(tmp_path):
     assert result.returncode != 0
     assert "in.tumour: -var size huge is not a scene size (use -var size quick or -var size paper)" in log
     assert "read_data" not in log.split("is not a scene size")[1]   # stopped before reading cells
+
+
+def last_frame(dump):
+    """id -> (xu, yu) text of the last frame of a gzipped LAMMPS custom dump."""
+    lines = gzip.decompress(dump.read_bytes()).decode().splitlines()
+    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    cols = lines[start].split()[2:]
+    ix, iy, iid = cols.index("xu"), cols.index("yu"), cols.index("id")
+    return {row.split()[iid]: (row.split()[ix], row.split()[iy]) for row in lines[start + 1:]}
+
+
+def test_tumour_wall_on_its_rim_group_equals_the_wall_on_all_beads(tmp_path):
+    """in.tumour applies the wall only to the beads within ${rim} um of it (a dynamic group):
+    with the wall pressed onto the outer cells, the beads move exactly as with the wall on
+    every bead, and the wall does push (they move otherwise with it out of reach)."""
+    frames = {}
+    for name, arena, rim in (("rim", "37.6", "3.0"), ("all", "37.6", "0"), ("far", "60.0", "3.0")):
+        result, log = run_scene(tmp_path, "tumour/in.tumour", "-var", "arena", arena, "-var", "rim", rim,
+                                "-var", "cycles", "0.02", "-var", "every", "1000")
+        assert result.returncode == 0, result.stdout + result.stderr + log
+        frames[name] = last_frame(tmp_path / "repo" / "examples" / "tumour" / "beads.dump.gz")
+    assert len(frames["rim"]) == 76 * 61
+    assert frames["rim"] == frames["all"], "the rim group missed a bead the wall pushes"
+    moved = sum(frames["rim"][k] != frames["far"][k] for k in frames["rim"])
+    assert moved > 100, f"the wall at 37.6 um should push the outer cells ({moved} beads moved)"

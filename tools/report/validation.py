@@ -8,7 +8,7 @@ The mixture claims (Fig. 2) come from examples/mixture, the friction, area and f
 claims (Figs. 3, 4) from examples/friction, the tumour claims (Figs. 5-7) from
 examples/tumour, each from its outputs in examples/SCENE/out/SIZE/; a scene not run at
 that size is reported as such. --run first runs the three scenes at that size (quick:
-about 17 minutes on 2 cores; paper: many hours there, a cluster job). --keep copies
+about 15 minutes on 2 cores; paper: many hours there, a cluster job). --keep copies
 the runs' pictures and logs into examples/SCENE/expected/ (quick) or expected/paper/, the
 copies the report links. The report goes to examples/VALIDATION.md (quick) or
 examples/VALIDATION-paper.md (paper) unless -o says otherwise.
@@ -207,7 +207,7 @@ def report(size, keep_pictures=False):
         cycles.append((scene, runs[scene][0]["thermo"]["Step"][-1] * 0.005 / CYCLE_US))
         scene_rows = SCENE_ROWS[scene](folders, *runs[scene])
         if keep_pictures:    # the pictures the report shows, and the run's own set
-            wanted = {pic.split("/")[-1].rstrip(")") for _, _, _, pic in scene_rows if pic}
+            wanted = {pic.split("/")[-1].rstrip(")") for _, _, _, pic, *_ in scene_rows if pic}
             wanted |= {f"{'mixture' if n == '.' else n}-{kind}.png" for n in names
                        for kind in ("types", "force", "areas", "forces", "growth", "strain-closeup")}
             for f, n in zip(folders, names):
