@@ -73,6 +73,17 @@ def test_a_report_row_may_bring_its_own_reason(tmp_path):
     assert "**Death: claim**" not in text.split("## Where we disagree")[1].split("## Pictures")[0]
 
 
+def test_kept_pictures_are_the_linked_ones_and_each_runs_own_set():
+    # rows with and without their own reason (the --keep path once failed on the former)
+    rows = [("Friction: c", "m", "partly", "![mu200-types.png](friction/expected/mu200-types.png)", "why"),
+            ("Areas: c", "m", "partly", "![mu0-areas.png](friction/expected/mu0-areas.png)"),
+            ("Forces: c", "m", "not run", None)]
+    wanted = validation.pictures_to_keep(rows, ["mu0", "mu200"])
+    assert {"mu200-types.png", "mu0-areas.png", "mu0-forces.png", "mu200-strain-closeup.png"} <= wanted
+    assert "mixture-types.png" in validation.pictures_to_keep([], ["."])
+    assert not any(name.startswith("soft-only") for name in wanted)
+
+
 def test_scenes_not_run_are_reported_as_such(tmp_path):
     rows, cycles = validation.report("nosuchsize")
     assert cycles == [] and len(rows) == sum(len(c) for c in validation.CLAIMS.values())

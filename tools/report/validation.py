@@ -167,6 +167,15 @@ def keep(folder, logname, wanted=()):
     shutil.copy2(folder / "log.lammps", target / logname)
 
 
+def pictures_to_keep(rows, names):
+    """The file names of the pictures the rows link and each run's own set (runs `names`,
+    "." for the scene's single run, named after the scene mixture)."""
+    wanted = {pic.split("/")[-1].rstrip(")") for _, _, _, pic, *_ in rows if pic}
+    wanted |= {f"{'mixture' if n == '.' else n}-{kind}.png" for n in names
+               for kind in ("types", "force", "areas", "forces", "growth", "strain-closeup")}
+    return wanted
+
+
 def ran(folder):
     """A finished run: its dumps, and a log that LAMMPS closed (a run still going, or one
     stopped by an error, has no "Total wall time")."""
@@ -207,9 +216,7 @@ def report(size, keep_pictures=False):
         cycles.append((scene, runs[scene][0]["thermo"]["Step"][-1] * 0.005 / CYCLE_US))
         scene_rows = SCENE_ROWS[scene](folders, *runs[scene])
         if keep_pictures:    # the pictures the report shows, and the run's own set
-            wanted = {pic.split("/")[-1].rstrip(")") for _, _, _, pic, *_ in scene_rows if pic}
-            wanted |= {f"{'mixture' if n == '.' else n}-{kind}.png" for n in names
-                       for kind in ("types", "force", "areas", "forces", "growth", "strain-closeup")}
+            wanted = pictures_to_keep(scene_rows, names)
             for f, n in zip(folders, names):
                 keep(f.resolve(), "log.lammps" if n == "." else f"{n}.log", wanted)
             scene_rows = SCENE_ROWS[scene](folders, *runs[scene])    # links to the copies
