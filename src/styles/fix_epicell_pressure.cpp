@@ -206,9 +206,9 @@ void FixEpiCellPressure::local_area_energy(double &area, double &energy)
 
 double FixEpiCellPressure::compute_scalar()
 {
-  double local[2], energy;
-  local_area_energy(local[0], local[1]);
-  MPI_Allreduce(&local[1], &energy, 1, MPI_DOUBLE, MPI_SUM, world);
+  double area_local, energy_local, energy;
+  local_area_energy(area_local, energy_local);
+  MPI_Allreduce(&energy_local, &energy, 1, MPI_DOUBLE, MPI_SUM, world);
   return energy;
 }
 
@@ -216,7 +216,6 @@ double FixEpiCellPressure::compute_scalar()
 void FixEpiCellPressure::reduce_vector()
 {
   if (vector_step == update->ntimestep) return;
-  ring->update();
   double local[4] = {0.0, 0.0, 0.0, 0.0};
   double area_local, energy_local;
   local_area_energy(area_local, energy_local);

@@ -429,7 +429,7 @@ REASONS = {"quick": {
     "Tumour: the largest": "The largest contacts are between the full-pressure matrix cells (61 nN on "
     "average); the stiff-soft pairs at the interface are the weakest (38 nN), as the tumour is not pushing.",
     "Death:": "Nearly all deaths are soft cells: daughters born at P0 = 0 inside a tissue at up to "
-    "Pmax = 100 nN/um are squeezed below A_death = 20 um^2 (they then collapse further, to 5-10 um^2, "
+    "Pmax = 100 nN/um are squeezed below A_death = 20 um^2 (they then collapse further, to 4-10 um^2, "
     "thinner than the paper's 20 um^2 peak). Stiff cells at full pressure resist being overrun, so the "
     "paper's picture (stiff cells overrun and interpenetrated) needs a death rule or pressure law that "
     "the paper does not give.",
