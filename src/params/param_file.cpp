@@ -1,6 +1,8 @@
 #include "params/param_file.h"
 
 #include <cerrno>
+#include <cmath>
+#include <set>
 #include <cstdlib>
 #include <sstream>
 
@@ -24,7 +26,23 @@ double parse_number(const std::string &word, const std::string &where)
   const double v = std::strtod(word.c_str(), &end);
   if (end == word.c_str() || *end != '\0' || errno == ERANGE)
     throw ParamError(where + ": '" + word + "' is not a number");
+  if (!std::isfinite(v)) throw ParamError(where + ": '" + word + "' is not a finite number");
   return v;
+}
+
+// The keys the styles read: a misspelt key would otherwise be ignored without a word.
+const std::set<std::string> cell_keys = {"beads", "radius", "K", "modulus", "l0", "mass",
+                                         "P", "P0", "Pmax", "rate", "Adiv", "Adeath",
+                                         "Pdeath", "dwell"};
+const std::set<std::string> pair_keys = {"kR", "rR", "kA", "rA", "mu"};
+
+void require_known(const std::set<std::string> &known, const std::string &key,
+                   const std::string &where, const char *what)
+{
+  if (known.count(key)) return;
+  std::string list;
+  for (const auto &k : known) list += (list.empty() ? "" : " ") + k;
+  throw ParamError(where + ": unknown " + what + " key '" + key + "' (known: " + list + ")");
 }
 
 }    // namespace
@@ -50,6 +68,7 @@ ParamFile::ParamFile(const std::string &text, const std::string &source) : sourc
     if (words[0] == "cell") {
       if (words.size() != 4)
         throw ParamError(where + ": expected 'cell <name> <key> <value>'");
+      require_known(cell_keys, words[2], where, "cell");
       auto &values = cells_[words[1]];
       if (values.count(words[2]))
         throw ParamError(where + ": cell '" + words[1] + "' key '" + words[2] + "' given twice");
@@ -57,6 +76,7 @@ ParamFile::ParamFile(const std::string &text, const std::string &source) : sourc
     } else if (words[0] == "pair") {
       if (words.size() != 5)
         throw ParamError(where + ": expected 'pair <name1> <name2> <key> <value>'");
+      require_known(pair_keys, words[3], where, "pair");
       auto &values = pairs_[pair_key(words[1], words[2])];
       if (values.count(words[3]))
         throw ParamError(where + ": pair '" + words[1] + " " + words[2] + "' key '" + words[3] +

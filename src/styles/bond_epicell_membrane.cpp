@@ -17,7 +17,7 @@ using namespace LAMMPS_NS;
 
 static const char cmd[] = "bond_coeff for bond style epicell/membrane";
 
-BondEpiCellMembrane::BondEpiCellMembrane(LAMMPS *lmp) : Bond(lmp), k(nullptr), l0(nullptr)
+BondEpiCellMembrane::BondEpiCellMembrane(LAMMPS *lmp) : Bond(lmp), k(nullptr), l0(nullptr), beads(nullptr)
 {
   reinitflag = 1;
   // LAMMPS versions with per-bond extras: compute bond/local ... b1 is the strain
@@ -31,6 +31,7 @@ BondEpiCellMembrane::~BondEpiCellMembrane()
     memory->destroy(setflag);
     memory->destroy(k);
     memory->destroy(l0);
+    memory->destroy(beads);
   }
 }
 
@@ -83,19 +84,28 @@ void BondEpiCellMembrane::allocate()
   const int n = atom->nbondtypes;
   memory->create(k, n + 1, "bond:k");
   memory->create(l0, n + 1, "bond:l0");
+  memory->create(beads, n + 1, "bond:beads");
   memory->create(setflag, n + 1, "bond:setflag");
-  for (int i = 1; i <= n; i++) setflag[i] = 0;
+  for (int i = 0; i <= n; i++) {
+    setflag[i] = 0;
+    beads[i] = 0.0;
+  }
 }
 
-void BondEpiCellMembrane::set_type(int type, double k_one, double l0_one)
+void BondEpiCellMembrane::set_type(int type, double k_one, double l0_one, double beads_one)
 {
-  if (!(l0_one > 0.0))
+  if (!(l0_one > 0.0) || !std::isfinite(l0_one))
     error->all(FLERR, "{}: rest length l0 must be > 0 (got {}) for bond type {}", cmd, l0_one,
                type);
-  if (!(k_one >= 0.0))
-    error->all(FLERR, "{}: stiffness K must be >= 0 (got {}) for bond type {}", cmd, k_one, type);
+  if (!(k_one >= 0.0) || !std::isfinite(k_one))
+    error->all(FLERR, "{}: stiffness K must be >= 0 and finite (got {}) for bond type {}", cmd,
+               k_one, type);
+  if (k_one == 0.0 && comm->me == 0)
+    error->warning(FLERR, "{}: K = 0 for bond type {}: its membranes have no stiffness, so any "
+                   "internal pressure inflates them without bound", cmd, type);
   k[type] = k_one;
   l0[type] = l0_one;
+  beads[type] = beads_one;
   setflag[type] = 1;
 }
 
@@ -122,13 +132,17 @@ void BondEpiCellMembrane::coeff(int narg, char **arg)
       if (name == "NULL") continue;
       try {
         double l0_one;
+        const double n = params.cell_or(name, "beads", 0.0);
+        if (params.cell_has(name, "beads") && !(n >= 3.0 && n == std::floor(n)))
+          error->all(FLERR, "{}: cell type '{}' in {}: beads must be a whole number >= 3 (got "
+                     "{})", cmd, name, arg[2], n);
         if (params.cell_has(name, "l0"))
           l0_one = params.cell(name, "l0");
         else
           l0_one = 2.0 * params.cell(name, "radius") * sin(M_PI / params.cell(name, "beads"));
         const double k_one = params.cell_has(name, "K") ? params.cell(name, "K")
                                                         : params.cell(name, "modulus") / l0_one;
-        set_type(t, k_one, l0_one);
+        set_type(t, k_one, l0_one, n);
       } catch (EpiCell::ParamError &e) {
         error->all(FLERR, "{}: {}", cmd, e.what());
       }
@@ -194,5 +208,6 @@ void *BondEpiCellMembrane::extract(const char *str, int &dim)
   dim = 1;
   if (strcmp(str, "k") == 0) return (void *) k;
   if (strcmp(str, "l0") == 0 || strcmp(str, "r0") == 0) return (void *) l0;
+  if (strcmp(str, "beads") == 0) return (void *) beads;
   return nullptr;
 }

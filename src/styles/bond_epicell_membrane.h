@@ -34,8 +34,11 @@ class BondEpiCellMembrane : public Bond {
 
  protected:
   double *k, *l0;
+  // beads per ring the rest length was made for (parameter file form; 0 = not known),
+  // so that the cell convention check can refuse a ring of another N
+  double *beads;
   void allocate();
-  void set_type(int type, double k_one, double l0_one);
+  void set_type(int type, double k_one, double l0_one, double beads_one = 0.0);
 };
 
 }    // namespace LAMMPS_NS

@@ -80,6 +80,11 @@ void ComputeEpiCellCell::init()
     if (!lineage)
       error->all(FLERR, "{}: no fix with ID '{}' (keyword 'lineage'); define the fix "
                  "epicell/divide first", cmd, lineage_id);
+    // its columns are pressure and growing, which would pass for mother and generation
+    if (strcmp(lineage->style, "epicell/pressure") == 0)
+      error->all(FLERR, "{}: fix '{}' (keyword 'lineage') is the fix epicell/pressure; give the "
+                 "ID of the cells' fix epicell/divide (its pressure goes with 'pressure {}')",
+                 cmd, lineage_id, lineage_id);
     if (!lineage->peratom_flag || lineage->size_peratom_cols < 2)
       error->all(FLERR, "{}: fix '{}' (keyword 'lineage') has no per-atom array with mother "
                  "and generation in columns 1 and 2; give a fix epicell/divide", cmd, lineage_id);

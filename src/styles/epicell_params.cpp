@@ -13,20 +13,28 @@ namespace EpiCell {
 
 ParamFile load_param_file(LAMMPS *lmp, const std::string &path, const std::string &command)
 {
-  std::string text;
+  std::string text, why;
   int len = 0;
   if (lmp->comm->me == 0) {
     FILE *fp = utils::open_potential(path, lmp, nullptr);
-    if (!fp)
-      lmp->error->one(FLERR, "{}: cannot open parameter file {}: {} (give a path, or put it in "
-                      "the LAMMPS_POTENTIALS folder)", command, path, utils::getsyserror());
+    if (!fp) {
+      why = utils::getsyserror();
+      len = -1;
+    }
     char buf[4096];
     size_t n;
-    while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
-    fclose(fp);
-    len = static_cast<int>(text.size());
+    if (fp) {
+      while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
+      fclose(fp);
+      len = static_cast<int>(text.size());
+    }
   }
   MPI_Bcast(&len, 1, MPI_INT, 0, lmp->world);
+  // every rank stops together: an error on rank 0 alone would leave only MPI's abort
+  // banner when the output is redirected
+  if (len < 0)
+    lmp->error->all(FLERR, "{}: cannot open parameter file {}: {} (give a path, or put it in "
+                    "the LAMMPS_POTENTIALS folder)", command, path, why);
   text.resize(len);
   MPI_Bcast(&text[0], len, MPI_CHAR, 0, lmp->world);
   try {

@@ -1,7 +1,12 @@
 #include "styles/fix_cell_state.h"
 
 #include "atom.h"
+#include "error.h"
 #include "memory.h"
+#include "modify.h"
+#include "tokenizer.h"
+
+#include <cstring>
 
 using namespace LAMMPS_NS;
 
@@ -14,6 +19,8 @@ FixEpiCellState::FixEpiCellState(LAMMPS *lmp, int narg, char **arg, int ncols_) 
   create_attribute = 1;
   restart_peratom = 1;
   maxexchange = ncols;
+  wd_section = 1;
+  wd_header = 1;
 }
 
 void FixEpiCellState::init_state()
@@ -23,6 +30,17 @@ void FixEpiCellState::init_state()
   atom->add_callback(Atom::RESTART);
   registered = true;
   for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+void FixEpiCellState::set_arrays(int i)
+{
+  const auto it = from_data.find(atom->tag[i]);
+  if (it == from_data.end()) {
+    initial_state(i);
+    return;
+  }
+  for (int k = 0; k < ncols; k++) state[i][k] = it->second[k];
+  from_data.erase(it);
 }
 
 FixEpiCellState::~FixEpiCellState()
@@ -86,4 +104,173 @@ int FixEpiCellState::size_restart(int)
 int FixEpiCellState::maxsize_restart()
 {
   return ncols + 1;
+}
+
+namespace {
+// Modify keeps the fix state read from a restart file in protected members; a pointer to
+// a member named through a derived class reads them without changing LAMMPS.
+struct RestartLists : Modify {
+  static int Modify::*n_peratom() { return &RestartLists::nfix_restart_peratom; }
+  static int Modify::*n_global() { return &RestartLists::nfix_restart_global; }
+  static char **Modify::*ids_peratom() { return &RestartLists::id_restart_peratom; }
+  static char **Modify::*styles_peratom() { return &RestartLists::style_restart_peratom; }
+  static char **Modify::*ids_global() { return &RestartLists::id_restart_global; }
+  static char **Modify::*styles_global() { return &RestartLists::style_restart_global; }
+};
+}    // namespace
+
+void FixEpiCellState::require_restart_id()
+{
+  const auto check = [this](int n, char **ids, char **styles, const char *what) {
+    bool mine = false, other = false;
+    std::string others;
+    for (int k = 0; k < n; k++) {
+      if (strcmp(styles[k], style) != 0) continue;
+      if (strcmp(ids[k], id) == 0) mine = true;
+      else {
+        other = true;
+        others += std::string(others.empty() ? "" : ", ") + ids[k];
+      }
+    }
+    if (other && !mine)
+      error->all(FLERR, "fix {}: the restart file holds the {} state of fix {} with ID {}, not {}; "
+                 "define the fix with that ID to continue the run (or 'unfix' it first to start "
+                 "afresh)", style, what, style, others, id);
+  };
+  Modify &m = *modify;
+  check(m.*RestartLists::n_peratom(), m.*RestartLists::ids_peratom(),
+        m.*RestartLists::styles_peratom(), "per-cell");
+  check(m.*RestartLists::n_global(), m.*RestartLists::ids_global(),
+        m.*RestartLists::styles_global(), "global");
+}
+
+namespace {
+// The fixes whose per-atom state shares the data file's section, in definition order.
+std::vector<FixEpiCellState *> state_fixes(Modify *modify)
+{
+  std::vector<FixEpiCellState *> out;
+  for (int k = 0; k < modify->nfix; k++)
+    if (auto *f = dynamic_cast<FixEpiCellState *>(modify->fix[k])) out.push_back(f);
+  return out;
+}
+
+int total_columns(const std::vector<FixEpiCellState *> &fixes)
+{
+  int n = 0;
+  for (auto *f : fixes) n += f->size_peratom_cols;
+  return n;
+}
+
+std::string layout(const std::vector<FixEpiCellState *> &fixes)
+{
+  std::string out;
+  for (auto *f : fixes)
+    out += fmt::format("{}fix {} ({}, {} values)", out.empty() ? "" : ", ", f->id, f->style,
+                       f->size_peratom_cols);
+  return out;
+}
+}    // namespace
+
+void FixEpiCellState::write_data_header(FILE *fp, int)
+{
+  // the header comes before the sections: decide here which fix writes the section
+  wd_section = state_fixes(modify).front() == this ? 1 : 0;
+  std::string line;
+  for (double v : global_state()) line += fmt::format("{:.17g} ", v);
+  fmt::print(fp, "{}EpiCellGlobal-{}\n", line, id);
+}
+
+void FixEpiCellState::read_data_header(char *line)
+{
+  std::vector<double> values;
+  try {
+    ValueTokenizer words(line);
+    const int n = static_cast<int>(words.count()) - 1;
+    for (int k = 0; k < n; k++) values.push_back(words.next_double());
+  } catch (TokenizerException &e) {
+    error->all(FLERR, "fix {} {}: cannot read the data file's header line '{}': {}", style, id,
+               utils::trim(line), e.what());
+  }
+  const size_t expected = global_state().size();
+  if (values.size() != expected)
+    error->all(FLERR, "fix {} {}: header line '{}' has {} values, expected {}", style, id,
+               utils::trim(line), values.size(), expected);
+  set_global_state(values);
+}
+
+void FixEpiCellState::write_data_section_size(int, int &rows, int &cols)
+{
+  rows = atom->nlocal;
+  cols = 1 + total_columns(state_fixes(modify));
+}
+
+void FixEpiCellState::write_data_section_pack(int, double **buf)
+{
+  const auto fixes = state_fixes(modify);
+  for (int i = 0; i < atom->nlocal; i++) {
+    buf[i][0] = ubuf(atom->tag[i]).d;
+    int c = 1;
+    for (auto *f : fixes)
+      for (int k = 0; k < f->ncols; k++) buf[i][c++] = f->state[i][k];
+  }
+}
+
+void FixEpiCellState::write_data_section_keyword(int, FILE *fp)
+{
+  fmt::print(fp, "\nEpiCellState  # atom-ID, then {}\n\n", layout(state_fixes(modify)));
+}
+
+void FixEpiCellState::write_data_section(int, FILE *fp, int n, double **buf, int)
+{
+  const int cols = total_columns(state_fixes(modify));
+  for (int i = 0; i < n; i++) {
+    std::string line = fmt::format("{}", (tagint) ubuf(buf[i][0]).i);
+    for (int k = 0; k < cols; k++) line += fmt::format(" {:.17g}", buf[i][k + 1]);
+    fmt::print(fp, "{}\n", line);
+  }
+}
+
+void FixEpiCellState::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
+{
+  const auto fixes = state_fixes(modify);
+  const int cols = total_columns(fixes);
+  const bool mapped = atom->map_style != Atom::MAP_NONE;
+  if (!mapped) {
+    atom->map_init();
+    atom->map_set();
+  }
+  for (int r = 0; r < n; r++) {
+    char *next = strchr(buf, '\n');
+    *next = '\0';
+    try {
+      ValueTokenizer values(buf);
+      if (static_cast<int>(values.count()) != cols + 1)
+        error->all(FLERR, "fix {} {}: section {} of the data file has {} values per line, but "
+                   "this input defines atom-ID and {}: define the same EpiCell2D fixes in the "
+                   "same order as the run that wrote it (line '{}')", style, id, keyword,
+                   values.count(), layout(fixes), utils::trim(buf));
+      const tagint tag = values.next_tagint() + id_offset;
+      const int m = atom->map(tag);
+      if (m >= 0 && m < atom->nlocal) {
+        for (auto *f : fixes) {
+          auto &v = f->from_data[tag];
+          v.resize(f->ncols);
+          for (int k = 0; k < f->ncols; k++) f->state[m][k] = v[k] = values.next_double();
+        }
+      }
+    } catch (TokenizerException &e) {
+      error->all(FLERR, "fix {} {}: section {} of the data file: bad line '{}': {}", style, id,
+                 keyword, utils::trim(buf), e.what());
+    }
+    buf = next + 1;
+  }
+  if (!mapped) {
+    atom->map_delete();
+    atom->map_style = Atom::MAP_NONE;
+  }
+}
+
+bigint FixEpiCellState::read_data_skip_lines(char *)
+{
+  return atom->natoms;
 }

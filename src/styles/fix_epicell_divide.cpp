@@ -4,6 +4,7 @@
 #include "geometry/cell_random.h"
 #include "geometry/ring_geometry.h"
 #include "styles/cell_contacts.h"
+#include "styles/cell_convention.h"
 #include "styles/cell_sums.h"
 #include "styles/epicell_params.h"
 #include "styles/fix_epicell_pressure.h"
@@ -57,9 +58,12 @@ struct NewBead {
 struct DivisionJob {
   FixEpiCellDivide::Settings settings;
   const std::vector<tagint> *order;    // dividing cells, sorted: index -> new IDs
-  tagint tag_base, cell_base;
+  // first new tag of each dividing cell's daughter B, in `order`: a prefix sum of the
+  // mothers' bead counts (cells of one step may have different N)
+  const std::vector<tagint> *first_tag;
+  tagint cell_base;
   bigint step;
-  const std::vector<double> *p0;    // newborn pressure per type
+  const FixEpiCellPressure *pressure;    // its growth law gives the daughters' pressure
   Domain *domain;
   Comm *comm;
   Memory *memory;
@@ -142,7 +146,7 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
 
     const auto index = std::lower_bound(job->order->begin(), job->order->end(), entry.first) -
         job->order->begin();
-    const tagint first_b = job->tag_base + index * nb;
+    const tagint first_b = (*job->first_tag)[index];
     const tagint cell_b = job->cell_base + index;
     for (int d = 0; d < 2; d++) {
       const auto &outline = d == 0 ? cut.a : cut.b;
@@ -166,7 +170,8 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
         b.x[1] = outline[k].y;
         b.x[2] = near->x[2];
         for (int c = 0; c < 3; c++) b.v[c] = near->v[c];
-        b.pressure_state[0] = (*job->p0)[near->type];
+        b.pressure_state[0] =
+            job->pressure->newborn_pressure(near->type, mother.front()->pressure_state[0]);
         b.pressure_state[1] = 1.0;
         b.lineage[FixEpiCellDivide::MOTHER] = entry.first;
         b.lineage[FixEpiCellDivide::GENERATION] =
@@ -293,6 +298,7 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
   vector_values.assign(size_vector, 0.0);
 
   ring = new EpiCell::RingTopology(lmp, cmd);
+  require_restart_id();
   init_state();
 }
 
@@ -362,6 +368,12 @@ void FixEpiCellDivide::setup_pre_exchange()
   next_check();
 }
 
+// after the setup's neighbour build, when ghosts and ring neighbours are current
+void FixEpiCellDivide::setup(int)
+{
+  EpiCell::check_cell_convention(lmp, *ring, igroup, cmd);
+}
+
 void FixEpiCellDivide::pre_exchange()
 {
   if (update->ntimestep != next_reneighbor) return;
@@ -413,7 +425,9 @@ void FixEpiCellDivide::check_cells()
 
   kill(dying);
   if (remove_dead) remove_cells(dying);
-  divide(dividing);
+  std::unordered_map<tagint, int> beads;
+  for (tagint c : dividing) beads[c] = static_cast<int>(std::lround(cells.at(c).beads));
+  divide(dividing, beads);
   vector_step = -1;
 }
 
@@ -449,7 +463,8 @@ void FixEpiCellDivide::remove_cells(const std::vector<tagint> &cells)
   recount();
 }
 
-void FixEpiCellDivide::divide(const std::vector<tagint> &cells)
+void FixEpiCellDivide::divide(const std::vector<tagint> &cells,
+                              const std::unordered_map<tagint, int> &beads)
 {
   // the global, rank-independent order of this step's divisions fixes the new IDs
   std::vector<tagint> mine;
@@ -469,10 +484,29 @@ void FixEpiCellDivide::divide(const std::vector<tagint> &cells)
   std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<tagint> order(ntotal);
-  MPI_Allgatherv(mine.data(), nmine, MPI_LMP_TAGINT, order.data(), counts.data(), displs.data(),
-                 MPI_LMP_TAGINT, world);
-  std::sort(order.begin(), order.end());
+  // each dividing cell once, with its bead count
+  std::vector<tagint> mine_pairs;
+  for (tagint c : mine) {
+    mine_pairs.push_back(c);
+    mine_pairs.push_back(beads.at(c));
+  }
+  for (int p = 0; p < comm->nprocs; p++) {
+    counts[p] *= 2;
+    displs[p] *= 2;
+  }
+  std::vector<tagint> pairs(2 * ntotal);
+  MPI_Allgatherv(mine_pairs.data(), 2 * nmine, MPI_LMP_TAGINT, pairs.data(), counts.data(),
+                 displs.data(), MPI_LMP_TAGINT, world);
+  std::vector<std::pair<tagint, tagint>> sorted(ntotal);
+  for (int k = 0; k < ntotal; k++) sorted[k] = {pairs[2 * k], pairs[2 * k + 1]};
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<tagint> order(ntotal), first_tag(ntotal);
+  tagint next_tag = maxes_all[0] + 1;
+  for (int k = 0; k < ntotal; k++) {
+    order[k] = sorted[k].first;
+    first_tag[k] = next_tag;
+    next_tag += sorted[k].second;
+  }
 
   // hand the mothers' beads to rank (cell % nprocs), and take them out here
   std::vector<BeadDatum> out;
@@ -501,10 +535,8 @@ void FixEpiCellDivide::divide(const std::vector<tagint> &cells)
     atom->nlocal--;
   }
 
-  std::vector<double> p0(atom->ntypes + 1);
-  for (int t = 1; t <= atom->ntypes; t++) p0[t] = pressure->initial_pressure(t);
-  DivisionJob job{settings, &order, maxes_all[0] + 1, maxes_all[1] + 1, update->ntimestep,
-                  &p0, domain, comm, memory, 0};
+  DivisionJob job{settings, &order, &first_tag, maxes_all[1] + 1, update->ntimestep,
+                  pressure, domain, comm, memory, 0};
   char *inbuf = reinterpret_cast<char *>(out.data());
   char *received = nullptr;
   const int nnew = comm->rendezvous(0, static_cast<int>(out.size()), inbuf, sizeof(BeadDatum), 0,
@@ -605,14 +637,19 @@ void FixEpiCellDivide::write_restart(FILE *fp)
 void FixEpiCellDivide::restart(char *buf)
 {
   const auto *list = reinterpret_cast<const double *>(buf);
-  ndivisions = static_cast<bigint>(list[0]);
-  ndeaths = static_cast<bigint>(list[1]);
-  nfailed = static_cast<bigint>(list[2]);
+  set_global_state({list[0], list[1], list[2]});
+}
+
+void FixEpiCellDivide::set_global_state(const std::vector<double> &values)
+{
+  ndivisions = static_cast<bigint>(values[0]);
+  ndeaths = static_cast<bigint>(values[1]);
+  nfailed = static_cast<bigint>(values[2]);
 }
 
 // Cells that exist before the fix (or are inserted by other commands) are generation 0,
 // their own mothers, born now, alive.
-void FixEpiCellDivide::set_arrays(int i)
+void FixEpiCellDivide::initial_state(int i)
 {
   state[i][MOTHER] = atom->molecule[i];
   state[i][GENERATION] = 0.0;

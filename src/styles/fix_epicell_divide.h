@@ -20,6 +20,7 @@ FixStyle(epicell/divide,FixEpiCellDivide);
 
 #include "styles/fix_cell_state.h"
 
+#include <unordered_map>
 #include <vector>
 
 namespace EpiCell {
@@ -35,12 +36,12 @@ class FixEpiCellDivide : public FixEpiCellState {
   int setmask() override;
   void init() override;
   void setup_pre_exchange() override;
+  void setup(int) override;
   void pre_exchange() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  void set_arrays(int) override;
 
   // per-atom columns (each bead carries its cell's values)
   enum { MOTHER, GENERATION, BIRTH, DWELL, ALIVE, NLINEAGE };
@@ -52,6 +53,14 @@ class FixEpiCellDivide : public FixEpiCellState {
     double gap;
     bigint seed;
   };
+
+ protected:
+  void initial_state(int) override;
+  std::vector<double> global_state() const override
+  {
+    return {(double) ndivisions, (double) ndeaths, (double) nfailed};
+  }
+  void set_global_state(const std::vector<double> &) override;
 
  private:
   std::vector<double> adiv, adeath, pdeath, dwell;
@@ -72,7 +81,7 @@ class FixEpiCellDivide : public FixEpiCellState {
   void check_cells();
   void kill(const std::vector<tagint> &cells);
   void remove_cells(const std::vector<tagint> &cells);
-  void divide(const std::vector<tagint> &cells);
+  void divide(const std::vector<tagint> &cells, const std::unordered_map<tagint, int> &beads);
   void recount();
   void next_check();
   bool any_pressure_death() const;

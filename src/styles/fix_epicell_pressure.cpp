@@ -1,9 +1,11 @@
 #include "styles/fix_epicell_pressure.h"
 
+#include "styles/cell_convention.h"
 #include "styles/epicell_params.h"
 #include "styles/ring_topology.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "group.h"
@@ -18,12 +20,19 @@ using namespace FixConst;
 
 static const char cmd[] = "fix epicell/pressure";
 
-/* fix ID group epicell/pressure keyword values ...
-     file <params> <cell-type name per atom type>   P0, Pmax, rate from the file
-     type <T or range> <P0> <Pmax> <rate>            explicit, repeatable
-   Units: pressure nN/um (2D), rate nN/um/us. */
+/* fix ID group epicell/pressure [law constant|ramp|inherit|tissue] keyword values ...
+     law constant (default)   every living cell of type T at the same P, daughters included:
+                                type <T or range> <P>          file <params> <names> (key P)
+     law ramp                 each cell ramps from P0 at its birth at `rate` to Pmax
+     law inherit              as ramp, but a daughter keeps its mother's pressure
+     law tissue               one pressure for the whole tissue, P(t) = min(P0 + rate t, Pmax),
+                              t the time since the fix was defined; daughters get P(t)
+                                type <T or range> <P0> <Pmax> <rate>
+                                file <params> <names>          (keys P0, Pmax, rate)
+   Units: pressure nN/um (2D), rate nN/um/us. A dead cell (fix epicell/divide) has P = 0. */
 FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
-    FixEpiCellState(lmp, narg, arg, NSTATE), ring(nullptr), vector_step(-1)
+    FixEpiCellState(lmp, narg, arg, NSTATE), law(CONSTANT), tissue_time(0.0), ring(nullptr),
+    vector_step(-1)
 {
   if (atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "{}: needs a molecular atom style with bonds (atom_style bond)", cmd);
@@ -36,30 +45,68 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
   rate.assign(ntypes + 1, 0.0);
   typeset.assign(ntypes + 1, 0);
 
+  // the law decides how many values 'type' takes, so it is read first
+  for (int k = 3; k < narg; k++) {
+    if (strcmp(arg[k], "law") != 0) continue;
+    if (k + 1 >= narg) error->all(FLERR, "{}: 'law' needs constant, ramp, inherit or tissue", cmd);
+    const std::string name = arg[k + 1];
+    if (name == "constant") law = CONSTANT;
+    else if (name == "ramp") law = RAMP;
+    else if (name == "inherit") law = INHERIT;
+    else if (name == "tissue") law = TISSUE;
+    else
+      error->all(FLERR, "{}: unknown growth law '{}' (constant, ramp, inherit or tissue)", cmd,
+                 name);
+  }
+  const bool constant = law == CONSTANT;
+  const char *usage = constant ? "type T P" : "type T P0 Pmax rate";
+
   int iarg = 3;
-  if (iarg >= narg)
-    error->all(FLERR, "{}: give the growth law with 'file <params> <names>' or 'type T P0 Pmax rate'",
-               cmd);
+  bool any = false;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "file") == 0) {
+    if (strcmp(arg[iarg], "law") == 0) {
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "file") == 0) {
       iarg += EpiCell::parse_file_keyword(
           lmp, narg, arg, iarg, cmd,
-          [this](int t, const EpiCell::ParamFile &params, const std::string &name) {
-            parse_type(t, t, params.cell(name, "P0"), params.cell(name, "Pmax"),
-                       params.cell(name, "rate"));
+          [this, constant](int t, const EpiCell::ParamFile &params, const std::string &name) {
+            if (constant) {
+              const double p = params.cell(name, params.cell_has(name, "P") ? "P" : "Pmax");
+              parse_type(t, t, p, p, 0.0);
+            } else {
+              parse_type(t, t, params.cell(name, "P0"), params.cell(name, "Pmax"),
+                         params.cell(name, "rate"));
+            }
           });
+      any = true;
     } else if (strcmp(arg[iarg], "type") == 0) {
-      if (iarg + 5 > narg) error->all(FLERR, "{}: expected 'type T P0 Pmax rate'", cmd);
+      const int nvalues = constant ? 1 : 3;
+      if (iarg + 2 + nvalues > narg)
+        error->all(FLERR, "{}: expected '{}' (law {})", cmd, usage, law_name());
       int ilo, ihi;
       utils::bounds(FLERR, arg[iarg + 1], 1, ntypes, ilo, ihi, error);
-      parse_type(ilo, ihi, utils::numeric(FLERR, arg[iarg + 2], false, lmp),
-                 utils::numeric(FLERR, arg[iarg + 3], false, lmp),
-                 utils::numeric(FLERR, arg[iarg + 4], false, lmp));
-      iarg += 5;
+      double v[3];
+      for (int k = 0; k < nvalues; k++) v[k] = utils::numeric(FLERR, arg[iarg + 2 + k], false, lmp);
+      if (constant) {
+        // 'type T P0 Pmax rate' under the default law: refuse rather than guess
+        if (iarg + 3 < narg && utils::is_double(arg[iarg + 3]))
+          error->all(FLERR, "{}: under law constant 'type' takes one pressure ('type T P'), but "
+                     "more numbers follow '{}'; for a per-cell ramp write 'law ramp type T P0 Pmax "
+                     "rate'", cmd, arg[iarg + 2]);
+        v[1] = v[0];
+        v[2] = 0.0;
+      }
+      parse_type(ilo, ihi, v[0], v[1], v[2]);
+      iarg += 2 + nvalues;
+      any = true;
     } else {
-      error->all(FLERR, "{}: unknown keyword '{}' (expected 'file' or 'type')", cmd, arg[iarg]);
+      error->all(FLERR, "{}: unknown keyword '{}' (expected 'law', 'file' or 'type')", cmd,
+                 arg[iarg]);
     }
   }
+  if (!any)
+    error->all(FLERR, "{}: give the pressures with 'file <params> <names>' or '{}' (law {})", cmd,
+               usage, law_name());
 
   scalar_flag = 1;
   extscalar = 1;
@@ -70,7 +117,9 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
   vector_flag = 1;
   size_vector = 4;
   extvector = 0;
+  restart_global = 1;
   ring = new EpiCell::RingTopology(lmp, cmd);
+  require_restart_id();
   init_state();
 }
 
@@ -82,6 +131,12 @@ FixEpiCellPressure::~FixEpiCellPressure()
 void FixEpiCellPressure::parse_type(int ilo, int ihi, double p0_one, double pmax_one,
                                     double rate_one)
 {
+  if (!std::isfinite(p0_one) || !std::isfinite(pmax_one) || !std::isfinite(rate_one))
+    error->all(FLERR, "{}: pressures and rate must be finite numbers (got P0={} Pmax={} rate={})",
+               cmd, p0_one, pmax_one, rate_one);
+  if (p0_one < 0.0)
+    error->all(FLERR, "{}: pressure must be >= 0 (got {}); a cell under suction would collapse",
+               cmd, p0_one);
   if (rate_one < 0.0)
     error->all(FLERR, "{}: growth rate must be >= 0 (got {}); a constant pressure has rate 0",
                cmd, rate_one);
@@ -92,6 +147,31 @@ void FixEpiCellPressure::parse_type(int ilo, int ihi, double p0_one, double pmax
     pmax[t] = pmax_one;
     rate[t] = rate_one;
     typeset[t] = 1;
+  }
+}
+
+const char *FixEpiCellPressure::law_name() const
+{
+  static const char *names[] = {"constant", "ramp", "inherit", "tissue"};
+  return names[law];
+}
+
+double FixEpiCellPressure::tissue_pressure(int type) const
+{
+  return std::min(p0[type] + rate[type] * tissue_time, pmax[type]);
+}
+
+double FixEpiCellPressure::newborn_pressure(int type, double mother) const
+{
+  switch (law) {
+    case RAMP:
+      return p0[type];
+    case INHERIT:
+      return mother;
+    case TISSUE:
+      return tissue_pressure(type);
+    default:
+      return pmax[type];
   }
 }
 
@@ -109,11 +189,13 @@ void FixEpiCellPressure::init()
 
 void FixEpiCellPressure::setup(int vflag)
 {
+  EpiCell::check_cell_convention(lmp, *ring, igroup, cmd);
   post_force(vflag);
 }
 
 void FixEpiCellPressure::min_setup(int vflag)
 {
+  EpiCell::check_cell_convention(lmp, *ring, igroup, cmd);
   post_force(vflag);
 }
 
@@ -162,19 +244,53 @@ void FixEpiCellPressure::apply_forces(int vflag)
   vector_step = -1;
 }
 
-// The pressure ramps at the start of each step, before that step's force evaluation: the
+// The pressure grows at the start of each step, before that step's force evaluation: the
 // pressures of the last force evaluation stay in place until the step's output, and a
 // run continues (or restarts) exactly where the previous one stopped.
 void FixEpiCellPressure::initial_integrate(int)
 {
+  if (law == CONSTANT) return;
   const double dt = update->dt;
   int *mask = atom->mask;
   int *type = atom->type;
+  if (law == TISSUE) {
+    tissue_time += dt;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & groupbit) && state[i][GROWING] != 0.0)
+        state[i][PRESSURE] = tissue_pressure(type[i]);
+    return;
+  }
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit) || state[i][GROWING] == 0.0) continue;
     const int t = type[i];
     state[i][PRESSURE] = std::min(state[i][PRESSURE] + rate[t] * dt, pmax[t]);
   }
+}
+
+void FixEpiCellPressure::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const double list[2] = {(double) law, tissue_time};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 2, fp);
+}
+
+void FixEpiCellPressure::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<const double *>(buf);
+  set_global_state({list[0], list[1]});
+}
+
+void FixEpiCellPressure::set_global_state(const std::vector<double> &values)
+{
+  static const char *names[] = {"constant", "ramp", "inherit", "tissue"};
+  const int saved = static_cast<int>(values[0]);
+  if (saved != law)
+    error->all(FLERR, "{}: fix {} was saved with law {}, but is defined with law {}; give the same "
+               "law to continue the run", cmd, id, saved >= 0 && saved < 4 ? names[saved] : "?",
+               law_name());
+  tissue_time = values[1];
 }
 
 // This rank's shares of the total area A = sum_i xu_i x d_i / 2 (d_i the closest-image
@@ -248,9 +364,11 @@ void FixEpiCellPressure::set_state(int i, double p, bool grows)
   state[i][GROWING] = grows ? 1.0 : 0.0;
 }
 
-void FixEpiCellPressure::set_arrays(int i)
+// Cells that exist before the fix, or are inserted by other commands, start as newborns
+// of the law: at P (constant), P0 (ramp, inherit) or the tissue's P(t).
+void FixEpiCellPressure::initial_state(int i)
 {
   const int t = atom->type[i];
-  state[i][PRESSURE] = typeset[t] ? p0[t] : 0.0;
+  state[i][PRESSURE] = typeset[t] ? newborn_pressure(t, p0[t]) : 0.0;
   state[i][GROWING] = 1.0;
 }

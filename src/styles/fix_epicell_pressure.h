@@ -36,17 +36,31 @@ class FixEpiCellPressure : public FixEpiCellState {
   double compute_scalar() override;
   double compute_vector(int) override;
 
-  void set_arrays(int) override;
 
   // For fix epicell/divide: the state of local bead i (its cell's pressure and
   // whether that pressure still grows). Set every bead of a cell alike.
   double pressure(int i) const { return state[i][0]; }
   bool growing(int i) const { return state[i][1] != 0.0; }
   void set_state(int i, double pressure, bool growing);
-  double initial_pressure(int type) const { return p0[type]; }
+  // The pressure a daughter of a cell of `type` whose mother had `mother` starts with.
+  double newborn_pressure(int type, double mother) const;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  enum Law { CONSTANT, RAMP, INHERIT, TISSUE };
+
+ protected:
+  void initial_state(int) override;
+  std::vector<double> global_state() const override { return {(double) law, tissue_time}; }
+  void set_global_state(const std::vector<double> &) override;
 
  private:
   enum { PRESSURE, GROWING, NSTATE };
+  Law law;
+  double tissue_time;    // us since the fix was defined (law tissue)
+  const char *law_name() const;
+  double tissue_pressure(int type) const;
   std::vector<double> p0, pmax, rate;
   std::vector<int> typeset;
   EpiCell::RingTopology *ring;

@@ -315,6 +315,18 @@ void PairEpiCellContact::init_style()
     if (!atom->molecular)
       error->all(FLERR, "{}: friction needs ring topology (atom_style bond)", cmd);
   }
+  // the pair applies no special_bonds factor: same-cell pairs repel fully or not at all
+  if (self_repulsion) {
+    const double *slj = force->special_lj;
+    if (slj[1] != 0.0)
+      error->all(FLERR, "{}: with 'self yes' the ring neighbours must be excluded, but "
+                 "special_bonds gives 1-2 pairs lj {}: use 'special_bonds lj 0.0 1.0 1.0' (else "
+                 "every membrane bond also repels and inflates the cell)", cmd, slj[1]);
+    for (int k = 2; k <= 3; k++)
+      if (slj[k] != 0.0 && slj[k] != 1.0)
+        error->all(FLERR, "{}: with 'self yes' the special_bonds lj factor of 1-{} pairs must be 0 "
+                   "(excluded) or 1 (repel), not {}", cmd, k + 1, slj[k]);
+  }
   comm_forward = any_friction ? 2 : 0;
   Pair::init_style();
 }

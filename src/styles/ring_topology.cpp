@@ -32,7 +32,15 @@ void RingTopology::update()
 {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  if (built_at_ == neighbor->lastcall && built_nlocal_ == nlocal && built_nall_ == nall) return;
+  // Rebuilt at every call during a run's setup: the setup sorts the atoms and rebuilds
+  // the neighbour lists, possibly on the step the previous build happened (a run that
+  // continues one that ended on a reneighbouring step, run 0, minimize, every setup after
+  // displace_atoms or change_box), which a key on the step of the last build would take
+  // for the old order. LAMMPS's count of builds restarts at each setup, so it is no key
+  // either. Within a run, atoms are reordered only when the lists are rebuilt.
+  if (!lmp->update->setupflag && built_at_ == neighbor->lastcall && built_nlocal_ == nlocal &&
+      built_nall_ == nall)
+    return;
 
   prev_.assign(nlocal, -1);
   next_.assign(nlocal, -1);

@@ -21,7 +21,8 @@ class RingTopology : protected LAMMPS_NS::Pointers {
   // (Re)builds the local indices of the closest images of each owned bead's ring
   // neighbours. Ghosts carry no special lists in LAMMPS, so styles that need ghost ring
   // data (tangents) compute it on the owner and forward-communicate it. Cheap to call
-  // every step: rebuilds only after reneighbouring or a change in the atom count.
+  // every step: rebuilds only after reneighbouring, during the setup of a run (which
+  // sorts the atoms) and after a change in the atom count.
   void update();
   void invalidate() { built_at_ = -1; }
 

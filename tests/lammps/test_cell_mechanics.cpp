@@ -19,7 +19,7 @@ void one_cell(LammpsSession &s, double K, double P, bool periodic, double x = 0.
   s.cmds(box_commands(30.0, 1, periodic));
   add_cell(s, 1, x, 0.0);
   s.cmd("bond_coeff 1 " + std::to_string(K) + " " + std::to_string(rest_length()));
-  s.cmd("fix p all epicell/pressure type 1 " + std::to_string(P) + " " + std::to_string(P) + " 0");
+  s.cmd("fix p all epicell/pressure type 1 " + std::to_string(P));
   s.cmd("fix 2d all enforce2d");
   s.cmd("thermo_style custom step pe ke etotal f_p f_p[1] f_p[4]");
 }

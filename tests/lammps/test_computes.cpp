@@ -102,8 +102,8 @@ void bonds_and_pressure(LammpsSession &s, double K1, double K2, double P1, doubl
 {
   s.cmd("bond_coeff 1 " + std::to_string(K1) + " " + std::to_string(kL0));
   s.cmd("bond_coeff 2 " + std::to_string(K2) + " " + std::to_string(kL0));
-  s.cmd("fix p all epicell/pressure type 1 " + std::to_string(P1) + " " + std::to_string(P1) +
-        " 0 type 2 " + std::to_string(P2) + " " + std::to_string(P2) + " 0");
+  s.cmd("fix p all epicell/pressure type 1 " + std::to_string(P1) + " type 2 " +
+        std::to_string(P2));
   s.cmd("compute cell all epicell/cell pressure p");
   s.cmd("compute contact all epicell/contact");
   s.cmd("compute strain all epicell/strain");

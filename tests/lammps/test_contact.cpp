@@ -45,8 +45,8 @@ void two_cells(LammpsSession &s, double gap, double K1, double K2, double P1, do
   s.cmd("pair_style epicell/contact");
   s.cmd(contact_coeff(mu));
   s.cmd("comm_modify vel yes cutoff 2.0");
-  s.cmd("fix p all epicell/pressure type 1 " + std::to_string(P1) + " " + std::to_string(P1) +
-        " 0 type 2 " + std::to_string(P2) + " " + std::to_string(P2) + " 0");
+  s.cmd("fix p all epicell/pressure type 1 " + std::to_string(P1) + " type 2 " +
+        std::to_string(P2));
   s.cmd("fix 2d all enforce2d");
   s.cmd("thermo_style custom step pe ke etotal");
 }

@@ -94,7 +94,7 @@ TEST(Divide, ADivisionLeavesTwoValidRingsThatShareTheMothersArea)
   tissue_box(s);
   add_cell(s, 2, 0.0, 0.0);
   // a soft cell at constant P = 30 settles near 130 um^2 (> A_div), then divides once
-  s.cmd("fix p all epicell/pressure type * 30 30 0");
+  s.cmd("fix p all epicell/pressure type * 30");
   dynamics(s);
   s.cmd("run 30000 post no");
   const double mother_area = s.fix_value("p", 4);
@@ -139,7 +139,7 @@ TEST(Divide, HertwigRuleCutsAcrossTheLongAxis)
       atom->x[i][0] = u * cos(tilt) - v * sin(tilt);
       atom->x[i][1] = u * sin(tilt) + v * cos(tilt);
     }
-    s.cmd("fix p all epicell/pressure type * 0 0 0");
+    s.cmd("fix p all epicell/pressure type * 0");
     s.cmd("fix div all epicell/divide 1 pressure p type * 50 0 0 0 plane long");
     s.cmd("run 1 post no");
     const auto d = rings(s);
@@ -155,7 +155,7 @@ TEST(Divide, HertwigRuleCutsAcrossTheLongAxis)
 TEST(Divide, RestartContinuesThroughDivisionsExactly)
 {
   const std::string file = scratch_path("divide_restart.bin");
-  const std::string fixes = "fix p all epicell/pressure type * 0 100 0.5";
+  const std::string fixes = "fix p all epicell/pressure law ramp type * 0 100 0.5";
   const std::string divide = "fix div all epicell/divide 50 pressure p type * 100 0 0 0 seed 9";
   std::map<LAMMPS_NS::tagint, std::array<double, 3>> straight;
   double straight_divisions;
@@ -204,7 +204,7 @@ TEST(Divide, ASqueezedCellDiesLosesItsPressureAndCollapses)
     tissue_box(s, 30.0, false);
     add_cell(s, 2, 0.0, 0.0);
     add_cell(s, 1, 0.0, 15.0);    // a bystander that must survive
-    s.cmd("fix p all epicell/pressure type 1 20 20 0 type 2 20 20 0");
+    s.cmd("fix p all epicell/pressure type 1 20 type 2 20");
     s.cmd(std::string("fix div all epicell/divide 100 pressure p type * 100 35 0 0") +
           (remove ? " remove yes" : ""));
     s.cmd("variable wall equal 6.0-4.5*ramp(0,1)");
@@ -242,7 +242,7 @@ TEST(Divide, ContactPressureAboveThresholdForTheDwellTimeKills)
     tissue_box(s, 30.0, false);
     add_cell(s, 1, -4.3, 0.0);
     add_cell(s, 2, 4.3, 0.0);
-    s.cmd("fix p all epicell/pressure type 1 100 100 0 type 2 5 5 0");
+    s.cmd("fix p all epicell/pressure type 1 100 type 2 5");
     s.cmd("fix div all epicell/divide 100 pressure p type 1 1000 0 0 0 type 2 1000 0 " +
           std::to_string(threshold) + " 10.0");
     s.cmd("fix walls all wall/harmonic xlo -10.0 1.0e4 0.0 1.0 xhi 10.0 1.0e4 0.0 1.0 units box");

@@ -56,7 +56,7 @@ std::map<LAMMPS_NS::tagint, std::array<double, 4>> state_by_tag(LammpsSession &s
   return out;
 }
 
-const char growth[] = "fix p all epicell/pressure type 1 0 100 0.5 type 2 0 100 0.5";
+const char growth[] = "fix p all epicell/pressure law ramp type 1 0 100 0.5 type 2 0 100 0.5";
 
 // A stiff and a soft cell side by side in a periodic box, membranes from the parameter
 // file, contact with friction mu, both growing at 0.5 nN/um/us from 0.
@@ -82,7 +82,7 @@ TEST(Inputs, ParameterFileSetsBondPairAndPressureCoefficients)
   s.cmd("bond_coeff * file " + params + " stiff soft");
   s.cmd("pair_style epicell/contact");
   s.cmd("pair_coeff * * file " + params + " stiff soft");
-  s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
+  s.cmd("fix p all epicell/pressure law ramp file " + params + " stiff soft");
   s.cmd("run 0 post no");
   const double l0 = 2 * 4.0 * std::sin(M_PI / 76);
   EXPECT_DOUBLE_EQ(extract1(s, "l0", 1), l0);
@@ -113,13 +113,19 @@ TEST(Inputs, BadInputGivesErrorsThatNameCommandArgumentAndRemedy)
   s.cmds(box_commands(30.0, 2, false));
   add_cell(s, 1, 0.0, 0.0);
   expect_error(s, "bond_coeff 1 -5 0.33", "K must be >= 0");
+  expect_error(s, "bond_coeff 1 1e400 0.33", "K must be >= 0 and finite");
   expect_error(s, "bond_coeff 1 1000 0", "l0 must be > 0");
   expect_error(s, "bond_coeff * file " + params + " stiff", "one cell-type name per bond type");
   expect_error(s, "bond_coeff * file " + params + " stiff squishy", "'squishy'");
   expect_error(s, "bond_coeff * file /nonexistent/x.params stiff soft", "cannot open");
-  expect_error(s, "fix p all epicell/pressure type 1 0 100 -1", "rate must be >= 0");
-  expect_error(s, "fix p all epicell/pressure type 1 50 10 0", "Pmax");
-  expect_error(s, "fix p all epicell/pressure", "type T P0 Pmax rate");
+  expect_error(s, "fix p all epicell/pressure law ramp type 1 0 100 -1", "rate must be >= 0");
+  expect_error(s, "fix p all epicell/pressure law ramp type 1 50 10 0", "Pmax");
+  expect_error(s, "fix p all epicell/pressure law ramp", "type T P0 Pmax rate");
+  expect_error(s, "fix p all epicell/pressure", "type T P");
+  expect_error(s, "fix p all epicell/pressure type 1 0 100 0.5", "law ramp type T P0 Pmax rate");
+  expect_error(s, "fix p all epicell/pressure type 1 -5", "pressure must be >= 0");
+  expect_error(s, "fix p all epicell/pressure type 1 1e400", "finite");
+  expect_error(s, "fix p all epicell/pressure law sometimes type 1 5", "unknown growth law");
   s.cmd("pair_style epicell/contact");
   expect_error(s, "pair_coeff 1 1 1e4 0.5 100 0.4 0", "rA > rR");
   expect_error(s, "pair_coeff 1 1 1e4 0.5 100 0.75 -3", "mu must be >= 0");
@@ -127,7 +133,7 @@ TEST(Inputs, BadInputGivesErrorsThatNameCommandArgumentAndRemedy)
   // a type in the group without a growth law is caught at run time
   s.cmd("bond_coeff * 1000 0.33");
   s.cmd("pair_coeff * * 1e4 0.5 0 0.75 0");
-  s.cmd("fix p all epicell/pressure type 2 0 10 0");
+  s.cmd("fix p all epicell/pressure type 2 10");
   expect_error(s, "run 0", "atom type 1");
 }
 
@@ -149,7 +155,7 @@ TEST(Inputs, TemplateWorksWithFixDepositAndThePressureFixAdoptsNewCells)
   s.cmd("pair_style epicell/contact");
   s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
   s.cmd("region slot block -30 30 -30 30 -0.1 0.1");
-  s.cmd("fix p all epicell/pressure type 1 20 20 0");
+  s.cmd("fix p all epicell/pressure type 1 20");
   s.cmd("fix nve all nve");
   s.cmd("fix 2d all enforce2d");
   s.cmd("fix add all deposit 3 0 100 7431 region slot near 10.0 mol cell");

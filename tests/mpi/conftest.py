@@ -52,7 +52,7 @@ neighbor 0.3 bin
 mass * {cells.bead_mass(1000.0, 76)}
 displace_atoms all random 0.06 0.06 0.0 8713 units box
 velocity all create 1.0e-3 4928 loop geom
-fix p all epicell/pressure type 1 100.0 100.0 0.0 type 2 24.2 40.0 0.01
+fix p all epicell/pressure law ramp type 1 100.0 100.0 0.0 type 2 24.2 40.0 0.01
 fix nve all nve
 fix medium all viscous 100.0
 fix 2d all enforce2d

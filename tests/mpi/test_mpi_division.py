@@ -32,7 +32,7 @@ pair_style epicell/contact self yes
 pair_coeff * * file {PARAMS} stiff soft
 comm_modify vel yes cutoff 2.0
 neighbor 0.3 bin
-fix p all epicell/pressure type * 0.0 100.0 {rate}
+fix p all epicell/pressure law ramp type * 0.0 100.0 {rate}
 fix div all epicell/divide {nevery} pressure p type * 100.0 0 0 0 seed 17
 fix nve all nve
 fix medium all viscous 100.0

@@ -40,3 +40,23 @@ TEST(ParamFile, ErrorsNameTheFileLineAndProblem)
     EXPECT_NE(std::string(e.what()).find("Pmax"), std::string::npos);
   }
 }
+
+// A misspelt key would be ignored and the style would use its default; nan or inf would
+// flow into the forces: both are refused where they are written.
+TEST(ParamFile, UnknownKeysAndNonFiniteValuesAreRefused)
+{
+  const auto message = [](const std::string &text) {
+    try {
+      ParamFile(text, "k.params");
+    } catch (ParamError &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("cell stiff Pmx 100\n").find("unknown cell key 'Pmx'"), std::string::npos);
+  EXPECT_NE(message("cell stiff K 1\npair a b kr 1\n").find("k.params:2: unknown pair key 'kr'"),
+            std::string::npos);
+  EXPECT_NE(message("cell stiff P0 nan\n").find("not a finite number"), std::string::npos);
+  EXPECT_NE(message("cell stiff K inf\n").find("not a finite number"), std::string::npos);
+  EXPECT_NO_THROW(ParamFile("cell stiff P 100\ncell stiff mass 1000\npair a b mu 0\n", "ok"));
+}

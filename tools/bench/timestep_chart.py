@@ -40,7 +40,7 @@ pair_coeff * * file {params} stiff soft
 pair_coeff * * 1.0e4 0.5 100.0 0.75 200.0
 comm_modify vel yes cutoff 2.0
 neighbor 0.3 bin
-fix p all epicell/pressure type 1 60.0 100.0 1.0 type 2 10.0 30.0 1.0
+fix p all epicell/pressure law ramp type 1 60.0 100.0 1.0 type 2 10.0 30.0 1.0
 fix nve all nve
 fix medium all viscous 100.0
 fix 2d all enforce2d

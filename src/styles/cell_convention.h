@@ -1,0 +1,29 @@
+// The cell molecule convention (README), checked: every ring geometry in the plugin
+// (pressure forces, friction tangents, areas, divisions) relies on it, and a file that
+// breaks it gives wrong numbers rather than a crash. So the styles check it at the setup
+// of every run and stop with an error that names the cell and the remedy.
+//
+// For every cell (molecule) with a bead in the group:
+//   - molecule ID > 0, one ring: the tags are one consecutive block, increasing along the
+//     ring (each bead's next ring neighbour has tag + 1, one wrap-around per cell);
+//   - counter-clockwise: positive shoelace area;
+//   - one cell type: every bead has the cell's atom type, and every bond the same type;
+//   - N beads equal to the beads per ring that the bond type's rest length was made for
+//     (when the bond style knows it: the parameter file's `beads`);
+//   - wholly inside or outside the group.
+#ifndef EPICELL_CELL_CONVENTION_H
+#define EPICELL_CELL_CONVENTION_H
+
+#include "pointers.h"
+
+namespace EpiCell {
+
+class RingTopology;
+
+// Collective. `style` names the command in the error.
+void check_cell_convention(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int igroup,
+                           const char *style);
+
+}    // namespace EpiCell
+
+#endif

@@ -1,0 +1,420 @@
+// No silently wrong result: a second setup on the same step, inputs that break the cell
+// molecule convention, state that a data file or a restart under another fix ID would
+// drop, settings that contradict the model, and the new tags of divisions of cells with
+// different bead counts. Each case here gave wrong numbers without a word before.
+#include "cell_scene.h"
+
+#include "compat/epicell_compat.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "fix.h"
+#include "modify.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+using namespace EpiCell::Test;
+
+namespace {
+
+const std::string params = std::string(EPICELL_POTENTIALS) + "/epicell2d.params";
+
+void expect_error(LammpsSession &s, const std::string &command,
+                  const std::vector<std::string> &needles)
+{
+  try {
+    s.cmd(command);
+    ADD_FAILURE() << "no error for: " << command;
+  } catch (std::runtime_error &e) {
+    const std::string what = e.what();
+    for (const auto &n : needles)
+      EXPECT_NE(what.find(n), std::string::npos)
+          << "error for '" << command << "' does not mention '" << n << "': " << what;
+  }
+}
+
+// A stiff and a soft cell pressed together, with contact (no friction, no medium: a
+// velocity-independent force field, so that a run's setup re-evaluates it exactly).
+void pressed_pair(LammpsSession &s, const std::string &law = "law ramp type * 0 100 0.5")
+{
+  s.cmds(box_commands(30.0, 2, false));
+  add_cell(s, 1, -4.2, 0.0);
+  add_cell(s, 2, 4.2, 0.5);
+  s.cmd("bond_coeff * file " + params + " stiff soft");
+  s.cmd("pair_style epicell/contact");
+  s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+  s.cmd("fix p all epicell/pressure " + law);
+  s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
+}
+
+std::map<LAMMPS_NS::tagint, std::array<double, 4>> beads_by_tag(LammpsSession &s)
+{
+  auto *atom = s.lmp()->atom;
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> out;
+  for (int i = 0; i < atom->nlocal; i++)
+    out[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->f[i][0], atom->f[i][1]};
+  return out;
+}
+
+double worst_difference(const std::map<LAMMPS_NS::tagint, std::array<double, 4>> &a,
+                        const std::map<LAMMPS_NS::tagint, std::array<double, 4>> &b, int from,
+                        int to)
+{
+  double worst = 0.0;
+  for (const auto &kv : a)
+    for (int k = from; k < to; k++)
+      worst = std::max(worst, std::fabs(kv.second[k] - b.at(kv.first)[k]));
+  return worst;
+}
+
+double *pressure_state(LammpsSession &s, int i)
+{
+  return EpiCell::find_fix(s.lmp()->modify, "p")->array_atom[i];
+}
+
+}    // namespace
+
+// A run that continues one which ended on a reneighbouring step: the setup sorts the
+// atoms on the step of the last neighbour build. The ring neighbours must follow the
+// sort (before, they were cached by that step and pointed at the wrong beads).
+TEST(SecondSetup, RunSplitOnAReneighbouringStepEqualsOneLongRun)
+{
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> result[2];
+  double area[2];
+  for (int split = 0; split < 2; split++) {
+    LammpsSession s;
+    pressed_pair(s);
+    s.cmd("neigh_modify every 1 delay 0 check no");
+    s.cmd("atom_modify sort 1000 2.0");
+    if (split) {
+      s.cmd("run 700 post no");
+      s.cmd("run 1500 upto post no");
+    } else {
+      s.cmd("run 1500 post no");
+    }
+    result[split] = beads_by_tag(s);
+    area[split] = s.fix_value("p", 4);
+  }
+  EXPECT_NEAR(area[1], area[0], 1e-9 * area[0]);
+  EXPECT_LT(measured("split run position difference (um)",
+                     worst_difference(result[0], result[1], 0, 2)), 1e-9);
+}
+
+// displace_atoms between two `run 0`: the forces equal those of the same cells set up
+// afresh at their new places.
+TEST(SecondSetup, ForcesAfterDisplaceAtomsEqualAFreshSetup)
+{
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> moved, fresh;
+  double area_moved, area_fresh;
+  {
+    LammpsSession s;
+    pressed_pair(s, "type 1 100 type 2 40");
+    s.cmd("group c1 molecule 1");
+    s.cmd("run 0 post no");
+    s.cmd("displace_atoms c1 move 0 8 0 units box");
+    s.cmd("run 0 post no");
+    moved = beads_by_tag(s);
+    area_moved = s.fix_value("p", 4);
+  }
+  {
+    LammpsSession s;
+    s.cmds(box_commands(30.0, 2, false));
+    add_cell(s, 1, -4.2, 8.0);
+    add_cell(s, 2, 4.2, 0.5);
+    s.cmd("bond_coeff * file " + params + " stiff soft");
+    s.cmd("pair_style epicell/contact");
+    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+    s.cmd("fix p all epicell/pressure type 1 100 type 2 40");
+    s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
+    s.cmd("run 0 post no");
+    fresh = beads_by_tag(s);
+    area_fresh = s.fix_value("p", 4);
+  }
+  EXPECT_NEAR(area_moved, area_fresh, 1e-9 * area_fresh);
+  EXPECT_LT(measured("force difference after displace_atoms (nN)",
+                     worst_difference(moved, fresh, 2, 4)), 1e-6);
+}
+
+// Every way a file or command can break the cell molecule convention stops the run with
+// an error that names the cell and the remedy.
+TEST(CellConvention, BrokenConventionsStopWithTheCellAndTheRemedy)
+{
+  const auto scene = [](LammpsSession &s) {
+    s.cmds(box_commands(30.0, 2, false));
+    add_cell(s, 1, -5.0, 0.0);
+    add_cell(s, 2, 5.0, 0.0);
+    s.cmd("bond_coeff * file " + params + " stiff soft");
+    s.cmd("pair_style epicell/contact");
+    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+  };
+  {    // clockwise ring: mirror cell 1 about its centre
+    LammpsSession s;
+    scene(s);
+    auto *atom = s.lmp()->atom;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->molecule[i] == 1) atom->x[i][0] = -10.0 - atom->x[i][0];
+    s.cmd("fix p all epicell/pressure type * 50");
+    expect_error(s, "run 0 post no", {"fix epicell/pressure", "cell 1", "clockwise", "reverse"});
+  }
+  {    // tags renumbered in space
+    LammpsSession s;
+    scene(s);
+    s.cmd("reset_atom_ids sort yes");
+    s.cmd("fix p all epicell/pressure type * 50");
+    expect_error(s, "run 0 post no", {"not numbered along its ring", "reset_atom_ids"});
+  }
+  {    // two rings in one molecule
+    LammpsSession s;
+    scene(s);
+    s.cmd("group c2 molecule 2");
+    s.cmd("set group c2 mol 1");
+    s.cmd("fix p all epicell/pressure type * 50");
+    expect_error(s, "run 0 post no", {"molecule 1 holds 2 rings"});
+  }
+  {    // molecule ID 0
+    LammpsSession s;
+    scene(s);
+    s.cmd("group c2 molecule 2");
+    s.cmd("set group c2 mol 0");
+    s.cmd("fix p all epicell/pressure type * 50");
+    expect_error(s, "run 0 post no", {"molecule ID 0"});
+  }
+  {    // bond type different from the cell type
+    LammpsSession s;
+    scene(s);
+    s.cmd("group c2 molecule 2");
+    s.cmd("set group c2 type 1");
+    s.cmd("fix p all epicell/pressure type * 50");
+    expect_error(s, "run 0 post no", {"cell 2", "bond type 2", "atom type is 1"});
+  }
+  {    // a 40-bead ring with the rest length of a 76-bead one
+    LammpsSession s;
+    s.cmds(box_commands(30.0, 2, false));
+    s.cmd("molecule small " + write_ring_molecule("small40", 40, kRadius, 2, kCellMass));
+    s.cmd("create_atoms 0 single 0 0 0 mol small 1 units box");
+    s.cmd("bond_coeff * file " + params + " stiff soft");
+    s.cmd("pair_style epicell/contact");
+    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+    s.cmd("fix p all epicell/pressure type * 50");
+    expect_error(s, "run 0 post no", {"cell 1", "40 beads", "made for 76 beads"});
+  }
+  {    // a group holding half a cell
+    LammpsSession s;
+    scene(s);
+    s.cmd("group half id 1:40");
+    s.cmd("fix p half epicell/pressure type * 50");
+    expect_error(s, "run 0 post no", {"fix epicell/pressure", "only part of cell 1"});
+  }
+  {    // the same checks guard fix epicell/divide
+    LammpsSession s;
+    scene(s);
+    s.cmd("reset_atom_ids sort yes");
+    s.cmd("fix p all epicell/pressure type * 50");
+    s.cmd("fix div all epicell/divide 100 pressure p type * 100 0 0 0");
+    expect_error(s, "run 0 post no", {"not numbered along its ring"});
+  }
+}
+
+TEST(Settings, ContradictoryModelSettingsAreRefused)
+{
+  LammpsSession s;
+  s.cmds(box_commands(30.0, 2, false));
+  add_cell(s, 1, 0.0, 0.0);
+  s.cmd("bond_coeff * file " + params + " stiff soft");
+  s.cmd("fix p all epicell/pressure type * 50");
+  // ring neighbours repelling each other inflate every cell
+  s.cmd("special_bonds lj 1.0 1.0 1.0");
+  s.cmd("pair_style epicell/contact self yes");
+  s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+  expect_error(s, "run 0 post no", {"pair_style epicell/contact", "self yes", "special_bonds lj 0.0"});
+  s.cmd("special_bonds lj 0.0 0.5 1.0");
+  expect_error(s, "run 0 post no", {"1-3 pairs must be 0", "not 0.5"});
+  s.cmd("special_bonds lj 0.0 1.0 1.0");
+  // the pressure fix's columns are not a lineage
+  s.cmd("compute cells all epicell/cell pressure p lineage p");
+  expect_error(s, "run 0 post no", {"compute epicell/cell", "'p'", "epicell/divide"});
+}
+
+// Two cells of different N divide on the same step: daughter B's tags are a prefix sum of
+// the mothers' bead counts (index * N gave duplicates).
+TEST(Division, CellsOfDifferentBeadCountsDivideWithUniqueTags)
+{
+  LammpsSession s;
+  s.cmds(box_commands(40.0, 2, false));
+  s.cmd("molecule big " + write_ring_molecule("big76", 76, 6.5, 1, kCellMass));
+  s.cmd("molecule small " + write_ring_molecule("small40", 40, 6.5, 2, kCellMass));
+  s.cmd("create_atoms 0 single -10 0 0 mol big 1 units box");
+  s.cmd("create_atoms 0 single 10 0 0 mol small 1 units box");
+  s.cmd("bond_coeff 1 4000 " + std::to_string(rest_length(6.5, 76)));
+  s.cmd("bond_coeff 2 4000 " + std::to_string(rest_length(6.5, 40)));
+  s.cmd("pair_style epicell/contact");
+  s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+  s.cmd("fix p all epicell/pressure type * 20");
+  s.cmd("fix div all epicell/divide 10 pressure p type * 100 0 0 0 seed 5");
+  s.cmds({"fix nve all nve", "fix medium all viscous 100.0", "fix 2d all enforce2d"});
+  s.cmd("run 10 post no");
+  auto *atom = s.lmp()->atom;
+  EXPECT_DOUBLE_EQ(s.fix_value("div", 3), 2.0) << "both cells divided";
+  ASSERT_EQ(atom->natoms, 2 * (76 + 40));
+  std::set<LAMMPS_NS::tagint> tags;
+  std::map<LAMMPS_NS::tagint, int> per_cell;
+  for (int i = 0; i < atom->nlocal; i++) {
+    tags.insert(atom->tag[i]);
+    per_cell[atom->molecule[i]]++;
+  }
+  EXPECT_EQ(static_cast<int>(tags.size()), atom->nlocal) << "duplicate atom tags";
+  EXPECT_EQ(*tags.rbegin(), atom->natoms) << "tags 1..natoms";
+  ASSERT_EQ(per_cell.size(), 4u);
+  // the daughters are valid rings (the convention check at the next setup passes)
+  s.cmd("run 0 post no");
+}
+
+// write_data keeps the per-cell state; read_data with the fix sections restores it, and a
+// plain read_data of such a file stops instead of resetting every cell to P0.
+TEST(DataFile, WriteDataReadDataKeepsPressuresAndLineage)
+{
+  const std::string file = scratch_path("grown.data");
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> saved;
+  double pe_saved;
+  const std::string law = "fix p all epicell/pressure law tissue type * 10 100 0.5";
+  {
+    LammpsSession s;
+    pressed_pair(s, "law tissue type * 10 100 0.5");
+    s.cmd("fix div all epicell/divide 100 pressure p type * 100 0 0 0");
+    s.cmd("run 2000 post no");
+    auto *atom = s.lmp()->atom;
+    auto *div = EpiCell::find_fix(s.lmp()->modify, "div");
+    // distinct per-cell values, as a grown tissue has
+    for (int i = 0; i < atom->nlocal; i++) {
+      div->array_atom[i][1] = atom->molecule[i] + 2.0;    // generation
+      saved[atom->tag[i]] = {pressure_state(s, i)[0], pressure_state(s, i)[1],
+                             div->array_atom[i][1], div->array_atom[i][2]};
+    }
+    pe_saved = s.energy();
+    s.cmd("write_data " + file + " pair ij");
+  }
+  {    // plain read_data: an error, not P0 everywhere
+    LammpsSession s;
+    s.cmds({"units micro", "dimension 2", "atom_style bond", "boundary f f p"});
+    expect_error(s, "read_data " + file, {"EpiCellGlobal-p"});
+  }
+  LammpsSession s;
+  s.cmds({"units micro", "dimension 2", "atom_style bond", "boundary f f p",
+          "atom_modify map array", "region box block -30 30 -30 30 -0.5 0.5",
+          "create_box 2 box bond/types 2 extra/bond/per/atom 2 extra/special/per/atom 6",
+          "special_bonds lj 0.0 1.0 1.0", "bond_style epicell/membrane", "comm_modify cutoff 2.0",
+          "timestep 0.005"});
+  s.cmd("pair_style epicell/contact");
+  s.cmd(law);
+  s.cmd("fix div all epicell/divide 100 pressure p type * 100 0 0 0");
+  s.cmd("read_data " + file + " add append fix p EpiCellGlobal-p EpiCellState "
+        "fix div EpiCellGlobal-div NULL");
+  auto *atom = s.lmp()->atom;
+  auto *div = EpiCell::find_fix(s.lmp()->modify, "div");
+  ASSERT_EQ(atom->natoms, static_cast<LAMMPS_NS::bigint>(saved.size()));
+  double worst = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto &v = saved.at(atom->tag[i]);
+    worst = std::max({worst, std::fabs(pressure_state(s, i)[0] - v[0]),
+                      std::fabs(div->array_atom[i][1] - v[2]),
+                      std::fabs(div->array_atom[i][2] - v[3])});
+    EXPECT_EQ(pressure_state(s, i)[1], v[1]);
+  }
+  EXPECT_EQ(worst, 0.0) << "per-cell state read back";
+  EXPECT_NEAR(s.energy(), pe_saved, 1e-9 * std::fabs(pe_saved));
+  // the tissue clock went along: the next step ramps from where the saved run stopped
+  s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
+  s.cmd("run 1 post no");
+  EXPECT_NEAR(s.fix_value("p", 2), std::min(10.0 + 0.5 * 2001 * 0.005, 100.0), 1e-9);
+}
+
+// A restart file's fix state is matched by fix ID: under another ID it would be dropped.
+TEST(Restart, PressureFixUnderAnotherIdIsAnError)
+{
+  const std::string file = scratch_path("renamed.restart");
+  {
+    LammpsSession s;
+    pressed_pair(s);
+    s.cmd("run 100 post no");
+    s.cmd("write_restart " + file);
+  }
+  LammpsSession s;
+  s.cmd("read_restart " + file);
+  expect_error(s, "fix grow all epicell/pressure law ramp type * 0 100 0.5",
+               {"fix epicell/pressure", "with ID p, not grow", "define the fix with that ID"});
+}
+
+// The growth laws: what a daughter starts with, and one pressure for the whole tissue.
+TEST(GrowthLaw, DaughtersStartAsTheLawSays)
+{
+  struct Case {
+    std::string law;
+    double expected_daughters;    // the pressure both daughters have right after division
+  };
+  // a soft cell divides at once (radius 6.5: area 131 > 100); its pressure at the division
+  // (step 10) is P0 + rate * 10 dt = 20 + 0.05 under the ramps
+  const double at_division = 20.0 + 1.0 * 10 * 0.005;
+  for (const Case &c : {Case{"type * 20", 20.0}, Case{"law ramp type * 5 100 1.0", 5.0},
+                        Case{"law inherit type * 20 100 1.0", at_division},
+                        Case{"law tissue type * 20 100 1.0", at_division}}) {
+    LammpsSession s;
+    s.cmds(box_commands(40.0, 2, false));
+    s.cmd("molecule big " + write_ring_molecule("big76", 76, 6.5, 2, kCellMass));
+    s.cmd("create_atoms 0 single 0 0 0 mol big 1 units box");
+    s.cmd("bond_coeff * 1000 " + std::to_string(rest_length(6.5, 76)));
+    s.cmd("pair_style epicell/contact");
+    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+    s.cmd("fix p all epicell/pressure " + c.law);
+    s.cmd("fix div all epicell/divide 10 pressure p type * 100 0 0 0 seed 5");
+    s.cmds({"fix nve all nve", "fix medium all viscous 100.0", "fix 2d all enforce2d"});
+    s.cmd("run 10 post no");    // divides at step 10 (the ramp's mother then has 5.05)
+    ASSERT_DOUBLE_EQ(s.fix_value("div", 3), 1.0) << c.law;
+    EXPECT_NEAR(s.fix_value("p", 2), c.expected_daughters, 1e-9) << c.law;
+    EXPECT_NEAR(s.fix_value("p", 3), c.expected_daughters, 1e-9) << c.law;
+  }
+}
+
+TEST(GrowthLaw, TissuePressureIsOneValueForEveryLivingCellAtEveryStep)
+{
+  LammpsSession s;
+  s.cmds(box_commands(40.0, 2, false));
+  add_cell(s, 1, -5.0, 0.0);
+  add_cell(s, 2, 5.0, 0.0);
+  s.cmd("bond_coeff * file " + params + " stiff soft");
+  s.cmd("pair_style epicell/contact");
+  s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+  s.cmd("fix p all epicell/pressure law tissue type * 10 60 2.0");
+  s.cmds({"fix nve all nve", "fix medium all viscous 100.0", "fix 2d all enforce2d"});
+  s.cmd("run 1000 post no");
+  // the mean equals the largest: one pressure, min(P0 + rate t, Pmax)
+  EXPECT_NEAR(s.fix_value("p", 2), 10.0 + 2.0 * 1000 * 0.005, 1e-9);
+  EXPECT_NEAR(s.fix_value("p", 3), s.fix_value("p", 2), 1e-12);
+  // a cell added now joins at the tissue's pressure, not at P0
+  s.cmd("create_atoms 0 single 0 15 0 mol ring2_4000 4321 units box");
+  s.cmd("run 1 post no");
+  EXPECT_NEAR(s.fix_value("p", 1), 3.0, 0.0);
+  EXPECT_NEAR(s.fix_value("p", 2), 10.0 + 2.0 * 1001 * 0.005, 1e-9);
+  EXPECT_NEAR(s.fix_value("p", 3), s.fix_value("p", 2), 1e-12);
+  s.cmd("run 10000 post no");
+  EXPECT_NEAR(s.fix_value("p", 2), 60.0, 1e-12) << "capped at Pmax";
+}
+
+// The parameter file's constant pressure P (the default law) reaches every cell.
+TEST(GrowthLaw, ConstantLawReadsPFromTheParameterFile)
+{
+  LammpsSession s;
+  s.cmds(box_commands(30.0, 2, false));
+  add_cell(s, 1, -5.0, 0.0);
+  add_cell(s, 2, 5.0, 0.0);
+  s.cmd("bond_coeff * file " + params + " stiff soft");
+  s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
+  s.cmds({"fix nve all nve", "fix medium all viscous 100.0", "fix 2d all enforce2d"});
+  s.cmd("run 100 post no");
+  EXPECT_DOUBLE_EQ(s.fix_value("p", 2), 100.0);
+  EXPECT_DOUBLE_EQ(s.fix_value("p", 3), 100.0);
+}
