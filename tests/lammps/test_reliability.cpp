@@ -38,16 +38,24 @@ void expect_error(LammpsSession &s, const std::string &command,
   }
 }
 
-// A stiff and a soft cell pressed together, with contact (no friction, no medium: a
-// velocity-independent force field, so that a run's setup re-evaluates it exactly).
-void pressed_pair(LammpsSession &s, const std::string &law = "law ramp type * 0 100 0.5")
+// A stiff cell centred at (x1, y1) and a soft one at (x2, y2), membranes from the
+// parameter file, contact without friction.
+void stiff_and_soft(LammpsSession &s, double x1, double y1, double x2, double y2)
 {
   s.cmds(box_commands(30.0, 2, false));
-  add_cell(s, 1, -4.2, 0.0);
-  add_cell(s, 2, 4.2, 0.5);
+  add_cell(s, 1, x1, y1);
+  add_cell(s, 2, x2, y2);
   s.cmd("bond_coeff * file " + params + " stiff soft");
   s.cmd("pair_style epicell/contact");
   s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+}
+
+// The two cells pressed together under `law`, with no friction and no medium: a
+// velocity-independent force field, so that a run's setup re-evaluates it exactly.
+void pressed_pair(LammpsSession &s, const std::string &law = "law ramp type * 0 100 0.5",
+                  double y1 = 0.0)
+{
+  stiff_and_soft(s, -4.2, y1, 4.2, 0.5);
   s.cmd("fix p all epicell/pressure " + law);
   s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
 }
@@ -123,14 +131,7 @@ TEST(SecondSetup, ForcesAfterDisplaceAtomsEqualAFreshSetup)
   }
   {
     LammpsSession s;
-    s.cmds(box_commands(30.0, 2, false));
-    add_cell(s, 1, -4.2, 8.0);
-    add_cell(s, 2, 4.2, 0.5);
-    s.cmd("bond_coeff * file " + params + " stiff soft");
-    s.cmd("pair_style epicell/contact");
-    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
-    s.cmd("fix p all epicell/pressure type 1 100 type 2 40");
-    s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
+    pressed_pair(s, "type 1 100 type 2 40", 8.0);
     s.cmd("run 0 post no");
     fresh = beads_by_tag(s);
     area_fresh = s.fix_value("p", 4);
@@ -144,14 +145,7 @@ TEST(SecondSetup, ForcesAfterDisplaceAtomsEqualAFreshSetup)
 // an error that names the cell and the remedy.
 TEST(CellConvention, BrokenConventionsStopWithTheCellAndTheRemedy)
 {
-  const auto scene = [](LammpsSession &s) {
-    s.cmds(box_commands(30.0, 2, false));
-    add_cell(s, 1, -5.0, 0.0);
-    add_cell(s, 2, 5.0, 0.0);
-    s.cmd("bond_coeff * file " + params + " stiff soft");
-    s.cmd("pair_style epicell/contact");
-    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
-  };
+  const auto scene = [](LammpsSession &s) { stiff_and_soft(s, -5.0, 0.0, 5.0, 0.0); };
   {    // clockwise ring: mirror cell 1 about its centre
     LammpsSession s;
     scene(s);
@@ -382,12 +376,7 @@ TEST(GrowthLaw, DaughtersStartAsTheLawSays)
 TEST(GrowthLaw, TissuePressureIsOneValueForEveryLivingCellAtEveryStep)
 {
   LammpsSession s;
-  s.cmds(box_commands(40.0, 2, false));
-  add_cell(s, 1, -5.0, 0.0);
-  add_cell(s, 2, 5.0, 0.0);
-  s.cmd("bond_coeff * file " + params + " stiff soft");
-  s.cmd("pair_style epicell/contact");
-  s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+  stiff_and_soft(s, -5.0, 0.0, 5.0, 0.0);
   s.cmd("fix p all epicell/pressure law tissue type * 10 60 2.0");
   s.cmds({"fix nve all nve", "fix medium all viscous 100.0", "fix 2d all enforce2d"});
   s.cmd("run 1000 post no");
@@ -408,10 +397,7 @@ TEST(GrowthLaw, TissuePressureIsOneValueForEveryLivingCellAtEveryStep)
 TEST(GrowthLaw, ConstantLawReadsPFromTheParameterFile)
 {
   LammpsSession s;
-  s.cmds(box_commands(30.0, 2, false));
-  add_cell(s, 1, -5.0, 0.0);
-  add_cell(s, 2, 5.0, 0.0);
-  s.cmd("bond_coeff * file " + params + " stiff soft");
+  stiff_and_soft(s, -5.0, 0.0, 5.0, 0.0);
   s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
   s.cmds({"fix nve all nve", "fix medium all viscous 100.0", "fix 2d all enforce2d"});
   s.cmd("run 100 post no");
