@@ -1,6 +1,7 @@
 #include "styles/cell_convention.h"
 
 #include "styles/cell_sums.h"
+#include "styles/epicell_error.h"
 #include "styles/ring_topology.h"
 
 #include "atom.h"
@@ -79,7 +80,6 @@ std::string message(const Violation &v, const char *style)
 void check_cell_convention(LAMMPS *lmp, RingTopology &ring, int igroup, const char *style)
 {
   Atom *atom = lmp->atom;
-  Error *error = lmp->error;
   const int groupbit = lmp->group->bitmask[igroup];
   require_whole_cells(lmp, ring, igroup, style);
   ring.update();
@@ -136,7 +136,7 @@ void check_cell_convention(LAMMPS *lmp, RingTopology &ring, int igroup, const ch
   Violation shown;
   shown.keep(static_cast<tagint>(detail[0]), static_cast<int>(detail[1]), detail[2], detail[3],
              detail[4]);
-  error->all(FLERR, message(shown, style));
+  stop_all(lmp, FLERR, message(shown, style));
 }
 
 }    // namespace EpiCell

@@ -1,6 +1,7 @@
 #include "styles/cell_sums.h"
 
 #include "styles/cell_reduce.h"
+#include "styles/epicell_error.h"
 #include "styles/ring_topology.h"
 
 #include "atom.h"
@@ -53,11 +54,11 @@ void require_whole_cells(LAMMPS *lmp, RingTopology &ring, int igroup, const char
   const int i = atom->map(any);
   tagint cell = (i >= 0 && i < atom->nlocal) ? atom->molecule[i] : 0, which;
   MPI_Allreduce(&cell, &which, 1, MPI_LMP_TAGINT, MPI_MAX, lmp->world);
-  lmp->error->all(FLERR,
-                  "{}: group {} holds only part of cell {} (atom {} and its next ring bead differ "
-                  "in membership); put whole cells in the group, e.g. 'group NAME molecule ...' "
-                  "or 'group NAME type ...'",
-                  style, lmp->group->names[igroup], which, any);
+  stop_all(lmp, FLERR,
+           fmt::format("{}: group {} holds only part of cell {} (atom {} and its next ring bead "
+                       "differ in membership); put whole cells in the group, e.g. 'group NAME "
+                       "molecule ...' or 'group NAME type ...'",
+                       style, lmp->group->names[igroup], which, any));
 }
 
 CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,

@@ -1,5 +1,7 @@
 #include "styles/epicell_params.h"
 
+#include "styles/epicell_error.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -33,8 +35,9 @@ ParamFile load_param_file(LAMMPS *lmp, const std::string &path, const std::strin
   // every rank stops together: an error on rank 0 alone would leave only MPI's abort
   // banner when the output is redirected
   if (len < 0)
-    lmp->error->all(FLERR, "{}: cannot open parameter file {}: {} (give a path, or put it in "
-                    "the LAMMPS_POTENTIALS folder)", command, path, why);
+    stop_all(lmp, FLERR, fmt::format("{}: cannot open parameter file {}: {} (give a path, or "
+                                     "put it in the LAMMPS_POTENTIALS folder)", command, path,
+                                     why));
   text.resize(len);
   MPI_Bcast(&text[0], len, MPI_CHAR, 0, lmp->world);
   try {

@@ -285,8 +285,9 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
     }
   }
   if (!pressure_id)
-    error->all(FLERR, "{}: name the cells' fix epicell/pressure with 'pressure <fix-ID>' (daughters "
-               "restart at its P0; dead cells lose their pressure)", cmd);
+    error->all(FLERR, "{}: name the cells' fix epicell/pressure with 'pressure <fix-ID>' "
+               "(daughters start at the pressure its growth law gives them; dead cells lose "
+               "their pressure)", cmd);
 
   force_reneighbor = 1;
   next_reneighbor = -1;

@@ -28,7 +28,7 @@ def test_renumbered_tissue_stops_naming_the_cell(tmp_path, nprocs):
     data = grid_tissue(tmp_path)
     script = tissue_preamble(data) + "reset_atom_ids sort yes\nrun 0\n"
     log = failing_run(tmp_path, script, nprocs, f"renumbered{nprocs}")
-    assert "ERROR: fix epicell/pressure: cell" in log
+    assert "fix epicell/pressure: cell" in log
     assert "is not numbered along its ring" in log and "reset_atom_ids" in log
 
 
@@ -38,5 +38,5 @@ def test_missing_parameter_file_is_reported_by_every_rank(tmp_path, nprocs):
     script = tissue_preamble(data).replace(
         f"bond_coeff * file {POTENTIALS / 'epicell2d.params'}", "bond_coeff * file nosuch.params")
     log = failing_run(tmp_path, script, nprocs, f"missing{nprocs}")
-    assert "ERROR: bond_coeff for bond style epicell/membrane: cannot open parameter file " \
+    assert "bond_coeff for bond style epicell/membrane: cannot open parameter file " \
            "nosuch.params" in log

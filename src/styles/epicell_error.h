@@ -1,0 +1,33 @@
+// Collective errors that survive redirected output: every rank calls stop_all with the
+// same message. Rank 0 writes it to the log and screen and flushes them, all ranks wait,
+// then LAMMPS's error->all stops the run. Without the flush, mpirun may kill rank 0 as soon
+// as another rank has exited, before its buffered log reaches the disk (an empty log).
+#ifndef EPICELL_ERROR_H
+#define EPICELL_ERROR_H
+
+#include "comm.h"
+#include "error.h"
+#include "lammps.h"
+
+#include <cstdio>
+#include <string>
+
+namespace EpiCell {
+
+[[noreturn]] inline void stop_all(LAMMPS_NS::LAMMPS *lmp, const char *file, int line,
+                                  const std::string &message)
+{
+  if (lmp->comm->me == 0) {
+    for (FILE *fp : {lmp->logfile, lmp->screen})
+      if (fp) {
+        fprintf(fp, "EpiCell2D stops the run: %s\n", message.c_str());
+        fflush(fp);
+      }
+  }
+  MPI_Barrier(lmp->world);
+  lmp->error->all(file, line, message);    // [[noreturn]] in LAMMPS
+}
+
+}    // namespace EpiCell
+
+#endif
