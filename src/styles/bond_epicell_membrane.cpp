@@ -1,6 +1,7 @@
 #include "styles/bond_epicell_membrane.h"
 
 #include "compat/epicell_compat.h"
+#include "styles/epicell_error.h"
 #include "styles/epicell_params.h"
 
 #include "atom.h"
@@ -9,6 +10,7 @@
 #include "force.h"
 #include "memory.h"
 #include "neighbor.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstring>
@@ -54,6 +56,9 @@ void BondEpiCellMembrane::compute(int eflag, int vflag)
     const double delz = x[i1][2] - x[i2][2];
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
     const double dr = r - l0[type];
+    // a growing membrane stretches by tens of percent; ten rest lengths is a blow-up
+    // (K = 0, allowed with a warning, is no spring and may stretch at will)
+    if (!(r < kMaxStretch * l0[type]) && k[type] > 0.0) blow_up(i1, i2, type, r);
     const double fbond = r > 0.0 ? -k[type] * dr / r : 0.0;
     if (eflag) ebond = 0.5 * k[type] * dr * dr;
 
@@ -69,6 +74,18 @@ void BondEpiCellMembrane::compute(int eflag, int vflag)
     }
     if (evflag) ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
   }
+}
+
+void BondEpiCellMembrane::blow_up(int i1, int i2, int type, double r)
+{
+  EpiCell::stop_one(lmp, FLERR,
+                    fmt::format("{}: the bond between atoms {} and {} (cell {}) is {:.4g} um "
+                                "long, {:.3g} times its rest length {:.4g} um, at step {}: the "
+                                "simulation is blowing up. Reduce the time step (now {} us; "
+                                "examples/charts/timestep.png shows where it fails) or the "
+                                "pressure or contact stiffness",
+                                cmd, atom->tag[i1], atom->tag[i2], atom->molecule[i1], r,
+                                r / l0[type], l0[type], update->ntimestep, update->dt));
 }
 
 void BondEpiCellMembrane::settings(int narg, char **arg)
@@ -131,6 +148,13 @@ void BondEpiCellMembrane::coeff(int narg, char **arg)
       const std::string &name = names[t];
       if (name == "NULL") continue;
       try {
+        if (!params.cell_has(name, "K") && !params.cell_has(name, "modulus"))
+          error->all(FLERR, "{}: cell type '{}' in {} needs the membrane stiffness: key K (nN/um) "
+                     "or modulus (E_m = K l0, nN)", cmd, name, arg[2]);
+        if (!params.cell_has(name, "l0") &&
+            !(params.cell_has(name, "radius") && params.cell_has(name, "beads")))
+          error->all(FLERR, "{}: cell type '{}' in {} needs the rest length: key l0 (um), or "
+                     "radius (um) and beads", cmd, name, arg[2]);
         double l0_one;
         const double n = params.cell_or(name, "beads", 0.0);
         if (params.cell_has(name, "beads") && !(n >= 3.0 && n == std::floor(n)))

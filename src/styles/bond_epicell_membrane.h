@@ -38,6 +38,9 @@ class BondEpiCellMembrane : public Bond {
   // so that the cell convention check can refuse a ring of another N
   double *beads;
   void allocate();
+  // stops the run naming the bond, the stretch and the remedy
+  [[noreturn]] void blow_up(int i1, int i2, int type, double r);
+  static constexpr double kMaxStretch = 10.0;
   void set_type(int type, double k_one, double l0_one, double beads_one = 0.0);
 };
 

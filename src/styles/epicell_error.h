@@ -28,6 +28,22 @@ namespace EpiCell {
   lmp->error->all(file, line, message);    // [[noreturn]] in LAMMPS
 }
 
+// An error only this rank can see (a bad bead it owns). LAMMPS's error->one prints to the
+// screen only, which long runs redirect (-screen none), and aborts: the message also goes
+// to standard error (mpirun forwards it) and to this rank's log, flushed.
+[[noreturn]] inline void stop_one(LAMMPS_NS::LAMMPS *lmp, const char *file, int line,
+                                  const std::string &message)
+{
+  const int me = lmp->comm->me;
+  fprintf(stderr, "ERROR on proc %d: %s\n", me, message.c_str());
+  fflush(stderr);
+  if (lmp->logfile) {
+    fprintf(lmp->logfile, "ERROR on proc %d: %s\n", me, message.c_str());
+    fflush(lmp->logfile);
+  }
+  lmp->error->one(file, line, message);    // [[noreturn]] in LAMMPS
+}
+
 }    // namespace EpiCell
 
 #endif

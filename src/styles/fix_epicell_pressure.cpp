@@ -1,6 +1,7 @@
 #include "styles/fix_epicell_pressure.h"
 
 #include "styles/cell_convention.h"
+#include "styles/epicell_error.h"
 #include "styles/epicell_params.h"
 #include "styles/ring_topology.h"
 
@@ -225,9 +226,11 @@ void FixEpiCellPressure::apply_forces(int vflag)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (!std::isfinite(x[i][0]) || !std::isfinite(x[i][1]))
-      error->one(FLERR, "{}: atom {} has a non-finite position at step {}: the simulation blew "
-                 "up (reduce the timestep or check the forces)", cmd, atom->tag[i],
-                 update->ntimestep);
+      EpiCell::stop_one(lmp, FLERR,
+                        fmt::format("{}: atom {} (cell {}) has a non-finite position at step "
+                                    "{}: the simulation blew up (reduce the timestep, now {} us, "
+                                    "or the pressure)", cmd, atom->tag[i], atom->molecule[i],
+                                    update->ntimestep, update->dt));
     const int ip = ring->prev(i), in = ring->next(i);
     const double p = state[i][PRESSURE];
     const double fx = 0.5 * p * (x[in][1] - x[ip][1]);

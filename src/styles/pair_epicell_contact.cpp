@@ -240,6 +240,10 @@ void PairEpiCellContact::settings(int narg, char **arg)
 void PairEpiCellContact::set_pair(int i, int j, double kr, double rr, double ka, double ra,
                                   double mu_one)
 {
+  for (double v : {kr, rr, ka, ra, mu_one})
+    if (!std::isfinite(v))
+      error->all(FLERR, "{}: coefficients must be finite numbers (got kR={} rR={} kA={} rA={} "
+                 "mu={}) for types {} {}", coeff_cmd, kr, rr, ka, ra, mu_one, i, j);
   if (!(rr > 0.0) || !(kr >= 0.0))
     error->all(FLERR, "{}: need kR >= 0 and rR > 0 (got kR={} rR={}) for types {} {}",
                coeff_cmd, kr, rr, i, j);
@@ -275,6 +279,9 @@ void PairEpiCellContact::coeff(int narg, char **arg)
         if (names[i] == "NULL" || names[j] == "NULL") continue;
         try {
           const auto &a = names[i], &b = names[j];
+          if (params.pair_or(a, b, "kA", 0.0) > 0.0 && !params.pair_has(a, b, "rA"))
+            error->all(FLERR, "{}: {}: pair {} {} gives adhesion kA but no range rA; add 'pair "
+                       "{} {} rA <um>'", coeff_cmd, arg[3], a, b, a, b);
           set_pair(i, j, params.pair(a, b, "kR"), params.pair(a, b, "rR"),
                    params.pair_or(a, b, "kA", 0.0), params.pair_or(a, b, "rA", 0.0),
                    params.pair_or(a, b, "mu", 0.0));

@@ -1,5 +1,7 @@
 #include "styles/ring_topology.h"
 
+#include "styles/epicell_error.h"
+
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
@@ -14,10 +16,12 @@ void RingTopology::neighbours_by_tag(int i, tagint &prev_tag, tagint &next_tag) 
 {
   const tagint t = atom->tag[i];
   if (atom->nspecial[i][0] != 2)
-    error->one(FLERR,
-               "{}: atom {} has {} bond partners, but a cell bead must have exactly 2 (one ring "
-               "of N beads and N bonds per cell; see the cell molecule convention in README)",
-               style_, t, atom->nspecial[i][0]);
+    stop_one(lmp, FLERR,
+             fmt::format("{}: atom {} (cell {}) has {} bond partners, but a cell bead must have "
+                         "exactly 2: one ring of N beads and N bonds per cell (was part of a "
+                         "cell deleted? delete whole cells: 'delete_atoms ... mol yes'; see the "
+                         "cell molecule convention in README)",
+                         style_, t, atom->molecule[i], atom->nspecial[i][0]));
   const tagint a = atom->special[i][0], b = atom->special[i][1];
   if (a == t + 1 || (b != t + 1 && a != t - 1)) {
     next_tag = a;
@@ -49,10 +53,13 @@ void RingTopology::update()
     neighbours_by_tag(i, pt, nt);
     const int jp = atom->map(pt), jn = atom->map(nt);
     if (jp < 0 || jn < 0)
-      error->one(FLERR,
-                 "{}: ring neighbour of atom {} is missing on this processor; the "
-                 "communication cutoff must exceed the longest bond (comm_modify cutoff)",
-                 style_, atom->tag[i]);
+      stop_one(lmp, FLERR,
+               fmt::format("{}: ring neighbour {} of atom {} (cell {}) is not on this processor: "
+                           "either it no longer exists (part of the cell was deleted without "
+                           "'bond yes'; delete whole cells with 'delete_atoms ... mol yes') or "
+                           "the communication cutoff is shorter than the longest bond (raise "
+                           "'comm_modify cutoff')",
+                           style_, jp < 0 ? pt : nt, atom->tag[i], atom->molecule[i]));
     prev_[i] = domain->closest_image(i, jp);
     next_[i] = domain->closest_image(i, jn);
   }

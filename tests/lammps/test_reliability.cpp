@@ -404,3 +404,50 @@ TEST(GrowthLaw, ConstantLawReadsPFromTheParameterFile)
   EXPECT_DOUBLE_EQ(s.fix_value("p", 2), 100.0);
   EXPECT_DOUBLE_EQ(s.fix_value("p", 3), 100.0);
 }
+
+// A blow-up is stopped at the first force evaluation that sees it, naming the cause and
+// the remedy, before LAMMPS's own "Lost atoms" or non-numeric coordinates.
+TEST(BlowUp, TooLargeATimeStepOrPressureIsDiagnosed)
+{
+  {
+    LammpsSession s;
+    pressed_pair(s, "type * 100");
+    s.cmd("timestep 1.0");
+    expect_error(s, "run 200 post no", {"epicell/membrane", "is blowing up",
+                                        "Reduce the time step (now 1 us"});
+  }
+  {
+    LammpsSession s;
+    pressed_pair(s, "type * 1e6");
+    expect_error(s, "run 2000 post no", {"is blowing up", "pressure"});
+  }
+}
+
+TEST(BadInput, ParameterFilesAndCoefficientsNameWhatIsMissing)
+{
+  const std::string file = scratch_path("partial.params");
+  {
+    std::FILE *fp = std::fopen(file.c_str(), "w");
+    std::fputs("# UNITS: micro\ncell a radius 4\ncell a beads 76\n"
+               "cell b K 1000\ncell b radius 4\npair a a kR 1e4\npair a a rR 0.5\n"
+               "pair a a kA 100\n", fp);
+    std::fclose(fp);
+  }
+  LammpsSession s;
+  s.cmds(box_commands(30.0, 1, false));
+  expect_error(s, "bond_coeff * file " + file + " a", {"'a'", "key K (nN/um) or modulus"});
+  expect_error(s, "bond_coeff * file " + file + " b", {"'b'", "radius (um) and beads"});
+  s.cmd("pair_style epicell/contact");
+  expect_error(s, "pair_coeff * * file " + file + " a", {"kA but no range rA", "pair a a rA"});
+  expect_error(s, "pair_coeff 1 1 1e400 0.5 100 0.75 0", {"must be finite"});
+}
+
+TEST(BadInput, DeletingPartOfACellNamesTheRemedy)
+{
+  LammpsSession s;
+  stiff_and_soft(s, -5.0, 0.0, 5.0, 0.0);
+  s.cmd("fix p all epicell/pressure type * 50");
+  s.cmd("group half id 1:30");
+  s.cmd("delete_atoms group half bond yes");
+  expect_error(s, "run 0 post no", {"cell 1", "delete whole cells", "mol yes"});
+}

@@ -40,3 +40,22 @@ def test_missing_parameter_file_is_reported_by_every_rank(tmp_path, nprocs):
     log = failing_run(tmp_path, script, nprocs, f"missing{nprocs}")
     assert "bond_coeff for bond style epicell/membrane: cannot open parameter file " \
            "nosuch.params" in log
+
+
+@pytest.mark.parametrize("nprocs", [1, 4])
+def test_error_of_one_rank_reaches_stderr_and_names_the_remedy(tmp_path, nprocs):
+    """A rank-local error (a cell cut by delete_atoms) with the output redirected: LAMMPS
+    prints error->one to the screen only; the plugin also writes it to standard error."""
+    data = grid_tissue(tmp_path)
+    script = tissue_preamble(data) + "group cut id 1:30\ndelete_atoms group cut bond yes\nrun 0\n"
+    lmp = _need("EPICELL_LMP")
+    plugin = _need("EPICELL_PLUGIN")
+    mpirun = os.environ.get("EPICELL_MPIRUN", "mpirun")
+    folder = tmp_path / f"cut{nprocs}"
+    folder.mkdir()
+    (folder / "in.test").write_text(f"plugin load {plugin}\n" + script)
+    res = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs),
+                          lmp, "-in", "in.test", "-log", "log.lammps", "-screen", "none",
+                          "-nocite"], cwd=folder, capture_output=True, text=True, timeout=300)
+    assert res.returncode != 0
+    assert "delete whole cells" in res.stderr and "mol yes" in res.stderr, res.stderr[-2000:]
