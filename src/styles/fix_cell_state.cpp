@@ -10,6 +10,33 @@
 
 using namespace LAMMPS_NS;
 
+namespace {
+// The fixes whose per-atom state shares the data file's section, in definition order.
+std::vector<FixEpiCellState *> state_fixes(Modify *modify)
+{
+  std::vector<FixEpiCellState *> out;
+  for (int k = 0; k < modify->nfix; k++)
+    if (auto *f = dynamic_cast<FixEpiCellState *>(modify->fix[k])) out.push_back(f);
+  return out;
+}
+
+int total_columns(const std::vector<FixEpiCellState *> &fixes)
+{
+  int n = 0;
+  for (auto *f : fixes) n += f->size_peratom_cols;
+  return n;
+}
+
+std::string layout(const std::vector<FixEpiCellState *> &fixes)
+{
+  std::string out;
+  for (auto *f : fixes)
+    out += fmt::format("{}fix {} ({}, {} values)", out.empty() ? "" : ", ", f->id, f->style,
+                       f->size_peratom_cols);
+  return out;
+}
+}    // namespace
+
 FixEpiCellState::FixEpiCellState(LAMMPS *lmp, int narg, char **arg, int ncols_) :
     Fix(lmp, narg, arg), ncols(ncols_), state(nullptr), registered(false)
 {
@@ -19,8 +46,9 @@ FixEpiCellState::FixEpiCellState(LAMMPS *lmp, int narg, char **arg, int ncols_) 
   create_attribute = 1;
   restart_peratom = 1;
   maxexchange = ncols;
-  wd_section = 1;
   wd_header = 1;
+  // this fix is not in Modify's list yet: it writes the section if no other such fix does
+  wd_section = state_fixes(modify).empty() ? 1 : 0;
 }
 
 void FixEpiCellState::init_state()
@@ -144,37 +172,15 @@ void FixEpiCellState::require_restart_id()
         m.*RestartLists::styles_global(), "global");
 }
 
-namespace {
-// The fixes whose per-atom state shares the data file's section, in definition order.
-std::vector<FixEpiCellState *> state_fixes(Modify *modify)
-{
-  std::vector<FixEpiCellState *> out;
-  for (int k = 0; k < modify->nfix; k++)
-    if (auto *f = dynamic_cast<FixEpiCellState *>(modify->fix[k])) out.push_back(f);
-  return out;
-}
 
-int total_columns(const std::vector<FixEpiCellState *> &fixes)
+void FixEpiCellState::choose_data_section()
 {
-  int n = 0;
-  for (auto *f : fixes) n += f->size_peratom_cols;
-  return n;
+  const auto fixes = state_fixes(modify);
+  wd_section = (fixes.empty() || fixes.front() == this) ? 1 : 0;
 }
-
-std::string layout(const std::vector<FixEpiCellState *> &fixes)
-{
-  std::string out;
-  for (auto *f : fixes)
-    out += fmt::format("{}fix {} ({}, {} values)", out.empty() ? "" : ", ", f->id, f->style,
-                       f->size_peratom_cols);
-  return out;
-}
-}    // namespace
 
 void FixEpiCellState::write_data_header(FILE *fp, int)
 {
-  // the header comes before the sections: decide here which fix writes the section
-  wd_section = state_fixes(modify).front() == this ? 1 : 0;
   std::string line;
   for (double v : global_state()) line += fmt::format("{:.17g} ", v);
   fmt::print(fp, "{}EpiCellGlobal-{}\n", line, id);

@@ -49,6 +49,10 @@ class FixEpiCellState : public Fix {
 
  protected:
   virtual void initial_state(int) = 0;
+  // Which of these fixes writes the data file's section: the first defined, decided alike
+  // on every rank (write_data's header, written on rank 0 only, is too late for that).
+  // Derived init() calls it; write_data runs init() first.
+  void choose_data_section();
   // Global (not per-atom) state that a data file must carry too; derived fixes with such
   // state override both.
   virtual std::vector<double> global_state() const { return {}; }

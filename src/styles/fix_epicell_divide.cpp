@@ -340,6 +340,7 @@ int FixEpiCellDivide::setmask()
 
 void FixEpiCellDivide::init()
 {
+  choose_data_section();
   Fix *f = EpiCell::find_fix(modify, pressure_id);
   if (!f || strcmp(f->style, "epicell/pressure") != 0)
     error->all(FLERR, "{}: 'pressure {}' is not a fix epicell/pressure", cmd, pressure_id);

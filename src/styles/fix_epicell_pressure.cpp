@@ -183,6 +183,7 @@ int FixEpiCellPressure::setmask()
 
 void FixEpiCellPressure::init()
 {
+  choose_data_section();
   if (const int any = EpiCell::first_unset_type(lmp, groupbit, typeset))
     error->all(FLERR, "{}: atom type {} is in group {} but has no growth law; add 'type {} P0 "
                "Pmax rate' or name it in 'file'", cmd, any, group->names[igroup], any);
