@@ -430,13 +430,14 @@ TEST(BadInput, ParameterFilesAndCoefficientsNameWhatIsMissing)
     std::FILE *fp = std::fopen(file.c_str(), "w");
     std::fputs("# UNITS: micro\ncell a radius 4\ncell a beads 76\n"
                "cell b K 1000\ncell b radius 4\npair a a kR 1e4\npair a a rR 0.5\n"
-               "pair a a kA 100\n", fp);
+               "pair a a kA 100\ncell c K 1000\ncell c radius 4\ncell c beads 75.5\n", fp);
     std::fclose(fp);
   }
   LammpsSession s;
   s.cmds(box_commands(30.0, 1, false));
   expect_error(s, "bond_coeff * file " + file + " a", {"'a'", "key K (nN/um) or modulus"});
   expect_error(s, "bond_coeff * file " + file + " b", {"'b'", "radius (um) and beads"});
+  expect_error(s, "bond_coeff * file " + file + " c", {"'c'", "whole number >= 3", "75.5"});
   s.cmd("pair_style epicell/contact");
   expect_error(s, "pair_coeff * * file " + file + " a", {"kA but no range rA", "pair a a rA"});
   expect_error(s, "pair_coeff 1 1 1e400 0.5 100 0.75 0", {"must be finite"});
