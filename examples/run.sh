@@ -2,6 +2,8 @@
 # Runs one scene of the paper and draws its pictures.
 #   examples/run.sh SCENE [quick|paper] [ranks]
 #   SCENE: single-cell two-cells mixture friction tumour
+#   EPICELL_VARS  more LAMMPS variables for every run, e.g. "-var law constant -var cycle 200"
+#   EPICELL_OUT   output folder instead of examples/SCENE/out/SIZE
 # Output goes to examples/SCENE/out/SIZE/ (quick: minutes on 2 cores; paper: the cell
 # counts of the paper's figures, hours on 2 cores: better on a cluster). The size goes to
 # the input scripts as -var size; they read the cells from examples/data/.
@@ -20,9 +22,10 @@ lammps() {
   local input=$1; shift
   mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$lmp" -in "$input" \
     -var plugin "$plugin" -var params "$root/potentials/epicell2d.params" \
-    -var common "$here/common" -var data_dir "$here/data" -var size "$size" -screen none "$@"
+    -var common "$here/common" -var data_dir "$here/data" -var size "$size" -screen none \
+    ${EPICELL_VARS:-} "$@"
 }
-out=$here/$scene/out/$size
+out=${EPICELL_OUT:-$here/$scene/out/$size}
 mkdir -p "$out"
 cd "$out"
 # a run folder starts empty of an earlier run's results, so no stale picture survives a failure
