@@ -151,10 +151,13 @@ void FixEpiCellPressure::parse_type(int ilo, int ihi, double p0_one, double pmax
   }
 }
 
+namespace {
+const char *const law_names[] = {"constant", "ramp", "inherit", "tissue"};
+}
+
 const char *FixEpiCellPressure::law_name() const
 {
-  static const char *names[] = {"constant", "ramp", "inherit", "tissue"};
-  return names[law];
+  return law_names[law];
 }
 
 double FixEpiCellPressure::tissue_pressure(int type) const
@@ -288,11 +291,10 @@ void FixEpiCellPressure::restart(char *buf)
 
 void FixEpiCellPressure::set_global_state(const std::vector<double> &values)
 {
-  static const char *names[] = {"constant", "ramp", "inherit", "tissue"};
   const int saved = static_cast<int>(values[0]);
   if (saved != law)
     error->all(FLERR, "{}: fix {} was saved with law {}, but is defined with law {}; give the same "
-               "law to continue the run", cmd, id, saved >= 0 && saved < 4 ? names[saved] : "?",
+               "law to continue the run", cmd, id, saved >= 0 && saved < 4 ? law_names[saved] : "?",
                law_name());
   tissue_time = values[1];
 }
