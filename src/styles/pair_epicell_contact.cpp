@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
 
 using namespace LAMMPS_NS;
 
@@ -272,19 +273,38 @@ void PairEpiCellContact::coeff(int narg, char **arg)
                  coeff_cmd);
     if (narg < 4) error->all(FLERR, "{}: 'file' needs a parameter file name", coeff_cmd);
     const auto params = EpiCell::load_param_file(lmp, arg[3], coeff_cmd);
-    const auto names = EpiCell::map_type_names(lmp, params, atom->ntypes, narg - 4, &arg[4],
+    // one cell-type name per atom type, then optional 'key value' overrides for every pair
+    // (e.g. 'mu 200': a scene's friction without a second copy of the other values)
+    const int nnames = std::min(narg - 4, atom->ntypes);
+    const auto names = EpiCell::map_type_names(lmp, params, atom->ntypes, nnames, &arg[4],
                                                coeff_cmd, "atom");
+    std::map<std::string, double> overrides;
+    for (int k = 4 + nnames; k < narg; k += 2) {
+      const std::string key = arg[k];
+      if (key != "kR" && key != "rR" && key != "kA" && key != "rA" && key != "mu")
+        error->all(FLERR, "{}: '{}' after the cell-type names is no coefficient (override with "
+                   "kR, rR, kA, rA or mu and a value)", coeff_cmd, key);
+      if (k + 1 >= narg) error->all(FLERR, "{}: override '{}' needs a value", coeff_cmd, key);
+      overrides[key] = utils::numeric(FLERR, arg[k + 1], false, lmp);
+    }
+    const auto value = [&](const std::string &a, const std::string &b, const char *key,
+                           double fallback, bool required) {
+      const auto it = overrides.find(key);
+      if (it != overrides.end()) return it->second;
+      return required ? params.pair(a, b, key) : params.pair_or(a, b, key, fallback);
+    };
     for (int i = 1; i <= atom->ntypes; i++)
       for (int j = i; j <= atom->ntypes; j++) {
         if (names[i] == "NULL" || names[j] == "NULL") continue;
         try {
           const auto &a = names[i], &b = names[j];
-          if (params.pair_or(a, b, "kA", 0.0) > 0.0 && !params.pair_has(a, b, "rA"))
+          if (value(a, b, "kA", 0.0, false) > 0.0 && !overrides.count("rA") &&
+              !params.pair_has(a, b, "rA"))
             error->all(FLERR, "{}: {}: pair {} {} gives adhesion kA but no range rA; add 'pair "
                        "{} {} rA <um>'", coeff_cmd, arg[3], a, b, a, b);
-          set_pair(i, j, params.pair(a, b, "kR"), params.pair(a, b, "rR"),
-                   params.pair_or(a, b, "kA", 0.0), params.pair_or(a, b, "rA", 0.0),
-                   params.pair_or(a, b, "mu", 0.0));
+          set_pair(i, j, value(a, b, "kR", 0.0, true), value(a, b, "rR", 0.0, true),
+                   value(a, b, "kA", 0.0, false), value(a, b, "rA", 0.0, false),
+                   value(a, b, "mu", 0.0, false));
         } catch (EpiCell::ParamError &e) {
           error->all(FLERR, "{}: {}", coeff_cmd, e.what());
         }

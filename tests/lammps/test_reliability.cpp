@@ -9,7 +9,9 @@
 #include "atom.h"
 #include "domain.h"
 #include "fix.h"
+#include "force.h"
 #include "modify.h"
+#include "pair.h"
 
 #include <gtest/gtest.h>
 
@@ -451,4 +453,24 @@ TEST(BadInput, DeletingPartOfACellNamesTheRemedy)
   s.cmd("group half id 1:30");
   s.cmd("delete_atoms group half bond yes");
   expect_error(s, "run 0 post no", {"cell 1", "delete whole cells", "mol yes"});
+}
+
+// A scene's friction from the command line, every other contact value from the file: one
+// source for each value (the scenes used to repeat all five numbers).
+TEST(Inputs2, PairCoeffFileTakesOverridesAfterTheNames)
+{
+  LammpsSession s;
+  s.cmds(box_commands(30.0, 2, false));
+  s.cmd("pair_style epicell/contact");
+  s.cmd("pair_coeff * * file " + params + " stiff soft mu 200 kR 2e4");
+  int dim;
+  auto **mu = static_cast<double **>(s.lmp()->force->pair->extract("mu", dim));
+  auto **kr = static_cast<double **>(s.lmp()->force->pair->extract("kR", dim));
+  auto **ra = static_cast<double **>(s.lmp()->force->pair->extract("rA", dim));
+  EXPECT_DOUBLE_EQ(mu[1][2], 200.0);
+  EXPECT_DOUBLE_EQ(mu[2][2], 200.0);
+  EXPECT_DOUBLE_EQ(kr[1][1], 2e4);
+  EXPECT_DOUBLE_EQ(ra[1][2], 0.75) << "not overridden: from the file";
+  expect_error(s, "pair_coeff * * file " + params + " stiff soft gamma 3", {"'gamma'", "kR, rR"});
+  expect_error(s, "pair_coeff * * file " + params + " stiff soft mu", {"'mu' needs a value"});
 }
