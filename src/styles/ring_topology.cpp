@@ -41,9 +41,12 @@ void RingTopology::update()
   // continues one that ended on a reneighbouring step, run 0, minimize, every setup after
   // displace_atoms or change_box), which a key on the step of the last build would take
   // for the old order. LAMMPS's count of builds restarts at each setup, so it is no key
-  // either. Within a run, atoms are reordered only when the lists are rebuilt.
-  if (!lmp->update->setupflag && built_at_ == neighbor->lastcall && built_nlocal_ == nlocal &&
-      built_nall_ == nall)
+  // either. Within a run, atoms are reordered only when the lists are rebuilt, at most once
+  // a step; a minimizer rebuilds them within one step (line searches do not advance it),
+  // so it rebuilds at every call too.
+  const bool minimizing = lmp->update->whichflag == 2;
+  if (!lmp->update->setupflag && !minimizing && built_at_ == neighbor->lastcall &&
+      built_nlocal_ == nlocal && built_nall_ == nall)
     return;
 
   prev_.assign(nlocal, -1);

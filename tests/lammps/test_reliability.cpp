@@ -474,3 +474,38 @@ TEST(Inputs2, PairCoeffFileTakesOverridesAfterTheNames)
   expect_error(s, "pair_coeff * * file " + params + " stiff soft gamma 3", {"'gamma'", "kR, rR"});
   expect_error(s, "pair_coeff * * file " + params + " stiff soft mu", {"'mu' needs a value"});
 }
+
+// change_box ... remap and minimize also re-sort the atoms at their setup (a minimizer also
+// rebuilds the lists within one step): forces after change_box equal with and without
+// LAMMPS's atom sorting, and the energy after minimize equals that of the same positions
+// set up afresh from a data file.
+TEST(SecondSetup, ChangeBoxAndMinimizeLeaveNoStaleRingNeighbours)
+{
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> boxed[2];
+  const std::string file = scratch_path("minimized.data");
+  double minimized = 0.0;
+  for (int sorted = 0; sorted < 2; sorted++) {
+    LammpsSession s;
+    if (!sorted) s.cmd("atom_modify sort 0 0.0");
+    pressed_pair(s, "type 1 100 type 2 40");
+    s.cmd("run 0 post no");
+    s.cmd("change_box all x scale 1.2 y scale 1.2 remap units box");
+    s.cmd("run 0 post no");
+    boxed[sorted] = beads_by_tag(s);
+    if (sorted) {
+      s.cmd("minimize 0.0 0.0 200 1000");
+      minimized = s.energy();
+      s.cmd("write_data " + file + " nofix");
+    }
+  }
+  EXPECT_LT(measured("change_box: force difference sorted vs unsorted (nN)",
+                     worst_difference(boxed[0], boxed[1], 2, 4)), 1e-8);
+  LammpsSession fresh;
+  fresh.cmds({"units micro", "dimension 2", "atom_style bond", "boundary f f p",
+              "atom_modify map array", "special_bonds lj 0.0 1.0 1.0",
+              "bond_style epicell/membrane", "pair_style epicell/contact",
+              "read_data " + file + " extra/special/per/atom 6", "comm_modify cutoff 2.0",
+              "pair_coeff * * 1e4 0.5 100 0.75 0", "fix p all epicell/pressure type 1 100 type 2 40"});
+  EXPECT_LT(measured("minimize: relative energy difference to a fresh setup",
+                     std::fabs(fresh.energy() - minimized) / std::fabs(minimized)), 1e-10);
+}
