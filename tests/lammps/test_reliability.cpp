@@ -457,7 +457,7 @@ TEST(BadInput, DeletingPartOfACellNamesTheRemedy)
 
 // A scene's friction from the command line, every other contact value from the file: one
 // source for each value (the scenes used to repeat all five numbers).
-TEST(Inputs2, PairCoeffFileTakesOverridesAfterTheNames)
+TEST(ParameterFile, PairCoeffFileTakesOverridesAfterTheNames)
 {
   LammpsSession s;
   s.cmds(box_commands(30.0, 2, false));
