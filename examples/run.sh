@@ -20,10 +20,44 @@ cells() { "$py" "$root/tools/epicell-cells" "$@" 2>/dev/null; }
 analyse() { "$py" "$root/tools/epicell-analyse" "$@"; }
 lammps() {
   local input=$1; shift
+  local log=log.lammps a
+  for a in "$@"; do [ "${prev:-}" = -log ] && log=$a; local prev=$a; done
+  rm -f "$log"
   mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$lmp" -in "$input" \
     -var plugin "$plugin" -var params "$root/potentials/epicell2d.params" \
     -var common "$here/common" -var data_dir "$here/data" -var size "$size" -screen none \
-    ${EPICELL_VARS:-} "$@"
+    ${EPICELL_VARS:-} "$@" &
+  local pid=$! status=0
+  progress "$log" "$pid" &
+  local watcher=$!
+  wait "$pid" || status=$?
+  kill "$watcher" 2> /dev/null || true
+  wait "$watcher" 2> /dev/null || true
+  return $status
+}
+
+# Every 30 s while LAMMPS runs: its step, simulated time, living and dead cells and an
+# estimate of the time left, from the thermo lines of its log (the scenes' tissue.lmp
+# flushes the log at each thermo output and prints step, time, atoms, living, dead, ...).
+progress() {
+  local log=$1 pid=$2 start=$SECONDS
+  while kill -0 "$pid" 2> /dev/null; do
+    sleep 30
+    [ -f "$log" ] || continue
+    awk -v took=$((SECONDS - start)) -v where="$PWD" '
+      /^run +[0-9]+/ { total = $2 + 0; first = -1 }
+      /^ *Step +v_time +Atoms +f_div\[1\] +f_div\[2\]/ { tissue = 1 }
+      $1 ~ /^[0-9]+$/ && NF >= 5 && total > 0 && tissue {
+        if (first < 0) first = $1
+        step = $1; time = $2; living = $4; dead = $5 }
+      END {
+        if (!total || step == "") exit
+        done = step - first; left = total - done
+        eta = done > 0 ? took * left / done : 0
+        left_text = eta < 120 ? sprintf("%d s", eta + 0.5) : sprintf("%d min", eta / 60 + 0.5)
+        printf "[progress] %s: step %d of %d (%.0f%%), %.0f us, %d living and %d dead cells, about %s left\n",
+          where, done, total, 100 * done / total, time, living, dead, left_text }' "$log" >&2
+  done
 }
 out=${EPICELL_OUT:-$here/$scene/out/$size}
 mkdir -p "$out"
