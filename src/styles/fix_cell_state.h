@@ -33,7 +33,7 @@ class FixEpiCellState : public Fix {
   // write_data keeps the per-cell state: each fix writes a header line
   // "<values> EpiCellGlobal-<ID>" with its global state, and the first of these fixes
   // writes one section "EpiCellState" of rows "tag, then the values of every such fix in
-  // the order they were defined" (one section for all: LAMMPS 22 Dec 2022 and older
+  // the order they were defined" (one section for all: LAMMPS 29 Sep 2021, Debian 12's,
   // misread a data file with two fix sections in a row). read_data puts them back with
   //   fix <ID1> EpiCellGlobal-<ID1> EpiCellState  fix <ID2> EpiCellGlobal-<ID2> NULL
   // the fixes defined in the same order; a plain read_data of such a file stops at the

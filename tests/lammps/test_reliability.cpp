@@ -227,7 +227,8 @@ TEST(Settings, ContradictoryModelSettingsAreRefused)
   s.cmd("special_bonds lj 1.0 1.0 1.0");
   s.cmd("pair_style epicell/contact self yes");
   s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
-  expect_error(s, "run 0 post no", {"pair_style epicell/contact", "self yes", "special_bonds lj 0.0"});
+  expect_error(s, "run 0 post no",
+               {"pair_style epicell/contact", "self yes", "special_bonds lj 0.0"});
   s.cmd("special_bonds lj 0.0 0.5 1.0");
   expect_error(s, "run 0 post no", {"1-3 pairs must be 0", "not 0.5"});
   s.cmd("special_bonds lj 0.0 1.0 1.0");
@@ -505,7 +506,8 @@ TEST(SecondSetup, ChangeBoxAndMinimizeLeaveNoStaleRingNeighbours)
               "atom_modify map array", "special_bonds lj 0.0 1.0 1.0",
               "bond_style epicell/membrane", "pair_style epicell/contact",
               "read_data " + file + " extra/special/per/atom 6", "comm_modify cutoff 2.0",
-              "pair_coeff * * 1e4 0.5 100 0.75 0", "fix p all epicell/pressure type 1 100 type 2 40"});
+              "pair_coeff * * 1e4 0.5 100 0.75 0",
+              "fix p all epicell/pressure type 1 100 type 2 40"});
   EXPECT_LT(measured("minimize: relative energy difference to a fresh setup",
                      std::fabs(fresh.energy() - minimized) / std::fabs(minimized)), 1e-10);
 }
