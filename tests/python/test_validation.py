@@ -93,3 +93,22 @@ def test_scenes_not_run_are_reported_as_such(tmp_path):
     text = out.read_text()
     assert text.count("| not run |") == len(rows)
     assert "Where we disagree" not in text
+
+
+def test_reasons_written_for_the_ramp_are_left_out_for_another_law(tmp_path):
+    rows = [("Areas: claim", "measured", "partly", None)]
+    out = tmp_path / "report.md"
+    validation.write(rows, "quick", out, [("friction", 0.2, "constant")])
+    text = out.read_text()
+    assert "(197 us, law constant)" in text
+    assert "squeezed" not in text and "used law constant" in text
+    validation.write(rows, "quick", out, [("friction", 5.0, "ramp")])
+    text = out.read_text()
+    assert "(5.0 division cycles, 4925 us)" in text and "- **Areas: claim** The growing tissue" in text
+
+
+def test_growth_law_is_read_from_the_log(tmp_path):
+    (tmp_path / "log.lammps").write_text("fix         p all epicell/pressure law tissue file x a b\n")
+    assert validation.growth_law(tmp_path) == "tissue"
+    (tmp_path / "log.lammps").write_text("fix p all epicell/pressure type * 100\n")
+    assert validation.growth_law(tmp_path) == "constant"
