@@ -108,7 +108,13 @@ def test_reasons_written_for_the_ramp_are_left_out_for_another_law(tmp_path):
 
 
 def test_growth_law_is_read_from_the_log(tmp_path):
-    (tmp_path / "log.lammps").write_text("fix         p all epicell/pressure law tissue file x a b\n")
+    (tmp_path / "log.lammps").write_text(
+        'if "${law} == ramp" then "fix p all epicell/pressure law ramp type * 0 100 ${rate}"\n'
+        "fix         p all epicell/pressure law ${law} file ${params} stiff soft\n"
+        "fix         p all epicell/pressure law tissue file x.params stiff soft\n")
     assert validation.growth_law(tmp_path) == "tissue"
     (tmp_path / "log.lammps").write_text("fix p all epicell/pressure type * 100\n")
     assert validation.growth_law(tmp_path) == "constant"
+    # a log from before the laws: the four-number form was the ramp
+    (tmp_path / "log.lammps").write_text("fix p all epicell/pressure type * 0.0 100.0 0.025\n")
+    assert validation.growth_law(tmp_path) == "ramp"

@@ -205,12 +205,25 @@ RUNS = {"mixture": ["."], "friction": ["mu0", "mu200", "soft-only"], "tumour": [
 
 
 def growth_law(folder):
-    """The growth law of fix epicell/pressure in a run's log (its default is constant)."""
+    """The growth law of fix epicell/pressure in a run's log. LAMMPS logs a command once per
+    stage of variable substitution: the last, fully expanded echo counts. Without a `law`
+    keyword the fix's default is constant, except in logs from before the laws, whose
+    `type T P0 Pmax rate` was the ramp."""
+    law = "unknown"
     for line in (folder / "log.lammps").read_text().splitlines():
-        words = line.split()
-        if len(words) > 3 and words[0] == "fix" and words[3] == "epicell/pressure":
-            return words[words.index("law") + 1] if "law" in words else "constant"
-    return "unknown"
+        words = line.split("#")[0].split()
+        if len(words) < 4 or words[0] != "fix" or words[3] != "epicell/pressure" or "$" in line:
+            continue
+        if "law" in words:
+            law = words[words.index("law") + 1]
+        elif "type" in words:
+            after = words[words.index("type") + 2:]
+            numbers = len([w for w in after[:3] if w.replace(".", "", 1).replace("e", "", 1)
+                           .replace("-", "", 1).isdigit()])
+            law = "ramp" if numbers == 3 else "constant"
+        else:
+            law = "constant"
+    return law
 
 
 def report(size, keep_pictures=False):
