@@ -1,6 +1,7 @@
 #include "styles/fix_cell_state.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "memory.h"
 #include "modify.h"
@@ -172,6 +173,21 @@ void FixEpiCellState::require_restart_id()
         m.*RestartLists::styles_global(), "global");
 }
 
+
+void FixEpiCellState::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const std::vector<double> list = global_state();
+  const int size = static_cast<int>(list.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list.data(), sizeof(double), list.size(), fp);
+}
+
+void FixEpiCellState::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<const double *>(buf);
+  set_global_state(std::vector<double>(list, list + global_state().size()));
+}
 
 void FixEpiCellState::choose_data_section()
 {

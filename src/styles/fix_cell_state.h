@@ -27,6 +27,9 @@ class FixEpiCellState : public Fix {
   void unpack_restart(int, int) override;
   int size_restart(int) override;
   int maxsize_restart() override;
+  // The global state (global_state()) in restart files, for fixes that set restart_global.
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   // New atoms: the values a data file's section gave them, else initial_state().
   void set_arrays(int) final;
 
@@ -53,8 +56,8 @@ class FixEpiCellState : public Fix {
   // on every rank (write_data's header, written on rank 0 only, is too late for that).
   // Derived init() calls it; write_data runs init() first.
   void choose_data_section();
-  // Global (not per-atom) state that a data file must carry too; derived fixes with such
-  // state override both.
+  // Global (not per-atom) state that restart and data files must carry too; derived fixes
+  // with such state override both (and set restart_global).
   virtual std::vector<double> global_state() const { return {}; }
   virtual void set_global_state(const std::vector<double> &) {}
   // Stops with an error when a restart file holds this style's state under another fix

@@ -429,7 +429,7 @@ void FixEpiCellDivide::check_cells()
   if (remove_dead) remove_cells(dying);
   std::unordered_map<tagint, int> beads;
   for (tagint c : dividing) beads[c] = static_cast<int>(std::lround(cells.at(c).beads));
-  divide(dividing, beads);
+  divide(beads);
   vector_step = -1;
 }
 
@@ -465,40 +465,34 @@ void FixEpiCellDivide::remove_cells(const std::vector<tagint> &cells)
   recount();
 }
 
-void FixEpiCellDivide::divide(const std::vector<tagint> &cells,
-                              const std::unordered_map<tagint, int> &beads)
+// `beads`: the cells to divide, with their bead counts (every rank holding a bead of one).
+void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
 {
   // the global, rank-independent order of this step's divisions fixes the new IDs
+  // each dividing cell once (from the rank of its anchor bead), as (cell, bead count)
   std::vector<tagint> mine;
-  std::unordered_map<tagint, int> set;
-  for (tagint c : cells) set[c] = 1;
   tagint maxtag = 0, maxmol = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     maxtag = std::max(maxtag, atom->tag[i]);
     maxmol = std::max(maxmol, atom->molecule[i]);
-    if (set.count(atom->molecule[i]) && ring->is_anchor(i)) mine.push_back(atom->molecule[i]);
+    const auto it = beads.find(atom->molecule[i]);
+    if (it != beads.end() && ring->is_anchor(i)) {
+      mine.push_back(it->first);
+      mine.push_back(it->second);
+    }
   }
   tagint maxes[2] = {maxtag, maxmol}, maxes_all[2];
   MPI_Allreduce(maxes, maxes_all, 2, MPI_LMP_TAGINT, MPI_MAX, world);
-  int nmine = static_cast<int>(mine.size()), ntotal;
-  MPI_Allreduce(&nmine, &ntotal, 1, MPI_INT, MPI_SUM, world);
-  if (ntotal == 0) return;
+  int nmine = static_cast<int>(mine.size()), nall;
+  MPI_Allreduce(&nmine, &nall, 1, MPI_INT, MPI_SUM, world);
+  if (nall == 0) return;
+  const int ntotal = nall / 2;
   std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  // each dividing cell once, with its bead count
-  std::vector<tagint> mine_pairs;
-  for (tagint c : mine) {
-    mine_pairs.push_back(c);
-    mine_pairs.push_back(beads.at(c));
-  }
-  for (int p = 0; p < comm->nprocs; p++) {
-    counts[p] *= 2;
-    displs[p] *= 2;
-  }
-  std::vector<tagint> pairs(2 * ntotal);
-  MPI_Allgatherv(mine_pairs.data(), 2 * nmine, MPI_LMP_TAGINT, pairs.data(), counts.data(),
-                 displs.data(), MPI_LMP_TAGINT, world);
+  std::vector<tagint> pairs(nall);
+  MPI_Allgatherv(mine.data(), nmine, MPI_LMP_TAGINT, pairs.data(), counts.data(), displs.data(),
+                 MPI_LMP_TAGINT, world);
   std::vector<std::pair<tagint, tagint>> sorted(ntotal);
   for (int k = 0; k < ntotal; k++) sorted[k] = {pairs[2 * k], pairs[2 * k + 1]};
   std::sort(sorted.begin(), sorted.end());
@@ -515,7 +509,7 @@ void FixEpiCellDivide::divide(const std::vector<tagint> &cells,
   std::vector<int> procs;
   int i = 0;
   while (i < atom->nlocal) {
-    if (!set.count(atom->molecule[i])) {
+    if (!beads.count(atom->molecule[i])) {
       i++;
       continue;
     }
@@ -625,21 +619,6 @@ double FixEpiCellDivide::compute_vector(int n)
     vector_step = update->ntimestep;
   }
   return vector_values[n];
-}
-
-void FixEpiCellDivide::write_restart(FILE *fp)
-{
-  if (comm->me != 0) return;
-  const double list[3] = {(double) ndivisions, (double) ndeaths, (double) nfailed};
-  const int size = sizeof(list);
-  fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 3, fp);
-}
-
-void FixEpiCellDivide::restart(char *buf)
-{
-  const auto *list = reinterpret_cast<const double *>(buf);
-  set_global_state({list[0], list[1], list[2]});
 }
 
 void FixEpiCellDivide::set_global_state(const std::vector<double> &values)

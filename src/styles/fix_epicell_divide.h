@@ -39,8 +39,6 @@ class FixEpiCellDivide : public FixEpiCellState {
   void setup(int) override;
   void pre_exchange() override;
   double compute_vector(int) override;
-  void write_restart(FILE *) override;
-  void restart(char *) override;
 
 
   // per-atom columns (each bead carries its cell's values)
@@ -81,7 +79,7 @@ class FixEpiCellDivide : public FixEpiCellState {
   void check_cells();
   void kill(const std::vector<tagint> &cells);
   void remove_cells(const std::vector<tagint> &cells);
-  void divide(const std::vector<tagint> &cells, const std::unordered_map<tagint, int> &beads);
+  void divide(const std::unordered_map<tagint, int> &beads);
   void recount();
   void next_check();
   bool any_pressure_death() const;

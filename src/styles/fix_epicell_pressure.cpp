@@ -274,21 +274,6 @@ void FixEpiCellPressure::initial_integrate(int)
   }
 }
 
-void FixEpiCellPressure::write_restart(FILE *fp)
-{
-  if (comm->me != 0) return;
-  const double list[2] = {(double) law, tissue_time};
-  const int size = sizeof(list);
-  fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 2, fp);
-}
-
-void FixEpiCellPressure::restart(char *buf)
-{
-  const auto *list = reinterpret_cast<const double *>(buf);
-  set_global_state({list[0], list[1]});
-}
-
 void FixEpiCellPressure::set_global_state(const std::vector<double> &values)
 {
   const int saved = static_cast<int>(values[0]);

@@ -45,8 +45,6 @@ class FixEpiCellPressure : public FixEpiCellState {
   // The pressure a daughter of a cell of `type` whose mother had `mother` starts with.
   double newborn_pressure(int type, double mother) const;
 
-  void write_restart(FILE *) override;
-  void restart(char *) override;
 
   enum Law { CONSTANT, RAMP, INHERIT, TISSUE };
 

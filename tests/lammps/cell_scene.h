@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 #include <vector>
 #include <string>
 
@@ -41,6 +42,26 @@ inline void add_cell(LammpsSession &s, int type, double x, double y, double radi
         write_ring_molecule(mol, kBeads, radius, type, kCellMass));
   s.cmd("create_atoms 0 single " + std::to_string(x) + " " + std::to_string(y) + " 0 mol " + mol +
         " 4321 rotate 0 0 0 1 units box");
+}
+
+// Runs `command`, which must fail with an error that mentions every one of `needles`.
+inline void expect_error(LammpsSession &s, const std::string &command,
+                         const std::vector<std::string> &needles)
+{
+  try {
+    s.cmd(command);
+    ADD_FAILURE() << "no error for: " << command;
+  } catch (std::runtime_error &e) {
+    for (const auto &needle : needles)
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+          << "error for '" << command << "' does not mention '" << needle << "': " << e.what();
+  }
+}
+
+// One needle (a string literal: a braced list goes to the overload above).
+inline void expect_error(LammpsSession &s, const std::string &command, const char *needle)
+{
+  expect_error(s, command, std::vector<std::string>{needle});
 }
 
 // Displaces every local bead by a uniform random amount in [-amp, amp] in x and y.

@@ -134,19 +134,6 @@ std::array<double, 2> cell_force(LammpsSession &s, int molecule)
   return f;
 }
 
-void expect_error(LammpsSession &s, const std::string &command,
-                  const std::vector<std::string> &needles)
-{
-  try {
-    s.cmd(command);
-    FAIL() << "no error for: " << command;
-  } catch (std::runtime_error &e) {
-    for (const auto &needle : needles)
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-          << "error for '" << command << "' does not mention '" << needle << "': " << e.what();
-  }
-}
-
 }    // namespace
 
 // Regular rings of radius R: area (N/2) R^2 sin(2 pi/N), perimeter 2 N R sin(pi/N), strain

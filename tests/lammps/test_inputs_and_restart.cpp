@@ -36,17 +36,6 @@ double extract1(LammpsSession &s, const char *name, int i)
   return static_cast<double *>(s.lmp()->force->bond->extract(name, dim))[i];
 }
 
-void expect_error(LammpsSession &s, const std::string &command, const std::string &needle)
-{
-  try {
-    s.cmd(command);
-    FAIL() << "no error for: " << command;
-  } catch (std::runtime_error &e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-        << "error for '" << command << "' does not mention '" << needle << "': " << e.what();
-  }
-}
-
 std::map<LAMMPS_NS::tagint, std::array<double, 4>> state_by_tag(LammpsSession &s)
 {
   auto *atom = s.lmp()->atom;
