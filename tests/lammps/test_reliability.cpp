@@ -26,20 +26,6 @@ namespace {
 
 const std::string params = std::string(EPICELL_POTENTIALS) + "/epicell2d.params";
 
-void expect_error(LammpsSession &s, const std::string &command,
-                  const std::vector<std::string> &needles)
-{
-  try {
-    s.cmd(command);
-    ADD_FAILURE() << "no error for: " << command;
-  } catch (std::runtime_error &e) {
-    const std::string what = e.what();
-    for (const auto &n : needles)
-      EXPECT_NE(what.find(n), std::string::npos)
-          << "error for '" << command << "' does not mention '" << n << "': " << what;
-  }
-}
-
 // A stiff cell centred at (x1, y1) and a soft one at (x2, y2), membranes from the
 // parameter file, contact without friction.
 void stiff_and_soft(LammpsSession &s, double x1, double y1, double x2, double y2)
@@ -510,4 +496,69 @@ TEST(SecondSetup, ChangeBoxAndMinimizeLeaveNoStaleRingNeighbours)
               "fix p all epicell/pressure type 1 100 type 2 40"});
   EXPECT_LT(measured("minimize: relative energy difference to a fresh setup",
                      std::fabs(fresh.energy() - minimized) / std::fabs(minimized)), 1e-10);
+}
+
+// Under every growth law, with divisions on the way, a run split at a step that is not a
+// division check equals the long run: the tissue clock and the mothers' pressures carry
+// over the second setup.
+TEST(GrowthLaw, ARunSplitInTwoEqualsTheLongRunUnderEveryLaw)
+{
+  for (const std::string law : {"type * 60", "law ramp type * 30 100 2.0",
+                                "law inherit type * 30 100 2.0", "law tissue type * 30 100 2.0"}) {
+    std::map<LAMMPS_NS::tagint, std::array<double, 4>> result[2];
+    double pressure[2];
+    for (int split = 0; split < 2; split++) {
+      LammpsSession s;
+      // the second setup's atom sort changes the summation order: round-off that a growing,
+      // undamped tissue amplifies (0.01 um after 2000 steps at P = 60). Without it the split
+      // run must be the long run to the last bit: that tests the state, not the chaos.
+      s.cmd("atom_modify sort 0 0.0");
+      s.cmds(box_commands(40.0, 2, true));
+      add_cell(s, 1, -4.2, 0.0);
+      add_cell(s, 2, 4.2, 0.5);
+      s.cmd("bond_coeff * file " + params + " stiff soft");
+      s.cmd("pair_style epicell/contact");
+      s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+      s.cmd("fix p all epicell/pressure " + law);
+      s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
+      s.cmd("fix div all epicell/divide 100 pressure p type * 60 0 0 0 seed 9");
+      if (split) {
+        s.cmd("run 850 post no");
+        s.cmd("run 2000 upto post no");
+      } else {
+        s.cmd("run 2000 post no");
+      }
+      ASSERT_GE(s.fix_value("div", 3), 1.0) << law << ": a cell should have divided";
+      result[split] = beads_by_tag(s);
+      pressure[split] = s.fix_value("p", 2);
+    }
+    ASSERT_EQ(result[0].size(), result[1].size()) << law;
+    EXPECT_EQ(pressure[0], pressure[1]) << law;
+    EXPECT_LT(worst_difference(result[0], result[1], 0, 2), 1e-10) << law;
+  }
+}
+
+// The tissue clock and the law go into restart files: a restarted run ramps on from where
+// it stopped, and a restart under another law is refused.
+TEST(GrowthLaw, TheTissueClockSurvivesARestart)
+{
+  const std::string file = scratch_path("tissue.restart");
+  {
+    LammpsSession s;
+    pressed_pair(s, "law tissue type * 10 60 2.0");
+    s.cmd("run 1000 post no");
+    s.cmd("write_restart " + file);
+  }
+  {
+    LammpsSession s;
+    s.cmd("read_restart " + file);
+    expect_error(s, "fix p all epicell/pressure law ramp type * 10 60 2.0",
+                 {"saved with law tissue", "defined with law ramp"});
+  }
+  LammpsSession s;
+  s.cmd("read_restart " + file);
+  s.cmd("fix p all epicell/pressure law tissue type * 10 60 2.0");
+  s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
+  s.cmd("run 1 post no");
+  EXPECT_NEAR(s.fix_value("p", 2), 10.0 + 2.0 * 1001 * 0.005, 1e-9);
 }

@@ -5,6 +5,7 @@ import os
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from epicell2d import cells, lammpsio
 
@@ -15,7 +16,7 @@ POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
 PARAMS = POTENTIALS / "epicell2d.params"
 
 
-def growth_script(data_file, steps, rate, nevery, extra=""):
+def growth_script(data_file, steps, rate, nevery, extra="", law="ramp"):
     return f"""
 units micro
 dimension 2
@@ -32,7 +33,7 @@ pair_style epicell/contact self yes
 pair_coeff * * file {PARAMS} stiff soft
 comm_modify vel yes cutoff 2.0
 neighbor 0.3 bin
-fix p all epicell/pressure law ramp type * 0.0 100.0 {rate}
+fix p all epicell/pressure law {law} type * 0.0 100.0 {rate}
 fix div all epicell/divide {nevery} pressure p type * 100.0 0 0 0 seed 17
 fix nve all nve
 fix medium all viscous 100.0
@@ -77,6 +78,26 @@ def test_same_divisions_and_positions_on_1_2_and_4_ranks(run_lammps, tmp_path):
         assert events(other) == events(ref), "the same cells divided at the same steps"
         for col in ("xu", "yu"):
             assert np.abs(other[col] - ref[col]).max() < 1e-6, (np_, col)
+
+
+@pytest.mark.parametrize("law", ["tissue", "inherit"])
+def test_daughters_pressure_law_gives_the_same_tissue_on_1_and_4_ranks(run_lammps, tmp_path, law):
+    """The laws whose newborn pressure is not a constant (the tissue clock, the mother's
+    pressure) give the same divisions, pressures and positions on any number of ranks."""
+    data = tmp_path / "corner.data"
+    lammpsio.write_data(data, np.array([[20.0, 20.0]]), np.array([cells.SOFT]),
+                        box=(-20.0, 20.0, -20.0, 20.0), wrap=True)
+    extra = "dump s all custom 40000 state.dump id f_p[1]\ndump_modify s sort id format float %.17g"
+    runs = {n: run_lammps(growth_script(data, 40000, 0.5, 100, extra, law), n, f"{law}{n}")
+            for n in (1, 4)}
+    (ref, counts), (other, c) = [(read_sorted_dump(f / "final.dump"), final_counts(f))
+                                 for f in runs.values()]
+    assert counts[2] >= 4, f"grew only to {counts[2]} cells"
+    assert c == counts and np.array_equal(other["mol"], ref["mol"])
+    for col in ("xu", "yu"):
+        assert np.abs(other[col] - ref[col]).max() < 1e-6, col
+    p1, p4 = [read_sorted_dump(f / "state.dump")["f_p[1]"] for f in runs.values()]
+    assert np.abs(p1 - p4).max() < 1e-12
 
 
 def test_load_balancing_moves_the_cuts_and_changes_no_division(run_lammps, tmp_path):
