@@ -221,3 +221,17 @@ def test_long_axis_of_an_ellipse():
                                                                     [2])))[0]
     assert ixx == pytest.approx(np.pi * 6 * 2 * 36 / 4, rel=1e-3)
     assert iyy == pytest.approx(np.pi * 6 * 2 * 4 / 4, rel=1e-3)
+
+
+def test_mitotic_index_of_exponential_growth():
+    # N = N0 2^(t/T) and every division adds one cell: D = N - N0, so the share of
+    # cells that divided in the last w is 1 - 2^(-w/T) at every time
+    t = np.linspace(0.0, 400.0, 801)
+    doubling, w = 40.0, 2.0
+    n = 12 * 2 ** (t / doubling)
+    index = stats.mitotic_index(t, n - 12, n, w)
+    assert np.isnan(index[t < w]).all()
+    np.testing.assert_allclose(index[t >= w], 1 - 2 ** (-w / doubling), rtol=1e-4)
+    # no division, no index; a dead tissue gives NaN, not a division by zero
+    assert np.all(stats.mitotic_index(t, np.zeros_like(t), n, w)[t >= w] == 0)
+    assert np.isnan(stats.mitotic_index(t, np.zeros_like(t), np.zeros_like(t), w)).all()

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import synthetic
-from epicell2d import cells
+from epicell2d import cells, dumps
 
 CLI = Path(__file__).resolve().parents[2] / "tools" / "epicell-analyse"
 SUBCOMMANDS = ["snapshot", "areas", "forces", "growth", "neighbours", "orientation"]
@@ -176,6 +176,20 @@ def test_forces_with_classes(data):
     assert "F1=" in result.stdout and "stiff-soft" in result.stdout
 
 
+def test_forces_cut_at_a_multiple_of_the_median(data):
+    png = data["dir"] / "forces-cut.png"
+    run("forces", data["dir"] / "contacts.dump", "--frame", "all", "--max-force-median", "2", "-o", png)
+    _, summary = outputs(png)
+    force = np.concatenate([f.columns["c_contact[5]"] for f in dumps.read_local(data["dir"] / "contacts.dump")])
+    cut = 2 * np.median(force)
+    assert summary["max_force"] == pytest.approx(cut) and summary["max_force_median"] == 2
+    assert summary["left_out"] == int(np.sum(force > cut)) > 0
+    assert summary["classes"]["all"]["n"] == int(np.sum(force <= cut))
+    result = run("forces", data["dir"] / "contacts.dump", "--max-force", "9", "--max-force-median", "2",
+                 "-o", png, ok=False)
+    assert result.returncode != 0 and "not allowed with" in result.stderr
+
+
 def test_growth_from_dump_and_log(data):
     png = data["dir"] / "growth.png"
     run("growth", data["dir"] / "growth.dump", "--dt", "0.5", "-o", png)
@@ -204,6 +218,27 @@ def test_neighbours(data):
     counts = [int(c) for c in table["count all"]]
     assert counts == np.bincount(expected).tolist()
     assert counts[6] > 0  # interior cells of the hexagonal patch have six neighbours
+
+
+def test_neighbours_of_interior_cells(data):
+    # the contacts join lattice neighbours inside the patch: the cells off its edge are
+    # the hexagons, and they alone are interior
+    png = data["dir"] / "interior.png"
+    run("neighbours", data["dir"] / "contacts.dump", "--dump", data["dir"] / "tissue.dump.gz", "--interior",
+        "-o", png)
+    table, summary = outputs(png)
+    i, j = data["contacts"]
+    six = int(np.sum(np.bincount(np.r_[i, j])[1:] == 6))
+    assert summary["interior_max_gap_deg"] == 115.0
+    assert 0 < six < len(data["types"])
+    assert summary["classes"]["all"]["cells"] == six
+    assert summary["classes"]["all"]["fraction_hexagons"] == pytest.approx(1.0)
+    # a gap limit below the lattice's 60 degrees leaves no cell
+    run("neighbours", data["dir"] / "contacts.dump", "--dump", data["dir"] / "tissue.dump.gz", "--interior",
+        "50", "-o", png)
+    assert outputs(png)[1]["classes"]["all"]["cells"] == 0
+    result = run("neighbours", data["dir"] / "contacts.dump", "--interior", "-o", png, ok=False)
+    assert result.returncode != 0 and "--interior needs --dump" in result.stderr
 
 
 def test_orientation(data):

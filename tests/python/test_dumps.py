@@ -232,3 +232,46 @@ def test_roles_can_be_named(dump_path):
         tissue.resolve_roles(list(frame.columns), {"mol": "c_cluster"})
     with pytest.raises(ValueError, match="lacks a column for mol"):
         tissue.resolve_roles(["id", "type", "x", "y"])
+
+
+def hexagonal_patch(rows=7, cols=7, spacing=10.0):
+    """Centroids of a triangular lattice (each site six nearest neighbours) and
+    its nearest-neighbour pairs, as the contacts of a confluent hexagonal tissue."""
+    xy = np.array([[spacing * (c + 0.5 * (r % 2)), spacing * np.sqrt(3) / 2 * r]
+                   for r in range(rows) for c in range(cols)])
+    d = np.linalg.norm(xy[:, None] - xy[None], axis=2)
+    i, j = np.nonzero(np.triu((d > 0) & (d < 1.1 * spacing)))
+    return xy, i + 1, j + 1
+
+
+def test_interior_cells_are_those_surrounded_by_their_neighbours():
+    xy, i, j = hexagonal_patch()
+    mols = np.arange(1, len(xy) + 1)
+    interior = contacts.interior_cells(mols, xy, i, j)
+    _, n = contacts.neighbour_counts(i, j, mols)
+    # the sites off the patch's rim are interior, each a hexagon; rim sites are not, even
+    # those of the zigzag edges that miss one neighbour only (odd rows shift right: column 0
+    # of an odd row and column 6 of an even row have five neighbours and a 120 deg gap)
+    on_rim = np.array([r in (0, 6) or c in (0, 6) for r in range(7) for c in range(7)])
+    np.testing.assert_array_equal(interior, ~on_rim)
+    assert set(n[interior].tolist()) == {6}
+    # one interior cell's neighbour taken away: a 120 deg gap, an edge at the default
+    # 115 deg; kept at a laxer 130 deg
+    centre = 3 * 7 + 3
+    keep = ~((i == centre + 1) & (j == centre + 2)) & ~((j == centre + 1) & (i == centre + 2))
+    assert not contacts.interior_cells(mols, xy, i[keep], j[keep])[centre]
+    assert contacts.interior_cells(mols, xy, i[keep], j[keep], max_gap_deg=130.0)[centre]
+    # a pore of two missing neighbours side by side opens a 180 deg gap: an edge cell
+    gone = {centre + 2, centre + 8}
+    pore = ~(((i == centre + 1) & np.isin(j, list(gone))) | ((j == centre + 1) & np.isin(i, list(gone))))
+    assert not contacts.interior_cells(mols, xy, i[pore], j[pore])[centre]
+    # periodic: a strip wrapped in x has no rim in x
+    box = (70.0, None)
+    xy_wrapped = xy.copy()
+    d = np.abs(xy_wrapped[:, None, 0] - xy_wrapped[None, :, 0])
+    d = np.minimum(d, 70.0 - d)
+    dist = np.hypot(d, xy_wrapped[:, None, 1] - xy_wrapped[None, :, 1])
+    wi, wj = np.nonzero(np.triu((dist > 0) & (dist < 11.0)))
+    wrapped = contacts.interior_cells(mols, xy_wrapped, wi + 1, wj + 1, box=box)
+    rows = np.repeat(np.arange(7), 7)
+    np.testing.assert_array_equal(wrapped, (rows > 0) & (rows < 6))

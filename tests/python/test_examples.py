@@ -17,7 +17,7 @@ from test_lammps_dump import lammps_env
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
-CYCLE_STEPS = 197000  # one division cycle, 985 us at dt = 0.005 us (examples/README.md)
+CYCLE_STEPS = 14000  # one division cycle, 70 us at dt = 0.005 us (examples/README.md)
 
 
 def test_make_script_rewrites_the_committed_data(tmp_path):
@@ -67,8 +67,8 @@ SCENES = [
     ("friction/in.friction", ["-var", "mu", "200"], "quick", 5, 12, 12),
     ("friction/in.friction", ["-var", "mu", "200"], "paper", 10, 50, 50),
     ("friction/in.friction", ["-var", "tissue", "soft", "-var", "mu", "0"], "paper", 10, 0, 100),
-    ("tumour/in.tumour", ["-var", "mu", "0"], "quick", 5, 57, 4),
-    ("tumour/in.tumour", ["-var", "mu", "200"], "paper", 6, 324, 7),
+    ("tumour/in.tumour", ["-var", "mu", "0"], "quick", 15, 57, 4),
+    ("tumour/in.tumour", ["-var", "mu", "200"], "paper", 70, 324, 7),
 ]
 
 
@@ -112,7 +112,7 @@ def test_tumour_wall_on_its_rim_group_equals_the_wall_on_all_beads(tmp_path):
     frames = {}
     for name, arena, rim in (("rim", "37.6", "3.0"), ("all", "37.6", "0"), ("far", "60.0", "3.0")):
         result, log = run_scene(tmp_path, "tumour/in.tumour", "-var", "arena", arena, "-var", "rim", rim,
-                                "-var", "cycles", "0.02", "-var", "every", "1000")
+                                "-var", "cycles", "0.3", "-var", "every", "1000")
         assert result.returncode == 0, result.stdout + result.stderr + log
         frames[name] = last_frame(tmp_path / "repo" / "examples" / "tumour" / "beads.dump.gz")
     assert len(frames["rim"]) == 76 * 61

@@ -85,8 +85,8 @@ def test_kept_pictures_are_the_linked_ones_and_each_runs_own_set():
 
 
 def test_scenes_not_run_are_reported_as_such(tmp_path):
-    rows, cycles = validation.report("nosuchsize")
-    assert cycles == [] and len(rows) == sum(len(c) for c in validation.CLAIMS.values())
+    rows, cycles, epithelium = validation.report("nosuchsize")
+    assert cycles == [] and epithelium == [] and len(rows) == sum(len(c) for c in validation.CLAIMS.values())
     assert {v for _, _, v, *_ in rows} == {"not run"}
     out = tmp_path / "report.md"
     validation.write(rows, "nosuchsize", out, cycles)
@@ -98,13 +98,50 @@ def test_scenes_not_run_are_reported_as_such(tmp_path):
 def test_reasons_written_for_the_ramp_are_left_out_for_another_law(tmp_path):
     rows = [("Areas: claim", "measured", "partly", None)]
     out = tmp_path / "report.md"
-    validation.write(rows, "quick", out, [("friction", 0.2, "constant")])
+    validation.write(rows, "quick", out, [("friction", 2.5, "constant", 40.0)])
     text = out.read_text()
-    assert "(197 us, law constant)" in text
+    assert "(2.5 division cycles of 40 us, law constant)" in text
     assert "squeezed" not in text and "used law constant" in text
-    validation.write(rows, "quick", out, [("friction", 5.0, "ramp")])
+    validation.write(rows, "quick", out, [("friction", 5.0, "ramp", 985.0)])
     text = out.read_text()
-    assert "(5.0 division cycles, 4925 us)" in text and "- **Areas: claim** The growing tissue" in text
+    assert "(5.0 division cycles of 985 us, law ramp)" in text and "- **Areas: claim** The growing tissue" in text
+
+
+def test_division_cycle_is_read_from_the_log(tmp_path):
+    (tmp_path / "log.lammps").write_text('print "division cycle: ${cycle} us"\ndivision cycle: 40.0 us\n')
+    assert validation.division_cycle(tmp_path) == 40.0
+    (tmp_path / "log.lammps").write_text("fix p all epicell/pressure type * 0.0 100.0 0.025\n")
+    assert validation.division_cycle(tmp_path) == validation.CYCLE_US
+
+
+def test_polygon_classes_and_mitotic_index_of_a_run(tmp_path):
+    # a 7 x 7 triangular lattice of cells, each a ring of 8 beads; one interior cell dead
+    xy, i, j = hexagonal_lattice()
+    mols = np.arange(1, len(xy) + 1)
+    phases = np.linspace(0, 2 * np.pi, 8, endpoint=False)
+    beads = np.concatenate([c + 4.0 * np.column_stack([np.cos(phases), np.sin(phases)]) for c in xy])
+    alive = np.ones(len(xy))
+    alive[3 * 7 + 3] = 0
+    time = np.linspace(0.0, 200.0, 201)
+    living = 12 * 2 ** (time / 40.0)
+    run = {"id": mols.astype(float), "alive": alive, "a": i, "b": j, "xy": beads,
+           "bead_mol": np.repeat(mols, 8),
+           "thermo": {"v_time": time, "f_div[1]": living, "f_div[3]": living - 12}}
+    n = validation.polygon_classes(run)
+    assert len(n) == 5 * 5 - 1 and set(n.tolist()) == {6}
+    # the share of cells that divided in the last 5% of a 40 us doubling time
+    assert validation.mitotic_index(run, 40.0) == pytest.approx(1 - 2 ** -0.05, rel=1e-3)
+    (tmp_path / "log.lammps").write_text("division cycle: 40 us\n")
+    name, text, index = validation.epithelium_row("mixture", run, tmp_path)
+    assert text.startswith("mean 6.00 (n=24); 4: 0%, 5: 0%, 6: 100%") and index == "3.4%"
+
+
+def hexagonal_lattice(rows=7, cols=7, spacing=10.0):
+    xy = np.array([[spacing * (c + 0.5 * (r % 2)), spacing * np.sqrt(3) / 2 * r]
+                   for r in range(rows) for c in range(cols)])
+    d = np.linalg.norm(xy[:, None] - xy[None], axis=2)
+    i, j = np.nonzero(np.triu((d > 0) & (d < 1.1 * spacing)))
+    return xy, i + 1, j + 1
 
 
 def test_growth_law_is_read_from_the_log(tmp_path):

@@ -80,3 +80,43 @@ def contact_classes(i, j, types):
     pairs, inverse = np.unique(np.column_stack([lo, hi]), axis=0, return_inverse=True)
     names = np.array(["unknown" if a < 0 else f"{type_name(a)}-{type_name(b)}" for a, b in pairs], dtype=object)
     return names[inverse.reshape(-1)] if len(pairs) else np.array([], dtype=object)
+
+
+def interior_cells(mols, centroids, i, j, max_gap_deg=115.0, box=None):
+    """Which of ``mols`` are interior cells of the tissue: cells whose contacting
+    neighbours surround them, i.e. the largest angle between the directions from
+    the cell's centroid to its neighbours' centroids is below ``max_gap_deg``.
+
+    A cell on the tissue's edge (open boundary, a wall, a pore) has no neighbour
+    across the edge, so its largest gap is 120 degrees (one missing neighbour of a
+    hexagon, on a zigzag edge) or more (180 on a straight edge); a cell inside a
+    confluent tissue has gaps of about 360/n for n neighbours (60 degrees for a
+    hexagon, 72 for a pentagon, 90 for a square). The default 115 degrees keeps
+    irregular pentagons and drops every cell that misses one hexagonal neighbour.
+    Cells with fewer than three neighbours are never interior.
+    ``centroids`` is (m, 2) in the order of ``mols``; ``box`` (lx, ly, or None
+    per axis) takes the nearest periodic image. Returns a boolean mask over ``mols``.
+    """
+    mols = np.asarray(mols, dtype=np.int64)
+    centroids = np.asarray(centroids, dtype=float)
+    index = {int(m): k for k, m in enumerate(mols.tolist())}
+    pairs = np.unique(np.sort(np.column_stack([i, j]).astype(np.int64), axis=1), axis=0)
+    pairs = pairs[pairs[:, 0] != pairs[:, 1]]
+    neighbours = {k: [] for k in range(len(mols))}
+    for a, b in pairs.tolist():
+        if a in index and b in index:
+            neighbours[index[a]].append(index[b])
+            neighbours[index[b]].append(index[a])
+    interior = np.zeros(len(mols), dtype=bool)
+    for k, others in neighbours.items():
+        if len(others) < 3:
+            continue
+        d = centroids[others] - centroids[k]
+        if box is not None:
+            for axis, length in enumerate(box):
+                if length:
+                    d[:, axis] -= length * np.round(d[:, axis] / length)
+        angles = np.sort(np.arctan2(d[:, 1], d[:, 0]))
+        gaps = np.diff(np.concatenate([angles, [angles[0] + 2 * np.pi]]))
+        interior[k] = np.degrees(gaps.max()) < max_gap_deg
+    return interior

@@ -258,3 +258,21 @@ def growth_rate(time, count):
     if np.count_nonzero(keep) < 2 or np.ptp(time[keep]) == 0:
         return np.nan
     return float(np.polyfit(time[keep], np.log(count[keep]), 1)[0])
+
+
+def mitotic_index(time, divisions, living, window):
+    """Mitotic index at each time: the share of living cells that divided in the
+    last ``window`` (same unit as ``time``), ``(D(t) - D(t - window)) / N(t)``, with
+    ``divisions`` the running count of divisions D and ``living`` the living cells N.
+
+    A division of the model is instantaneous, so "in mitosis" is given a duration:
+    the window. D between samples is interpolated linearly; times less than one
+    window after the first sample give NaN.
+    """
+    time = np.asarray(time, float)
+    divisions = np.asarray(divisions, float)
+    living = np.asarray(living, float)
+    before = np.interp(time - window, time, divisions)
+    index = (divisions - before) / np.where(living > 0, living, np.nan)
+    index[time - window < time[0] - 1e-12 * max(1.0, abs(window))] = np.nan
+    return index

@@ -23,10 +23,10 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
-from epicell2d import dumps  # noqa: E402
+from epicell2d import contacts as contact_rules, dumps, stats  # noqa: E402
 
 STIFF, SOFT = 1, 2
-MAX_FORCE = 600.0    # nN
+MAX_FORCE_MEDIANS = 10.0    # contacts above 10 x the median force are left out of P(F)
 CELL = {"id": "c_cell[1]", "type": "c_cell[2]", "alive": "c_cell[3]", "area": "c_cell[4]",
         "aspect": "c_cell[12]", "strain": "c_cell[13]", "fmean": "c_cell[16]"}
 CONTACT = {"a": "c_contact[1]", "b": "c_contact[2]", "fmag": "c_contact[5]"}
@@ -48,13 +48,16 @@ def load(folder):
     run = {k: np.asarray(cells[c]) for k, c in CELL.items()}
     run.update({k: np.asarray(contacts[c]) for k, c in CONTACT.items()})
     run["xy"] = np.column_stack([beads["xu"], beads["yu"]])
+    run["bead_mol"] = np.asarray(beads["mol"]).astype(int)
     run["thermo"] = thermo
     # the last 10 frames pool enough contacts for distribution shapes at the quick size
     pool = np.concatenate([np.asarray(f.columns[CONTACT["fmag"]])
                            for f in dumps.read_local(folder / "contacts.dump.gz", slice(-10, None))])
     # as the pictures (examples/run.sh): contacts with collapsed, interpenetrating dead cells
-    # reach thousands of nN and are left out of the distribution's shape
-    run["fpool"] = pool[pool <= MAX_FORCE]
+    # reach tens of times the typical force and are left out of the distribution's shape; the
+    # cut follows the force scale, which grows with the pressure (600 nN cut P = 100 in half)
+    run["fmax"] = MAX_FORCE_MEDIANS * float(np.median(pool)) if len(pool) else 0.0
+    run["fpool"] = pool[pool <= run["fmax"]]
     types = dict(zip(run["id"].astype(int), run["type"].astype(int)))
     run["ta"] = np.array([types.get(int(a), 0) for a in run["a"]])
     run["tb"] = np.array([types.get(int(b), 0) for b in run["b"]])
@@ -121,6 +124,52 @@ def boundary_cells(run, kind, other):
     of_kind = (run["type"] == kind) & (run["alive"] > 0)
     at = of_kind & np.isin(ids, list(touching))
     return at, of_kind & ~at
+
+
+def polygon_classes(run):
+    """Number of contacting cells of each interior living cell (contacts.interior_cells:
+    its neighbours surround it), from the last frame: (counts, interior cells)."""
+    mols, inverse = np.unique(run["bead_mol"], return_inverse=True)
+    centroids = np.column_stack([np.bincount(inverse, run["xy"][:, k]) / np.bincount(inverse)
+                                 for k in (0, 1)])
+    interior = contact_rules.interior_cells(mols, centroids, run["a"], run["b"])
+    living = set(run["id"][run["alive"] > 0].astype(int).tolist())
+    chosen = np.array([m in living for m in mols.tolist()]) & interior
+    _, n = contact_rules.neighbour_counts(run["a"], run["b"], mols[chosen])
+    return n
+
+
+def division_cycle(folder):
+    """The division cycle (us) a scene ran with: its log's 'division cycle: T us' line
+    (examples/common/tissue.lmp prints it), else the ramp's 985 us of the older logs."""
+    cycle = CYCLE_US
+    for line in (folder / "log.lammps").read_text().splitlines():
+        words = line.split()
+        if line.startswith("division cycle:") and "$" not in line and len(words) >= 3:
+            cycle = float(words[2])
+    return cycle
+
+
+def mitotic_index(run, cycle):
+    """Mean over the run's last division cycle of the share of living cells that divided
+    in the last MITOSIS x cycle (stats.mitotic_index)."""
+    thermo = run["thermo"]
+    time = thermo["v_time"]
+    index = stats.mitotic_index(time, thermo["f_div[3]"], thermo["f_div[1]"], MITOSIS * cycle)
+    recent = (time >= time[-1] - cycle) & np.isfinite(index)
+    return float(np.mean(index[recent])) if recent.any() else float("nan")
+
+
+def epithelium_row(name, run, folder):
+    """The two checks the 2014 paper made against real epithelia, for one run: the
+    polygon classes of interior cells (last frame) and the mitotic index."""
+    n = polygon_classes(run)
+    if len(n):
+        classes = ", ".join(f"{k}: {100 * np.mean(n == k):.0f}%" for k in (4, 5, 6, 7, 8))
+        text = f"mean {n.mean():.2f} (n={len(n)}); {classes}"
+    else:
+        text = "no interior cell"
+    return (name, text, f"{100 * mitotic_index(run, division_cycle(folder)):.1f}%")
 
 
 def verdict(ok, partly=False, measurable=True):
@@ -227,16 +276,17 @@ def growth_law(folder):
 
 
 def report(size, keep_pictures=False):
-    """Rows (claim, measured, verdict, picture) and the runs' length in division cycles."""
-    runs, rows, dead, cycles = {}, [], {}, []
+    """Rows (claim, measured, verdict, picture), the runs' length in division cycles and
+    the epithelium checks (run, polygon classes, mitotic index)."""
+    runs, rows, dead, cycles, epithelium = {}, [], {}, [], []
     for scene, names in RUNS.items():
         folders = [ROOT / "examples" / scene / "out" / size / n for n in names]
         if not all(ran(f) for f in folders):
             rows += [not_run(c, scene, size) for c in CLAIMS[scene]]
             continue
         runs[scene] = [load(f) for f in folders]
-        cycles.append((scene, runs[scene][0]["thermo"]["Step"][-1] * 0.005 / CYCLE_US,
-                       growth_law(folders[0])))
+        cycle = division_cycle(folders[0])
+        cycles.append((scene, runs[scene][0]["thermo"]["v_time"][-1] / cycle, growth_law(folders[0]), cycle))
         scene_rows = SCENE_ROWS[scene](folders, *runs[scene])
         if keep_pictures:    # the pictures the report shows, and the run's own set
             wanted = pictures_to_keep(scene_rows, names)
@@ -245,13 +295,14 @@ def report(size, keep_pictures=False):
             scene_rows = SCENE_ROWS[scene](folders, *runs[scene])    # links to the copies
         rows += scene_rows
         for f, n, r in zip(folders, names, runs[scene]):
+            epithelium.append(epithelium_row(f"{scene}{'' if n == '.' else ' ' + n}", r, f))
             if n != "soft-only":
                 dead[f"{scene}{'' if n == '.' else ' ' + n.replace('mu', 'mu = ')}"] = tuple(
                     (int(((r["alive"] == 0) & (r["type"] == t)).sum()), int((r["type"] == t).sum()))
                     for t in (STIFF, SOFT))
     if dead:
         rows.append(death_row(dead, size))
-    return rows, cycles
+    return rows, cycles, epithelium
 
 
 def death_row(dead, size):
@@ -339,7 +390,7 @@ def friction_rows(folders, mu0, mu200, soft_only):
     e_mix, e_one = tail_excess(mu0["fpool"]), tail_excess(soft_only["fpool"])
     rows.append((CLAIMS["friction"][2],
                  f"share of contacts beyond mean + 2 sd (Gaussian 2.3%, exponential 5%): mixture {100 * e_mix:.1f}% "
-                 f"(n={len(mu0['fpool'])}, last 10 frames, F <= {MAX_FORCE:g} nN), soft only {100 * e_one:.1f}% (n={len(soft_only['fpool'])})",
+                 f"(n={len(mu0['fpool'])}, last 10 frames, F <= {mu0['fmax']:.0f} nN = {MAX_FORCE_MEDIANS:g} x median), soft only {100 * e_one:.1f}% (n={len(soft_only['fpool'])})",
                  verdict(e_mix > e_one and e_one < 0.035, e_mix > e_one),
                  picture(fr / "mu0", "mu0-forces.png")))
     return rows
@@ -459,18 +510,17 @@ REASONS = {"quick": {
 }}
 
 
-CYCLE_US = 985.0    # an isolated soft cell's division cycle (examples/README.md)
+CYCLE_US = 985.0    # the division cycle of the logs from before the cycle line (law ramp)
+MITOSIS = 0.05      # of a division cycle: the time a dividing cell counts as in mitosis (1 h of 20 h)
 
 
-def write(rows, size, output, cycles):
-    """`cycles`: (scene, length in ramp division cycles, growth law) per scene run."""
-    def length(c, law):
-        return (f"{c:.1f} division cycles, {c * CYCLE_US:.0f} us" if law == "ramp"
-                else f"{c * CYCLE_US:.0f} us, law {law}")
-    ran_what = ", ".join(f"`examples/run.sh {scene} {size}` ({length(c, law)})"
-                         for scene, c, law in cycles) or "no scene"
+def write(rows, size, output, cycles, epithelium=()):
+    """`cycles`: (scene, length in division cycles, growth law, cycle in us) per scene run;
+    `epithelium`: (run, polygon classes, mitotic index) rows."""
+    ran_what = ", ".join(f"`examples/run.sh {scene} {size}` ({c:.1f} division cycles of {cycle:g} us, "
+                         f"law {law})" for scene, c, law, cycle in cycles) or "no scene"
     # the hand-written reasons describe the committed runs, all under law ramp
-    laws = {law for *_, law in cycles}
+    laws = {law for _, _, law, _ in cycles}
     written_for_these = laws <= {"ramp"}
     lines = ["# Validation: our results against the paper's claims", "",
              f"Generated by `tools/report/validation.py --size {size}` from the outputs of {ran_what}. "
@@ -494,6 +544,16 @@ def write(rows, size, output, cycles):
         lines += ["", f"(These runs used law {', '.join(sorted(laws))}: the script's written reasons "
                   "describe the law ramp runs and are left out; examples/STUDY-growth-law.md compares "
                   "the laws.)"]
+    if epithelium:
+        lines += ["", "## Against real epithelia (the 2014 paper's checks)", "",
+                  "Polygon classes: the number of cells each interior living cell touches in the last frame "
+                  "(interior: its neighbours surround it, no angle between the directions to their centroids "
+                  "of 115 degrees or more); real epithelia: mean 6, about 45% hexagons, 25-30% pentagons, "
+                  "20% heptagons (Gibson et al. 2006). Mitotic index: the share of living cells that divided "
+                  f"in the last {100 * MITOSIS:g}% of a division cycle (mitosis as 1 h of a 20 h cycle), averaged "
+                  "over the run's last cycle; a few percent in a proliferating epithelium.", "",
+                  "| run | polygon classes of interior cells | mitotic index |", "| --- | --- | --- |"]
+        lines += [f"| {name} | {text} | {index} |" for name, text, index in epithelium]
     if size == "quick":
         lines += ["", "The paper size (`--size paper`, examples/VALIDATION-paper.md) grows 100 to 331 cells "
                   "for 6 to 10 cycles, the regime of the paper's figures."]
@@ -518,8 +578,8 @@ def main(argv=None):
     if args.run:
         for scene in RUNS:
             subprocess.run(["bash", str(ROOT / "examples" / "run.sh"), scene, args.size], check=True)
-    rows, cycles = report(args.size, args.keep)
-    write(rows, args.size, output, cycles)
+    rows, cycles, epithelium = report(args.size, args.keep)
+    write(rows, args.size, output, cycles, epithelium)
     for claim, measured, v, *_ in rows:
         print(f"[{v}] {claim}\n    {measured}")
 
