@@ -69,12 +69,11 @@ echo "[$scene/$size] in $out" >&2
 tissue_pictures() {    # $1: tag for file names
   analyse snapshot beads.dump.gz --frame 0 --unit10 -o "$1-initial.png" > /dev/null
   analyse snapshot beads.dump.gz --unit10 --alive 'c_cell[3]' -o "$1-types.png" > /dev/null
-  analyse snapshot beads.dump.gz --unit10 --color-by 'c_cell[16]' --vmin 0 --vmax 150 \
+  analyse snapshot beads.dump.gz --unit10 --color-by 'c_cell[16]' --vmin 0 --vmax 600 \
     --label 'mean contact force (nN)' --mark-type 1 -o "$1-force.png" > /dev/null
   analyse areas beads.dump.gz --alive 'c_cell[3]' -o "$1-areas.png"
   # the last 10 frames pool enough contacts for the fits at the quick size
-  # contacts with collapsed, interpenetrating dead cells reach tens of times the median: counted, left out
-  analyse forces contacts.dump.gz --dump beads.dump.gz --frame=-10: --max-force-median 10 -o "$1-forces.png"
+  analyse forces contacts.dump.gz --dump beads.dump.gz --frame=-10: -o "$1-forces.png"
   analyse growth --log log.lammps --columns 'f_div[6]' 'f_div[8]' --labels stiff soft \
     --time-column Step --dt 0.005 -o "$1-growth.png" > /dev/null
 }

@@ -199,6 +199,61 @@ bool point_in_polygon(Vec2 p, const std::vector<Vec2> &ring) {
   return winding != 0;
 }
 
+namespace {
+
+// Where a foreign bead rests against a ring in contact: outside each edge
+// shorter than 2c, `contact` away from both of its beads (the bottom of the
+// valley between them).
+std::vector<Vec2> valley_points(const std::vector<Vec2> &ring, double contact) {
+  std::vector<Vec2> q;
+  const std::size_t m = ring.size();
+  for (std::size_t e = 0; e < m; ++e) {
+    const Vec2 a = ring[e], b = ring[(e + 1) % m];
+    const double s = norm(b - a);
+    if (s <= 0.0 || s >= 2.0 * contact) continue;
+    const Vec2 outward{(b.y - a.y) / s, -(b.x - a.x) / s};  // right of a CCW edge
+    q.push_back(0.5 * (a + b) + std::sqrt(contact * contact - 0.25 * s * s) * outward);
+  }
+  return q;
+}
+
+// A daughter resampled from its outline (inherited arc closed by the new
+// membrane), each bead then moved straight away from any valley point of the
+// `mother` it is closer to than `contact`, to that distance: a neighbour's
+// bead resting against the mother is then no closer to a daughter bead than it
+// was to the mother's own; a bead that would come within h of the cut line
+// (`side` +1: left of direction d through `through`, -1: right) is put back at
+// h, so the two new membranes stay 2h = gap apart.
+std::vector<Vec2> resample_daughter(const std::vector<Vec2> &outline, int n,
+                                    double contact,
+                                    const std::vector<Vec2> &mother,
+                                    Vec2 through, Vec2 d, double side,
+                                    double h) {
+  std::vector<Vec2> pts = resample(outline, n);
+  if (!(contact > 0.0)) return pts;
+  const std::vector<Vec2> valleys = valley_points(mother, contact);
+  const Vec2 normal{-side * d.y, side * d.x};  // from the cut line into this daughter
+  for (Vec2 &x : pts) {
+    for (int pass = 0; pass < 3; ++pass) {  // a bead between two valleys: both
+      bool moved = false;
+      for (const Vec2 q : valleys) {
+        const double dist = norm(x - q);
+        if (dist < contact && dist > 0.0) {
+          x = q + (contact / dist) * (x - q);
+          moved = true;
+        }
+      }
+      if (!moved) break;
+    }
+    // never toward the sister: the new membranes stay `gap` apart
+    const double level = side * cross(d, x - through);
+    if (level < h) x = x + (h - level) * normal;
+  }
+  return pts;
+}
+
+}  // namespace
+
 std::vector<Vec2> resample(const std::vector<Vec2> &closed_outline, int n) {
   std::vector<Vec2> out;
   if (n <= 0 || closed_outline.empty()) return out;
@@ -243,7 +298,7 @@ std::vector<Vec2> regular_ring(int n, double radius, Vec2 center,
 }
 
 Division divide(const std::vector<Vec2> &ring, Vec2 through, double angle,
-                double gap, int n) {
+                double gap, int n, double contact) {
   Division out{{}, {}, false};
   const std::size_t m = ring.size();
   if (m < 3 || n < 3 || !(gap >= 0.0) || !(signed_area(ring) > 0.0))
@@ -308,11 +363,11 @@ Division divide(const std::vector<Vec2> &ring, Vec2 through, double angle,
 
   arc(ahead, x_ahead, behind, x_behind, 1.0, pts, level);
   if (!trim_arc(pts, level, h, outline)) return out;
-  out.a = resample(outline, n);
+  out.a = resample_daughter(outline, n, contact, ring, through, d, 1.0, h);
 
   arc(behind, x_behind, ahead, x_ahead, -1.0, pts, level);
   if (!trim_arc(pts, level, h, outline)) return out;
-  out.b = resample(outline, n);
+  out.b = resample_daughter(outline, n, contact, ring, through, d, -1.0, h);
 
   out.ok = signed_area(out.a) > 0.0 && signed_area(out.b) > 0.0 &&
            is_simple(out.a) && is_simple(out.b);

@@ -158,12 +158,21 @@ struct Division {
 // endpoint ahead of `through` along d, for `b` the one behind. Beads then run
 // along the inherited arc, and the last beads lie on the new membrane.
 //
+// Contact: with contact > 0 (the bead contact distance, r_R), a neighbour's
+// bead resting against the mother sits in a valley, `contact` away from two
+// of its beads. Evenly spaced daughter beads on the mother's straight edges
+// would sit up to c - sqrt(c^2 - s^2/4) inside its reach (0.06 um, 600 nN per
+// bead at kR = 1e4 for a spacing s = 0.47 um): each daughter bead closer than
+// `contact` to a valley point moves straight away from it to that distance, so
+// daughters are born touching their neighbours as the mother did, not pressed
+// into them. With contact = 0 the daughters lie on the mother's outline.
+//
 // ok is false, and a and b must then be ignored, when: the ring has fewer
 // than 3 points or is not counter-clockwise, n < 3, gap < 0, `through` is not
 // inside the chord, a side is thinner than gap/2, or a resampled daughter is
 // not a simple counter-clockwise polygon.
 Division divide(const std::vector<Vec2> &ring, Vec2 through, double angle,
-                double gap, int n);
+                double gap, int n, double contact = 0.0);
 
 // Cut-line angle for Hertwig's rule: the cut runs ACROSS the long axis (line
 // direction perpendicular to it), so the daughter centroids sit along the long

@@ -109,7 +109,7 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
     for (int attempt = 0; attempt < 4 && !cut.ok; attempt++)
       cut = EpiCell::Ring::divide(ring, centroid,
                                   cut_angle(job->settings, ring, entry.first, job->step, attempt),
-                                  job->settings.gap, nb);
+                                  job->settings.gap, nb, job->settings.gap);
     const tagint first_a = mother.front()->tag;
     const auto ring_of = [nb](NewBead &b, tagint first, int k) {
       const int offsets[6] = {-1, 1, -2, 2, -3, 3};

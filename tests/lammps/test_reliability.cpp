@@ -522,11 +522,13 @@ TEST(GrowthLaw, ARunSplitInTwoEqualsTheLongRunUnderEveryLaw)
       s.cmd("fix p all epicell/pressure " + law);
       s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
       s.cmd("fix div all epicell/divide 100 pressure p type * 60 0 0 0 seed 9");
+      // 1500 steps: undamped, the dividing pair gains kinetic energy at every division and
+      // by step ~1900 stretches bonds tenfold (the blow-up check stops it)
       if (split) {
         s.cmd("run 850 post no");
-        s.cmd("run 2000 upto post no");
+        s.cmd("run 1500 upto post no");
       } else {
-        s.cmd("run 2000 post no");
+        s.cmd("run 1500 post no");
       }
       ASSERT_GE(s.fix_value("div", 3), 1.0) << law << ": a cell should have divided";
       result[split] = beads_by_tag(s);

@@ -190,6 +190,20 @@ def test_forces_cut_at_a_multiple_of_the_median(data):
     assert result.returncode != 0 and "not allowed with" in result.stderr
 
 
+def test_forces_leave_out_the_contacts_of_dead_cells(data):
+    png = data["dir"] / "forces-living.png"
+    run("forces", data["dir"] / "contacts.dump", "--dump", data["dir"] / "tissue.dump.gz", "--frame", "all",
+        "--living", "v_alive", "-o", png)
+    _, summary = outputs(png)
+    i, j = data["contacts"]
+    with_dead = int(np.sum((i == 8) | (j == 8)))    # cell 8 (index 7) is the dead one
+    assert with_dead > 0
+    assert summary["left_out_dead"] == summary["left_out"] == 3 * 40 * with_dead
+    assert summary["classes"]["all"]["n"] == 3 * 40 * (len(i) - with_dead)
+    result = run("forces", data["dir"] / "contacts.dump", "--living", "v_alive", "-o", png, ok=False)
+    assert result.returncode != 0 and "--living needs --dump" in result.stderr
+
+
 def test_growth_from_dump_and_log(data):
     png = data["dir"] / "growth.png"
     run("growth", data["dir"] / "growth.dump", "--dt", "0.5", "-o", png)

@@ -95,16 +95,15 @@ def test_scenes_not_run_are_reported_as_such(tmp_path):
     assert "Where we disagree" not in text
 
 
-def test_reasons_written_for_the_ramp_are_left_out_for_another_law(tmp_path):
+def test_the_header_names_each_scene_length_and_law_and_rows_without_a_reason_get_none(tmp_path):
     rows = [("Areas: claim", "measured", "partly", None)]
     out = tmp_path / "report.md"
     validation.write(rows, "quick", out, [("friction", 2.5, "constant", 40.0)])
     text = out.read_text()
     assert "(2.5 division cycles of 40 us, law constant)" in text
-    assert "squeezed" not in text and "used law constant" in text
+    assert "Where we disagree" not in text
     validation.write(rows, "quick", out, [("friction", 5.0, "ramp", 985.0)])
-    text = out.read_text()
-    assert "(5.0 division cycles of 985 us, law ramp)" in text and "- **Areas: claim** The growing tissue" in text
+    assert "(5.0 division cycles of 985 us, law ramp)" in out.read_text()
 
 
 def test_division_cycle_is_read_from_the_log(tmp_path):
@@ -155,3 +154,10 @@ def test_growth_law_is_read_from_the_log(tmp_path):
     # a log from before the laws: the four-number form was the ramp
     (tmp_path / "log.lammps").write_text("fix p all epicell/pressure type * 0.0 100.0 0.025\n")
     assert validation.growth_law(tmp_path) == "ramp"
+
+
+def test_the_tail_verdict_needs_a_heavy_mixture_tail_and_a_clearly_lighter_one_type_tail():
+    assert validation.tail_verdict(0.056, 0.023, 3000, 3000) == "reproduced"
+    assert validation.tail_verdict(0.056, 0.056, 3000, 3000) == "partly"       # heavy, not lighter
+    assert validation.tail_verdict(0.0061, 0.0060, 14000, 16000) == "not reproduced"   # no tail at all
+    assert validation.tail_verdict(0.03, 0.01, 14000, 16000) == "partly"      # lighter, not heavy

@@ -549,6 +549,53 @@ TEST(Divide, MildlyDeformedRingsRandomCuts) {
   }
 }
 
+TEST(Divide, DaughtersDoNotPressIntoTheNeighboursOfTheirMother) {
+  // A stretched soft mother (100 um^2, 76 beads 0.47 um apart) with a foreign
+  // bead resting outside every valley of its outline, exactly `contact` from
+  // the two beads around it: as in a confluent tissue, where a neighbour's
+  // beads nestle between the mother's. No daughter bead may come closer to a
+  // foreign bead than `contact` (the mother's own beads were not).
+  const int n = 76;
+  const double R = 5.64, contact = 0.5;
+  const auto mother = regular_ring(n, R, {3.0, -2.0}, 0.2);
+  std::vector<Vec2> neighbours;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 a = mother[k], b = mother[(k + 1) % n];
+    const double s = norm(b - a);
+    const Vec2 outward{(b.y - a.y) / s, -(b.x - a.x) / s};
+    neighbours.push_back(0.5 * (a + b) +
+                         std::sqrt(contact * contact - 0.25 * s * s) * outward);
+  }
+  EXPECT_NEAR(min_distance(mother, neighbours), contact, 1e-12);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle_dist(-kPi, kPi);
+  for (int trial = 0; trial < 20; ++trial) {
+    const double angle = angle_dist(rng);
+    SCOPED_TRACE(angle);
+    const Vec2 through = area_centroid(mother);
+    const Division tucked = divide(mother, through, angle, contact, n, contact);
+    ASSERT_TRUE(tucked.ok);
+    // (to 1%: a bead at a chord end is held gap/2 from the cut line, which a
+    // valley next to the cut may want it to cross; 0.005 um, 50 nN at kR = 1e4)
+    EXPECT_GE(min_distance(tucked.a, neighbours), 0.99 * contact);
+    EXPECT_GE(min_distance(tucked.b, neighbours), 0.99 * contact);
+    // and the two new membranes stay gap apart
+    EXPECT_GE(min_distance(tucked.a, tucked.b), contact - 1e-9);
+    // without the tuck, evenly spaced beads on the straight edges reach into
+    // the valleys: up to c - sqrt(c^2 - s^2/4) = 0.06 um too close
+    const Division plain = divide(mother, through, angle, contact, n);
+    EXPECT_LT(std::min(min_distance(plain.a, neighbours), min_distance(plain.b, neighbours)),
+              contact - 0.03);
+    // the tuck costs the daughters a sliver of area: about the mean valley
+    // depth (2/3 of the deepest, 0.04 um) along the arcs, under 1.5% of the mother
+    const double lost = signed_area(plain.a) + signed_area(plain.b) -
+                        signed_area(tucked.a) - signed_area(tucked.b);
+    EXPECT_GT(lost, 0.0);
+    EXPECT_LT(lost, 0.015 * signed_area(mother));
+    EXPECT_TRUE(is_simple(tucked.a) && is_simple(tucked.b));
+  }
+}
+
 TEST(Divide, ZeroGapSharesTheChord) {
   const auto mother = regular_ring(40, 3.0, {0, 0});
   const Division dv = divide(mother, {0, 0}, 0.4, 0.0, 40);

@@ -26,10 +26,10 @@ sys.path.insert(0, str(ROOT / "tools"))
 from epicell2d import contacts as contact_rules, dumps, stats  # noqa: E402
 
 STIFF, SOFT = 1, 2
-MAX_FORCE_MEDIANS = 10.0    # contacts above 10 x the median force are left out of P(F)
 CELL = {"id": "c_cell[1]", "type": "c_cell[2]", "alive": "c_cell[3]", "area": "c_cell[4]",
-        "aspect": "c_cell[12]", "strain": "c_cell[13]", "fmean": "c_cell[16]"}
-CONTACT = {"a": "c_contact[1]", "b": "c_contact[2]", "fmag": "c_contact[5]"}
+        "perimeter": "c_cell[5]", "pressure": "c_cell[6]", "aspect": "c_cell[12]", "strain": "c_cell[13]", "ftotal": "c_cell[15]",
+        "fmean": "c_cell[16]"}
+CONTACT = {"a": "c_contact[1]", "b": "c_contact[2]", "fmag": "c_contact[5]", "length": "c_contact[9]"}
 
 
 def last(frames):
@@ -50,14 +50,12 @@ def load(folder):
     run["xy"] = np.column_stack([beads["xu"], beads["yu"]])
     run["bead_mol"] = np.asarray(beads["mol"]).astype(int)
     run["thermo"] = thermo
+    # contact pressure: a cell's contact forces over its perimeter (nN/um), fix epicell/divide's
+    # measure for death by local stress
+    run["cp"] = run["ftotal"] / np.where(run["perimeter"] > 0, run["perimeter"], np.nan)
     # the last 10 frames pool enough contacts for distribution shapes at the quick size
-    pool = np.concatenate([np.asarray(f.columns[CONTACT["fmag"]])
-                           for f in dumps.read_local(folder / "contacts.dump.gz", slice(-10, None))])
-    # as the pictures (examples/run.sh): contacts with collapsed, interpenetrating dead cells
-    # reach tens of times the typical force and are left out of the distribution's shape; the
-    # cut follows the force scale, which grows with the pressure (600 nN cut P = 100 in half)
-    run["fmax"] = MAX_FORCE_MEDIANS * float(np.median(pool)) if len(pool) else 0.0
-    run["fpool"] = pool[pool <= run["fmax"]]
+    run["fpool"] = np.concatenate([np.asarray(f.columns[CONTACT["fmag"]])
+                                   for f in dumps.read_local(folder / "contacts.dump.gz", slice(-10, None))])
     types = dict(zip(run["id"].astype(int), run["type"].astype(int)))
     run["ta"] = np.array([types.get(int(a), 0) for a in run["a"]])
     run["tb"] = np.array([types.get(int(b), 0) for b in run["b"]])
@@ -102,6 +100,28 @@ def tail_excess(force):
     """Share of contact forces beyond mean + 2 sd: 2.3% for a Gaussian, 5% for an
     exponential distribution."""
     return float(np.mean(force > force.mean() + 2 * force.std())) if len(force) else float("nan")
+
+
+def tail_verdict(e_mix, e_one, n_mix, n_one):
+    """The mixture's tail is exponential (a share beyond mean + 2 sd above 3.5%, between the
+    Gaussian's 2.3% and the exponential's 5%) and the one-type tissue's clearly lighter (by
+    two standard errors of the two shares): reproduced; one of the two: partly."""
+    se = np.sqrt(e_mix * (1 - e_mix) / max(n_mix, 1) + e_one * (1 - e_one) / max(n_one, 1))
+    heavy, lighter = e_mix > 0.035, e_mix - e_one > 2 * se
+    return verdict(heavy and lighter, heavy or lighter)
+
+
+def tail_reason(run, e_mix, e_one):
+    if e_mix <= 0.035:
+        what = (f"The mixture has no exponential tail: {100 * e_mix:.1f}% of its contacts lie beyond mean + 2 sd, "
+                "less than a Gaussian's 2.3%, so its distribution ends more sharply than a Gaussian")
+    else:
+        what = (f"The mixture's tail is heavy ({100 * e_mix:.1f}%), the one-type tissue's "
+                f"{'as heavy' if e_one >= e_mix else 'lighter'} ({100 * e_one:.1f}%)")
+    return (what + ". At one pressure for all a contact carries about the pressure times its length (" +
+            force_scale(run) + "; F_ab and contact length correlate, r = "
+            f"{np.corrcoef(run['fmag'], run['length'])[0, 1]:.2f}): the contact lengths of a confluent tissue, "
+            "bounded by the cell size, bound the forces.")
 
 
 def area_peaks(run):
@@ -170,6 +190,22 @@ def epithelium_row(name, run, folder):
     else:
         text = "no interior cell"
     return (name, text, f"{100 * mitotic_index(run, division_cycle(folder)):.1f}%")
+
+
+def median_of(values, mask):
+    return float(np.median(values[mask])) if np.any(mask) else float("nan")
+
+
+def living(run, kind):
+    return (run["type"] == kind) & (run["alive"] > 0)
+
+
+def force_scale(run):
+    """The contact force per contact, per micrometre of contact and per bead (l0 = 0.331 um)."""
+    per_um = run["fmag"] / np.where(run["length"] > 0, run["length"], np.nan)
+    return (f"median contact force {np.median(run['fmag']):.0f} nN over a median contact length "
+            f"{np.median(run['length']):.1f} um: {np.nanmedian(per_um):.0f} nN/um, {0.331 * np.nanmedian(per_um):.0f} nN "
+            "per bead")
 
 
 def verdict(ok, partly=False, measurable=True):
@@ -278,7 +314,7 @@ def growth_law(folder):
 def report(size, keep_pictures=False):
     """Rows (claim, measured, verdict, picture), the runs' length in division cycles and
     the epithelium checks (run, polygon classes, mitotic index)."""
-    runs, rows, dead, cycles, epithelium = {}, [], {}, [], []
+    runs, rows, dead, cycles, epithelium, loads = {}, [], {}, [], [], {}
     for scene, names in RUNS.items():
         folders = [ROOT / "examples" / scene / "out" / size / n for n in names]
         if not all(ran(f) for f in folders):
@@ -297,24 +333,36 @@ def report(size, keep_pictures=False):
         for f, n, r in zip(folders, names, runs[scene]):
             epithelium.append(epithelium_row(f"{scene}{'' if n == '.' else ' ' + n}", r, f))
             if n != "soft-only":
+                loads[f"{scene}{'' if n == '.' else ' ' + n.replace('mu', 'mu = ')}"] = (
+                    median_of(r["cp"], living(r, STIFF)), median_of(r["cp"], living(r, SOFT)))
                 dead[f"{scene}{'' if n == '.' else ' ' + n.replace('mu', 'mu = ')}"] = tuple(
                     (int(((r["alive"] == 0) & (r["type"] == t)).sum()), int((r["type"] == t).sum()))
                     for t in (STIFF, SOFT))
     if dead:
-        rows.append(death_row(dead, size))
+        rows.append(death_row(dead, size, loads))
     return rows, cycles, epithelium
 
 
-def death_row(dead, size):
+def death_row(dead, size, loads=None):
     """`dead`: run name -> ((dead, all) stiff, (dead, all) soft). The paper's deaths are
-    overrun stiff cells: reproduced when stiff cells die more often than soft ones."""
+    overrun stiff cells: reproduced when stiff cells die more often than soft ones.
+    `loads`: run name -> median contact pressure of living (stiff, soft) cells."""
     def share(d, n):
         return d / n if n else 0.0
     text = "dead of all cells, stiff and soft: " + "; ".join(
         f"{k}: stiff {ds}/{ns}, soft {dd}/{nd}" for k, ((ds, ns), (dd, nd)) in dead.items())
     more = [share(*st) > share(*so) for st, so in dead.values()]
-    return (DEATH, text, verdict(all(more), any(st[0] > 0 for st, _ in dead.values())),
-            picture(ROOT / "examples" / "mixture" / "out" / size, "mixture-types.png"))
+    row = (DEATH, text, verdict(all(more), any(st[0] > 0 for st, _ in dead.values())),
+           picture(ROOT / "examples" / "mixture" / "out" / size, "mixture-types.png"))
+    if loads:
+        row += ("Death comes from local stress, the contact pressure above Pdeath for a dwell time (fix "
+                "epicell/divide, potentials/epicell2d.params). At one pressure for all the stiff cells are the "
+                "least loaded, their stiffer membranes holding part of their own pressure (median contact "
+                "pressure of living stiff and soft cells: " + "; ".join(
+                    f"{k} {st:.0f} and {so:.0f} nN/um" for k, (st, so) in loads.items()) +
+                "), so a stress rule kills the most confined soft cells first; tools/report/death_rules.py "
+                "screens area, strain and shape rules as well (examples/STUDY-growth-law.md).",)
+    return row
 
 
 def mixture_rows(folders, mix):
@@ -345,11 +393,24 @@ def mixture_rows(folders, mix):
                  f"soft-soft {f['soft-soft'][0]:.1f} nN (n={f['soft-soft'][1]})",
                  verdict(per_type[STIFF] > per_type[SOFT] and f["stiff-soft"][0] > f["soft-soft"][0],
                          per_type[STIFF] > per_type[SOFT] or f["stiff-soft"][0] > f["soft-soft"][0]),
-                 picture(fr, "mixture-force.png")))
+                 picture(fr, "mixture-force.png"), load_reason(mu0)))
     return rows
 
 
-def friction_reason(n0, n200, p0, p200):
+def load_reason(run):
+    """Why forces follow the soft cells at one pressure for all, from the run's numbers."""
+    pressure = float(np.max(run["pressure"][run["alive"] > 0])) if np.any(run["alive"] > 0) else float("nan")
+    return (f"A cell's contact forces add up to its contact pressure times its perimeter. With every living "
+            f"cell at P = {pressure:g} nN/um, the contact pressure is P less what the cell's own membrane "
+            f"tension holds, and a stiff membrane holds more: median contact pressure stiff "
+            f"{median_of(run['cp'], living(run, STIFF)):.0f}, soft {median_of(run['cp'], living(run, SOFT)):.0f} "
+            "nN/um (largest of any stiff cell "
+            f"{np.nanmax(np.where(living(run, STIFF), run['cp'], np.nan)):.0f}). Soft neighbours cannot push on "
+            "a stiff cell harder than their own pressure, so nothing loads the stiff cells above theirs, as the "
+            f"paper's map needs. Force scale: {force_scale(run)}; the paper's map spans 0-150 nN.")
+
+
+def friction_reason(n0, n200, p0, p200, size="quick"):
     """Why the friction claim falls short, from the numbers themselves (they change from run
     to run at the quick size, so no fixed text would stay true)."""
     parts = []
@@ -364,7 +425,18 @@ def friction_reason(n0, n200, p0, p200):
                      "between runs by a few hundredths")
     else:
         parts.append(f"the porosity goes the paper's way ({p0:.3f} against {p200:.3f})")
-    return "; ".join(parts) + ". The paper size (100 cells, 10 cycles) is the test."
+    return "; ".join(parts) + (". The paper size (100 cells, 10 cycles) is the test." if size == "quick" else ".")
+
+
+def areas_reason(mu0, mu200):
+    def dead(r, t):
+        return int(((r["alive"] == 0) & (r["type"] == t)).sum())
+    grown = [float(np.mean(r["area"][r["alive"] > 0] >= 80.0)) for r in (mu0, mu200)]
+    return (f"Daughters start at about 50 um^2 and, in a dense tissue, grow only as fast as they can push their "
+            f"neighbours, so most living cells are young: {100 * grown[0]:.0f}% (mu = 0) and {100 * grown[1]:.0f}% "
+            f"(mu = 200) are above 80 um^2, and the mode sits below the paper's peak just under A_div. The small "
+            f"cells are the dead ones, collapsed: stiff {dead(mu0, STIFF)}, soft {dead(mu0, SOFT)} at mu = 0; stiff "
+            f"{dead(mu200, STIFF)}, soft {dead(mu200, SOFT)} at mu = 200 (the paper's collapsed cells are stiff).")
 
 
 def friction_rows(folders, mu0, mu200, soft_only):
@@ -377,7 +449,8 @@ def friction_rows(folders, mu0, mu200, soft_only):
                  f"living cells {n0} (mu = 0) against {n200} (mu = 200); porosity (1 - cell area / convex hull) "
                  f"{p0:.3f} against {p200:.3f}",
                  verdict(clearly_more(n0, n200) and p0 < p200, n0 > n200 or p0 < p200),
-                 picture(fr / "mu200", "mu200-types.png"), friction_reason(n0, n200, p0, p200)))
+                 picture(fr / "mu200", "mu200-types.png"),
+                 friction_reason(n0, n200, p0, p200, "quick" if "quick" in fr.parts else "paper")))
 
     peak0, ncol0, med0 = area_peaks(mu0)
     peak200, ncol200, _ = area_peaks(mu200)
@@ -385,14 +458,15 @@ def friction_rows(folders, mu0, mu200, soft_only):
                  f"living-cell area mode {peak0:.0f}-{peak0 + 5:.0f} um^2 (mu = 0), {peak200:.0f}-{peak200 + 5:.0f} "
                  f"(mu = 200); cells below 35 um^2: {ncol0} at mu = 0 (median {med0:.1f} um^2), {ncol200} at mu = 200",
                  verdict(70 <= peak0 < 100 and ncol0 > ncol200, 50 <= peak0 < 100 or ncol0 > ncol200),
-                 picture(fr / "mu0", "mu0-areas.png")))
+                 picture(fr / "mu0", "mu0-areas.png"), areas_reason(mu0, mu200)))
 
     e_mix, e_one = tail_excess(mu0["fpool"]), tail_excess(soft_only["fpool"])
     rows.append((CLAIMS["friction"][2],
                  f"share of contacts beyond mean + 2 sd (Gaussian 2.3%, exponential 5%): mixture {100 * e_mix:.1f}% "
-                 f"(n={len(mu0['fpool'])}, last 10 frames, F <= {mu0['fmax']:.0f} nN = {MAX_FORCE_MEDIANS:g} x median), soft only {100 * e_one:.1f}% (n={len(soft_only['fpool'])})",
-                 verdict(e_mix > e_one and e_one < 0.035, e_mix > e_one),
-                 picture(fr / "mu0", "mu0-forces.png")))
+                 f"(n={len(mu0['fpool'])}, last 10 frames), soft only {100 * e_one:.1f}% (n={len(soft_only['fpool'])})",
+                 tail_verdict(e_mix, e_one, len(mu0["fpool"]), len(soft_only["fpool"])),
+                 picture(fr / "mu0", "mu0-forces.png"),
+                 tail_reason(mu0, e_mix, e_one)))
     return rows
 
 
@@ -403,7 +477,9 @@ def tumour_rows(folders, t0, t200):
     s200 = int(t200["thermo"]["f_div[8]"][-1])
     rows.append((CLAIMS["tumour"][0],
                  f"soft cells at the end: {s0} (mu = 0) against {s200} (mu = 200)",
-                 verdict(clearly_more(s0, s200), s0 > s200), picture(tu / "mu0", "mu0-types.png")))
+                 verdict(clearly_more(s0, s200), s0 > s200), picture(tu / "mu0", "mu0-types.png"),
+                 f"The difference, {s0 - s200}, is {'within' if not clearly_more(s0, s200) else 'beyond'} the "
+                 f"counting noise of one run of each (sqrt({s0 + s200}) = {np.sqrt(s0 + s200):.0f})."))
 
     at, away = boundary_cells(t0, STIFF, SOFT)
     sat, saway = boundary_cells(t0, SOFT, STIFF)
@@ -416,7 +492,12 @@ def tumour_rows(folders, t0, t200):
                  f"stiff cells {strain_away:+.3f}; aspect ratio of soft cells at the interface {aspect_at:.2f} "
                  f"(n={sat.sum()}), of soft cells inside the tumour {aspect_in:.2f} (n={saway.sum()})",
                  verdict(compressed and elongated, compressed or elongated),
-                 picture(tu / "mu0", "mu0-strain-closeup.png")))
+                 picture(tu / "mu0", "mu0-strain-closeup.png"),
+                 f"The stiff cells touching the tumour are compressed against the other stiff cells (median area "
+                 f"{median_of(t0['area'], at):.0f} against {median_of(t0['area'], away):.0f} um^2) but their membranes "
+                 f"stay stretched (lowest mean strain {np.min(t0['strain'][at]) if at.any() else float('nan'):+.3f}): "
+                 "with P inside and at most the neighbours' P outside, a membrane stays in tension at one pressure "
+                 "for all. Negative strain needs a cell loaded above its own pressure."))
 
     orient = tu / "mu0" / "mu0-orientation.csv"
     if orient.exists():
@@ -439,7 +520,11 @@ def tumour_rows(folders, t0, t200):
                  f"{ft['stiff-stiff'][0]:.1f} (n={ft['stiff-stiff'][1]}), soft-soft {ft['soft-soft'][0]:.1f} "
                  f"(n={ft['soft-soft'][1]})",
                  verdict(ft["stiff-soft"][0] > max(ft["stiff-stiff"][0], ft["soft-soft"][0])),
-                 picture(tu / "mu0", "mu0-force.png")))
+                 picture(tu / "mu0", "mu0-force.png"),
+                 f"A stiff-soft contact carries what the stiff side's weaker contact pressure allows: median contact "
+                 f"pressure of stiff cells at the interface {median_of(t0['cp'], at):.0f}, of soft cells there "
+                 f"{median_of(t0['cp'], sat):.0f}, inside the tumour {median_of(t0['cp'], saway):.0f}, of matrix "
+                 f"cells away from it {median_of(t0['cp'], away):.0f} nN/um."))
 
     return rows
 
@@ -449,67 +534,6 @@ SCENE_ROWS = {"mixture": mixture_rows, "friction": friction_rows, "tumour": tumo
 
 # Why a claim fails at a size: what the runs show about the cause (written after looking
 # at the runs' pictures; a claim that passes needs none).
-REASONS = {"quick": {
-    "Mixture: contact forces": "Our open tissue is compressed from its own growth: contact forces rise "
-    "toward its centre, whatever the cell type, and the stiff cells (which divide only after about four "
-    "cycles, at P = 96 nN/um) are still few and young; the paper's force map is of an older tissue in "
-    "which the soft matrix has enclosed and compressed the stiff cells.",
-    "Areas:": "The growing tissue is dense: most cells are compressed daughters of 40-60 um^2 and few are "
-    "free to reach A_div, so the mode sits well below 100 um^2. Cells below 35 um^2 are squeezed cells "
-    "and the collapsed dead ones (A_death = 20 um^2); there are more of them at mu = 200, where jamming "
-    "squeezes harder, while the paper has more collapsed cells at mu = 0.",
-    "Forces:": "Both tissues show the Gaussian core and the exponential tail (see the picture), but the "
-    "one-type tissue keeps its tail: it is still growing and compressed toward its centre, far from the "
-    "force-equilibrated dense state in which the paper sees the tail vanish.",
-    "Tumour: the soft": "Every cell follows the same pressure ramp (P0 = 0 at birth, 0.025 nN/um/us up to "
-    "Pmax = 100 nN/um), so a soft cell gains room only from neighbours at lower pressure. Around the tumour "
-    "the original stiff cells sit at their Laplace size at full pressure (the large round cells, about "
-    "100 um^2), and the soft daughters, born at P = 0 inside that ring, are squeezed: the 4 soft cells divide "
-    "once by 2000 us and again only when the matrix itself starts dividing (after 4000 us), ending at 12 at "
-    "both frictions, with 4 squeezed soft cells dead in each run. Five cycles end as the tissue reaches the "
-    "wall, before the confluent stage the paper compares.",
-    "Tumour: matrix": "The soft cells at the interface are the elongated ones, as in the paper (aspect ratio "
-    "about 2 against 1.6 inside). The stiff cells touching the tumour are the old matrix cells at full "
-    "pressure (strain about +0.19, against +0.15 for the other stiff cells, many of which are newborn): the "
-    "small tumour has not pushed them; their membranes are stretched by their own pressure.",
-    "Tumour: cells at": "A tumour of about a dozen cells is one to two rows deep: all its cells lie within "
-    "10 um of the interface, so there is one distance bin (mean angle about 50 deg, close to random) and no "
-    "second row to test the persistence.",
-    "Tumour: the largest": "At this stage the largest contacts are between soft cells squeezed inside the "
-    "tumour and between matrix cells, not along the interface: the tumour has not yet grown against the "
-    "matrix (see above).",
-    "Death:": "Deaths here are squeezed soft cells (newborn daughters at low pressure) collapsing below "
-    "A_death = 20 um^2; no stiff cell has been overrun in these runs. The paper does not give its death rule's thresholds; ours are in "
-    "potentials/epicell2d.params.",
-}, "paper": {
-    "Mixture: contact forces": "The force map (the picture) has its largest per-cell means, 120-150 nN, in "
-    "soft cells wedged between stiff clusters, but averaged by type the stiff cells carry less (58 against "
-    "62 nN) and stiff-soft pairs are the weakest (47 nN): the stiff cells sit at full pressure as round "
-    "balloons that touch their neighbours along short arcs, while the soft matrix, dividing and squeezed, "
-    "presses hardest on itself. The paper's stiff cells are compressed into the dendrites; ours keep "
-    "their Laplace size.",
-    "Tumour: the soft": "Inside the hexagonal patch the stiff cells start at contact, reach full pressure "
-    "after about four cycles and then sit as round balloons just below A_div, touching their neighbours; "
-    "only the outer rows, which have room toward the wall, divide. The 7 soft cells grow to 16-17 at both "
-    "frictions (6 squeezed soft daughters dead in each run): born at P0 = 0 between matrix cells at "
-    "Pmax, they are held in place, so friction makes no difference at this stage. Growing the tumour out "
-    "of this needs the matrix to yield, which ours does not do before it is confluent.",
-    "Tumour: matrix": "The stiff cells touching the tumour are stretched (+0.37, more than the +0.28 of the "
-    "others, many of which are newborn rim cells): they are full-pressure balloons that nothing compresses. "
-    "The soft cells at the interface are only slightly more elongated than those inside (1.84 against 1.74).",
-    "Tumour: cells at": "The soft cells at the interface are oriented at random (47 deg, 45 = random); the "
-    "second row (2 cells) is too small to say more. The paper's alignment comes from a tumour pushing "
-    "against the matrix, which ours does not do yet (see above).",
-    "Tumour: the largest": "The largest contacts are between the full-pressure matrix cells (61 nN on "
-    "average); the stiff-soft pairs at the interface are the weakest (38 nN), as the tumour is not pushing.",
-    "Death:": "Nearly all deaths are soft cells: daughters born at P0 = 0 inside a tissue at up to "
-    "Pmax = 100 nN/um are squeezed below A_death = 20 um^2 (they then collapse further, to 4-10 um^2, "
-    "thinner than the paper's 20 um^2 peak). Stiff cells at full pressure resist being overrun, so the "
-    "paper's picture (stiff cells overrun and interpenetrated) needs a death rule or pressure law that "
-    "the paper does not give.",
-}}
-
-
 CYCLE_US = 985.0    # the division cycle of the logs from before the cycle line (law ramp)
 MITOSIS = 0.05      # of a division cycle: the time a dividing cell counts as in mitosis (1 h of 20 h)
 
@@ -519,9 +543,6 @@ def write(rows, size, output, cycles, epithelium=()):
     `epithelium`: (run, polygon classes, mitotic index) rows."""
     ran_what = ", ".join(f"`examples/run.sh {scene} {size}` ({c:.1f} division cycles of {cycle:g} us, "
                          f"law {law})" for scene, c, law, cycle in cycles) or "no scene"
-    # the hand-written reasons describe the committed runs, all under law ramp
-    laws = {law for _, _, law, _ in cycles}
-    written_for_these = laws <= {"ramp"}
     lines = ["# Validation: our results against the paper's claims", "",
              f"Generated by `tools/report/validation.py --size {size}` from the outputs of {ran_what}. "
              "Verdicts are mechanical tests of each claim on these runs (the code is in the script)"
@@ -530,20 +551,11 @@ def write(rows, size, output, cycles, epithelium=()):
              "", "| claim | measured | verdict |", "| --- | --- | --- |"]
     for claim, measured, v, *_ in rows:
         lines.append(f"| {claim} | {measured.replace('|', '&#124;')} | {v} |")
-    # a row may bring its own reason, computed from its numbers (row[4]); else REASONS
-    reasons = REASONS.get(size, {}) if written_for_these else {}
-    gaps = []
-    for claim, _, v, _, *own in rows:
-        if v in ("reproduced", "not run"):
-            continue
-        gaps += [(claim, own[0])] if own else [(claim, reasons[k]) for k in reasons if claim.startswith(k)]
+    # a row brings its reason, computed from its numbers (row[4]), so no text outlives its run
+    gaps = [(claim, own[0]) for claim, _, v, _, *own in rows if v not in ("reproduced", "not run") and own]
     if gaps:
         lines += ["", "## Where we disagree with the paper, and why", ""]
         lines += [f"- **{c}** {reason}" for c, reason in gaps]
-    if not written_for_these:
-        lines += ["", f"(These runs used law {', '.join(sorted(laws))}: the script's written reasons "
-                  "describe the law ramp runs and are left out; examples/STUDY-growth-law.md compares "
-                  "the laws.)"]
     if epithelium:
         lines += ["", "## Against real epithelia (the 2014 paper's checks)", "",
                   "Polygon classes: the number of cells each interior living cell touches in the last frame "
@@ -555,8 +567,9 @@ def write(rows, size, output, cycles, epithelium=()):
                   "| run | polygon classes of interior cells | mitotic index |", "| --- | --- | --- |"]
         lines += [f"| {name} | {text} | {index} |" for name, text, index in epithelium]
     if size == "quick":
-        lines += ["", "The paper size (`--size paper`, examples/VALIDATION-paper.md) grows 100 to 331 cells "
-                  "for 6 to 10 cycles, the regime of the paper's figures."]
+        lines += ["", "The paper size (`--size paper`, examples/VALIDATION-paper.md) starts from the paper's "
+                  "100 and 331 cells (mixture 6 cycles, friction 10, tumour 70: to a full arena), the regime of "
+                  "the paper's figures."]
     lines += ["", "## Pictures", ""]
     for claim, _, _, pic, *_ in rows:
         if pic:
