@@ -204,7 +204,8 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
      file PARAMS name1 ... nameNtypes    the same from a parameter file (Adiv; optional
                                          Adeath, Pdeath, dwell)
      plane random|long|short|angle DEG   orientation of the cut (default random)
-     gap G                               distance between the new membranes (default 0.5 um)
+     gap G                               distance between the new membranes, and from a daughter bead to
+                                         a neighbour's bead resting in a valley of the mother (default 0.5 um)
      seed S                              random seed (default 20141203)
      remove yes|no                       delete dead cells (default no) */
 FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :

@@ -48,13 +48,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   const double area = EpiCell::Ring::signed_area(ring);
   if (!(area > 0.0)) return 0;
   const Vec2 centroid = EpiCell::Ring::area_centroid(ring);
-  const auto cut = EpiCell::Ring::divide(ring, centroid, angle, gap, n);
-  if (!cut.ok) return 0;
-  for (const auto *d : {&cut.a, &cut.b}) {
-    if (static_cast<int>(d->size()) != n) std::abort();
-    for (const Vec2 &p : *d)
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) std::abort();
-    if (!(EpiCell::Ring::signed_area(*d) > 0.0) || !EpiCell::Ring::is_simple(*d)) std::abort();
+  // without and with the daughters moved out of the mother's valleys (contact = gap)
+  for (const double contact : {0.0, gap}) {
+    const auto cut = EpiCell::Ring::divide(ring, centroid, angle, gap, n, contact);
+    if (!cut.ok) continue;
+    for (const auto *d : {&cut.a, &cut.b}) {
+      if (static_cast<int>(d->size()) != n) std::abort();
+      for (const Vec2 &p : *d)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) std::abort();
+      if (!(EpiCell::Ring::signed_area(*d) > 0.0) || !EpiCell::Ring::is_simple(*d)) std::abort();
+    }
   }
   return 0;
 }

@@ -57,6 +57,14 @@ def plugin_and_lmp():
     return out[0], out[1]
 
 
+def write_csv(rows, path):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    print(f"wrote {path}")
+
+
 def cycle(lmp, plugin, kind, law, gamma, steps):
     with tempfile.TemporaryDirectory() as tmp:
         mol = ROOT / "examples" / "single-cell" / f"{kind}.mol"
@@ -87,11 +95,7 @@ def main():
                 rows.append({"law": name, "cell": kind, "gamma_m": g, "cycle_us": t})
                 print(f"{name:22s} {kind:5s} gamma_m={g:5.0f} ug/s: first division after "
                       f"{t:8.1f} us")
-    with open(a.out, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    print(f"wrote {a.out}")
+    write_csv(rows, a.out)
 
 
 if __name__ == "__main__":

@@ -14,7 +14,6 @@ time ln 2 / slope is the scenes' division cycle (examples/README.md). Time in th
 is viscous, so the cycle should be proportional to gamma_m: the script prints the ratio.
 """
 import argparse
-import csv
 import subprocess
 import sys
 import tempfile
@@ -22,18 +21,14 @@ from pathlib import Path
 
 import numpy as np
 
+from division_cycle import plugin_and_lmp, write_csv
+
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
 from epicell2d import dumps  # noqa: E402
 
 BASE_US = 150.0      # run length at gamma_m = 100 (the mixture's first two doublings)
 FIRST_US = 15.0      # the starting cells' synchronous first division at gamma_m = 100
-
-
-def plugin_and_lmp():
-    out = subprocess.run(["bash", str(ROOT / "tools/setup/plugin.sh")], capture_output=True,
-                         text=True, check=True).stdout.split()
-    return out[0], out[1]
 
 
 def doubling(lmp, plugin, size, gamma, ranks):
@@ -73,11 +68,7 @@ def main():
                      "soft_end": last, "end_us": end})
         print(f"mixture {a.size}, gamma_m = {gamma:5.0f} ug/s: soft cells {first} -> {last} in {end:.0f} us, "
               f"doubling time {t2:6.1f} us ({t2 / gamma:.3f} us per ug/s)")
-    with open(a.out, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    print(f"wrote {a.out}")
+    write_csv(rows, a.out)
 
 
 if __name__ == "__main__":

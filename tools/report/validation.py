@@ -283,7 +283,7 @@ CLAIMS = {
                "Tumour: matrix cells at the boundary compressed (negative strain), tumour cells there elongated (Fig. 7)",
                "Tumour: cells at the interface oriented perpendicular to it, the order persisting a few rows in "
                "(Bischofs-Schwarz)",
-               "Tumour: the largest contact forces lie along the tumour boundary (Fig. 6)"],
+               "Tumour: contact forces lowest far from the tumour, elevated inside, largest along its boundary (Fig. 6)"],
 }
 DEATH = "Death: cells die where stiff cells are overrun (Fig. 2b)"
 RUNS = {"mixture": ["."], "friction": ["mu0", "mu200", "soft-only"], "tumour": ["mu0", "mu200"]}
@@ -514,12 +514,24 @@ def tumour_rows(folders, t0, t200):
         rows.append((CLAIMS["tumour"][2], "no orientation table (mu0-orientation.csv)",
                      verdict(False, measurable=False), ""))
 
+    # the paper: "contact forces are lowest far from the tumour, slightly elevated inside,
+    # while largest forces are scattered along the tumor boundary" (the per-cell force map)
     ft = class_forces(t0)
+    alive = t0["alive"] > 0
+    f = t0["fmean"]
+    top = alive & (f >= np.percentile(f[alive], 90)) if alive.any() else alive
+    interface = at | sat
+    enriched = float(np.mean(interface[top])) if top.any() else float("nan")
+    share = float(np.mean(interface[alive])) if alive.any() else float("nan")
+    far, inside = median_of(f, away), median_of(f, saway)
     rows.append((CLAIMS["tumour"][3],
-                 f"mean |F_ab|: stiff-soft {ft['stiff-soft'][0]:.1f} nN (n={ft['stiff-soft'][1]}), stiff-stiff "
-                 f"{ft['stiff-stiff'][0]:.1f} (n={ft['stiff-stiff'][1]}), soft-soft {ft['soft-soft'][0]:.1f} "
-                 f"(n={ft['soft-soft'][1]})",
-                 verdict(ft["stiff-soft"][0] > max(ft["stiff-stiff"][0], ft["soft-soft"][0])),
+                 f"per-cell mean contact force (median): matrix far from the tumour {far:.0f} nN, tumour inside "
+                 f"{inside:.0f}, at the boundary stiff {median_of(f, at):.0f} and soft {median_of(f, sat):.0f}; "
+                 f"the top 10% of cells by force ({int(top.sum())}): {100 * enriched:.0f}% at the boundary, "
+                 f"which holds {100 * share:.0f}% of the living cells; mean |F_ab|: stiff-soft "
+                 f"{ft['stiff-soft'][0]:.1f} nN (n={ft['stiff-soft'][1]}), stiff-stiff {ft['stiff-stiff'][0]:.1f} "
+                 f"(n={ft['stiff-stiff'][1]}), soft-soft {ft['soft-soft'][0]:.1f} (n={ft['soft-soft'][1]})",
+                 verdict(far < inside and enriched > 1.5 * share, far < inside or enriched > 1.5 * share),
                  picture(tu / "mu0", "mu0-force.png"),
                  f"A stiff-soft contact carries what the stiff side's weaker contact pressure allows: median contact "
                  f"pressure of stiff cells at the interface {median_of(t0['cp'], at):.0f}, of soft cells there "
