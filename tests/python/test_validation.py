@@ -161,3 +161,10 @@ def test_the_tail_verdict_needs_a_heavy_mixture_tail_and_a_clearly_lighter_one_t
     assert validation.tail_verdict(0.056, 0.056, 3000, 3000) == "partly"       # heavy, not lighter
     assert validation.tail_verdict(0.0061, 0.0060, 14000, 16000) == "not reproduced"   # no tail at all
     assert validation.tail_verdict(0.03, 0.01, 14000, 16000) == "partly"      # lighter, not heavy
+
+
+def test_the_boundary_force_verdict_needs_low_forces_far_away_and_the_top_cells_at_the_boundary():
+    assert validation.boundary_force_verdict(240, 439, 0.69, 0.27) == "reproduced"
+    assert validation.boundary_force_verdict(240, 439, 0.30, 0.27) == "partly"    # top cells spread evenly
+    assert validation.boundary_force_verdict(500, 439, 0.69, 0.27) == "partly"    # far cells not the lowest
+    assert validation.boundary_force_verdict(500, 439, 0.20, 0.27) == "not reproduced"

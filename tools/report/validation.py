@@ -102,6 +102,15 @@ def tail_excess(force):
     return float(np.mean(force > force.mean() + 2 * force.std())) if len(force) else float("nan")
 
 
+def boundary_force_verdict(far, inside, enriched, share):
+    """Lowest forces far from the tumour (median per-cell force of matrix cells away from it
+    below that of tumour cells inside) and the largest at its boundary (the top 10% of cells
+    by force 1.5 times more often at the boundary than the boundary's share of cells): both
+    reproduced, one partly."""
+    low, high = far < inside, enriched > 1.5 * share
+    return verdict(low and high, low or high)
+
+
 def tail_verdict(e_mix, e_one, n_mix, n_one):
     """The mixture's tail is exponential (a share beyond mean + 2 sd above 3.5%, between the
     Gaussian's 2.3% and the exponential's 5%) and the one-type tissue's clearly lighter (by
@@ -531,7 +540,7 @@ def tumour_rows(folders, t0, t200):
                  f"which holds {100 * share:.0f}% of the living cells; mean |F_ab|: stiff-soft "
                  f"{ft['stiff-soft'][0]:.1f} nN (n={ft['stiff-soft'][1]}), stiff-stiff {ft['stiff-stiff'][0]:.1f} "
                  f"(n={ft['stiff-stiff'][1]}), soft-soft {ft['soft-soft'][0]:.1f} (n={ft['soft-soft'][1]})",
-                 verdict(far < inside and enriched > 1.5 * share, far < inside or enriched > 1.5 * share),
+                 boundary_force_verdict(far, inside, enriched, share),
                  picture(tu / "mu0", "mu0-force.png"),
                  f"A stiff-soft contact carries what the stiff side's weaker contact pressure allows: median contact "
                  f"pressure of stiff cells at the interface {median_of(t0['cp'], at):.0f}, of soft cells there "
