@@ -163,9 +163,11 @@ struct Division {
 // of its beads. Evenly spaced daughter beads on the mother's straight edges
 // would sit up to c - sqrt(c^2 - s^2/4) inside its reach (0.06 um, 600 nN per
 // bead at kR = 1e4 for a spacing s = 0.47 um): each daughter bead closer than
-// `contact` to a valley point moves straight away from it to that distance, so
-// daughters are born touching their neighbours as the mother did, not pressed
-// into them. With contact = 0 the daughters lie on the mother's outline.
+// `contact` to a valley point moves straight away from it to that distance
+// (but never to within gap/2 of the cut line: the new membranes stay `gap`
+// apart), so daughters are born touching their neighbours as the mother did,
+// not pressed into them. With contact = 0 the daughters lie on the mother's
+// outline.
 //
 // ok is false, and a and b must then be ignored, when: the ring has fewer
 // than 3 points or is not counter-clockwise, n < 3, gap < 0, `through` is not
