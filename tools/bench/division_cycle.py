@@ -6,8 +6,9 @@ table, writes a CSV), not a test:
 
     /usr/bin/python3 tools/bench/division_cycle.py [--out examples/charts/division_cycle.csv]
 
-Laws: constant P = 100 nN/um (the default: identical pressure), and the ramp from 0 at
-0.025 nN/um/us (the first reading of the model). Under the ramp the cycle is set by the
+Laws: constant P = 100 nN/um (the default: identical pressure; also at P = 90 and 150, the
+law's one parameter), and the ramp from 0 at 0.025 nN/um/us (the first reading of the
+model). Under the ramp the cycle is set by the
 rate (the cell follows the quasi-static Laplace law); under a constant pressure above the
 soft ring's critical 82.7 nN/um it is set by gamma_m alone (no equilibrium to slow it)."""
 import argparse
@@ -48,7 +49,8 @@ run {steps}
 print "CYCLE $(step*dt) $(f_div[3])"
 """
 
-LAWS = {"constant P=100": "type * 100.0", "ramp 0->100 at 0.025": "law ramp type * 0.0 100.0 0.025"}
+LAWS = {"constant P=100": "type * 100.0", "constant P=90": "type * 90.0", "constant P=150": "type * 150.0",
+        "ramp 0->100 at 0.025": "law ramp type * 0.0 100.0 0.025"}
 
 
 def plugin_and_lmp():
@@ -87,7 +89,7 @@ def main():
     lmp, plugin = plugin_and_lmp()
     rows = []
     for name, law in LAWS.items():
-        gammas = [50.0, 100.0, 200.0] if name.startswith("constant") else [100.0]
+        gammas = [50.0, 100.0, 200.0] if name == "constant P=100" else [100.0]
         steps = 200000 if name.startswith("constant") else 1000000
         for kind in ("soft", "stiff"):
             for g in gammas:
