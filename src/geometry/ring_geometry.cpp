@@ -218,20 +218,19 @@ std::vector<Vec2> valley_points(const std::vector<Vec2> &ring, double contact) {
 }
 
 // A daughter resampled from its outline (inherited arc closed by the new
-// membrane), each bead then moved straight away from any valley point of the
-// `mother` it is closer to than `contact`, to that distance: a neighbour's
+// membrane), each bead then moved straight away from any of the mother's
+// `valleys` (valley_points) it is closer to than `contact`, to that distance: a neighbour's
 // bead resting against the mother is then no closer to a daughter bead than it
 // was to the mother's own; a bead that would come within h of the cut line
 // (`side` +1: left of direction d through `through`, -1: right) is put back at
 // h, so the two new membranes stay 2h = gap apart.
 std::vector<Vec2> resample_daughter(const std::vector<Vec2> &outline, int n,
                                     double contact,
-                                    const std::vector<Vec2> &mother,
+                                    const std::vector<Vec2> &valleys,
                                     Vec2 through, Vec2 d, double side,
                                     double h) {
   std::vector<Vec2> pts = resample(outline, n);
   if (!(contact > 0.0)) return pts;
-  const std::vector<Vec2> valleys = valley_points(mother, contact);
   const Vec2 normal{-side * d.y, side * d.x};  // from the cut line into this daughter
   for (Vec2 &x : pts) {
     for (int pass = 0; pass < 3; ++pass) {  // a bead between two valleys: both
@@ -358,16 +357,17 @@ Division divide(const std::vector<Vec2> &ring, Vec2 through, double angle,
   };
 
   const double h = 0.5 * gap;
+  const std::vector<Vec2> valleys = valley_points(ring, contact);
   std::vector<Vec2> pts, outline;
   std::vector<double> level;
 
   arc(ahead, x_ahead, behind, x_behind, 1.0, pts, level);
   if (!trim_arc(pts, level, h, outline)) return out;
-  out.a = resample_daughter(outline, n, contact, ring, through, d, 1.0, h);
+  out.a = resample_daughter(outline, n, contact, valleys, through, d, 1.0, h);
 
   arc(behind, x_behind, ahead, x_ahead, -1.0, pts, level);
   if (!trim_arc(pts, level, h, outline)) return out;
-  out.b = resample_daughter(outline, n, contact, ring, through, d, -1.0, h);
+  out.b = resample_daughter(outline, n, contact, valleys, through, d, -1.0, h);
 
   out.ok = signed_area(out.a) > 0.0 && signed_area(out.b) > 0.0 &&
            is_simple(out.a) && is_simple(out.b);
