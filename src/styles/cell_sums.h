@@ -5,6 +5,7 @@
 #ifndef EPICELL_CELL_SUMS_H
 #define EPICELL_CELL_SUMS_H
 
+#include "geometry/ring_geometry.h"
 #include "lmptype.h"
 #include "pointers.h"
 
@@ -31,6 +32,12 @@ struct CellTotals {
   double ixy() const { return sxy - area * cx() * cy(); }
   double pressure() const { return pressure_sum / beads; }
   double mean_strain() const { return strain_sum / beads; }
+  // principal axes and aspect ratio (a ring turned inside out has negative area and moments)
+  Ring::Shape shape() const
+  {
+    const double s = area < 0.0 ? -1.0 : 1.0;
+    return Ring::shape({s * ixx(), s * iyy(), s * ixy()}, s * area);
+  }
 };
 
 using CellMap = std::unordered_map<LAMMPS_NS::tagint, CellTotals>;

@@ -133,9 +133,7 @@ void ComputeEpiCellCell::evaluate()
     domain->remap(wrapped);
     r[X] = wrapped[0];
     r[Y] = wrapped[1];
-    // a ring turned inside out has a negative area and so negative moments
-    const double s = t.area < 0.0 ? -1.0 : 1.0;
-    const auto shape = EpiCell::Ring::shape({s * t.ixx(), s * t.iyy(), s * t.ixy()}, s * t.area);
+    const auto shape = t.shape();
     r[ANGLE] = shape.angle;
     r[ASPECT] = shape.aspect;
     r[STRAIN] = t.mean_strain();

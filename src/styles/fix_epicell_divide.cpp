@@ -202,7 +202,9 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
 /* fix ID group epicell/divide N pressure PFIX keyword values ...
      type T Adiv Adeath Pdeath dwell     per type; Adeath 0 / Pdeath 0 turn a death rule off
      file PARAMS name1 ... nameNtypes    the same from a parameter file (Adiv; optional
-                                         Adeath, Pdeath, dwell)
+                                         Adeath, Pdeath, dwell, Xdeath)
+     aspect T X                          per type: death when the aspect ratio stays above X
+                                         for the dwell time (default 0 = off)
      plane random|long|short|angle DEG   orientation of the cut (default random)
      gap G                               distance between the new membranes, and from a daughter bead to
                                          a neighbour's bead resting in a valley of the mother (default 0.5 um)
@@ -224,6 +226,7 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
   adiv.assign(ntypes + 1, 0.0);
   adeath.assign(ntypes + 1, 0.0);
   pdeath.assign(ntypes + 1, 0.0);
+  xdeath.assign(ntypes + 1, 0.0);
   dwell.assign(ntypes + 1, 0.0);
   typeset.assign(ntypes + 1, 0);
   settings = {RANDOM, 0.0, 0.5, 20141203};
@@ -250,7 +253,14 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
           [this](int t, const EpiCell::ParamFile &params, const std::string &name) {
             parse_type(t, t, params.cell(name, "Adiv"), params.cell_or(name, "Adeath", 0.0),
                        params.cell_or(name, "Pdeath", 0.0), params.cell_or(name, "dwell", 0.0));
+            parse_aspect(t, t, params.cell_or(name, "Xdeath", 0.0));
           });
+    } else if (key == "aspect") {
+      if (iarg + 3 > narg) error->all(FLERR, "{}: expected 'aspect T X' (X = 0: off)", cmd);
+      int ilo, ihi;
+      utils::bounds(FLERR, arg[iarg + 1], 1, ntypes, ilo, ihi, error);
+      parse_aspect(ilo, ihi, utils::numeric(FLERR, arg[iarg + 2], false, lmp));
+      iarg += 3;
     } else if (key == "plane") {
       if (iarg + 2 > narg) error->all(FLERR, "{}: 'plane' needs random, long, short or angle", cmd);
       const std::string p = arg[iarg + 1];
@@ -327,6 +337,14 @@ void FixEpiCellDivide::parse_type(int ilo, int ihi, double a_div, double a_death
     dwell[t] = t_dwell;
     typeset[t] = 1;
   }
+}
+
+void FixEpiCellDivide::parse_aspect(int ilo, int ihi, double x_death)
+{
+  if (x_death != 0.0 && !(x_death > 1.0))
+    error->all(FLERR, "{}: aspect: the death aspect ratio must be > 1 (or 0 = off; got {}); "
+               "a circle has aspect ratio 1", cmd, x_death);
+  for (int t = ilo; t <= ihi; t++) xdeath[t] = x_death;
 }
 
 bool FixEpiCellDivide::any_pressure_death() const
@@ -409,9 +427,11 @@ void FixEpiCellDivide::check_cells()
     if (!alive[cell]) continue;
     const int t = c.type;
     bool dies = adeath[t] > 0.0 && c.area < adeath[t];
-    if (pdeath[t] > 0.0) {
-      const double stressed = contact[cell][0] / c.perimeter > pdeath[t];
-
+    if (pdeath[t] > 0.0 || xdeath[t] > 0.0) {
+      // one dwell clock: the time the cell has been stressed by either measure
+      const bool pressed = pdeath[t] > 0.0 && contact[cell][0] / c.perimeter > pdeath[t];
+      const bool deformed = xdeath[t] > 0.0 && c.shape().aspect > xdeath[t];
+      const bool stressed = pressed || deformed;
       const double d = stressed ? cell_dwell[cell] + interval : 0.0;
       new_dwell[cell] = d;
       if (stressed && d >= dwell[t]) dies = true;

@@ -5,7 +5,8 @@
    division inserts N beads and N bonds. Daughter A keeps the mother's tags and molecule
    ID; daughter B gets N new tags and a new molecule ID, numbered deterministically in
    the order of the mothers' IDs. A cell dies when its area falls below A_death, or when
-   the contact force on it per unit perimeter stays above P_death for a dwell time: it
+   the contact force on it per unit perimeter stays above P_death, or its aspect ratio
+   above X_death, for a dwell time: it
    loses its pressure, stops growing and collapses (or is removed, `remove yes`).
    The work and messages of a division step grow with the cells that divide or straddle
    processor boundaries, not with the size of the tissue. */
@@ -61,7 +62,7 @@ class FixEpiCellDivide : public FixEpiCellState {
   void set_global_state(const std::vector<double> &) override;
 
  private:
-  std::vector<double> adiv, adeath, pdeath, dwell;
+  std::vector<double> adiv, adeath, pdeath, xdeath, dwell;
   std::vector<int> typeset;
   Settings settings;
   int remove_dead;
@@ -76,6 +77,7 @@ class FixEpiCellDivide : public FixEpiCellState {
   std::vector<double> vector_values;
 
   void parse_type(int ilo, int ihi, double a_div, double a_death, double p_death, double t_dwell);
+  void parse_aspect(int ilo, int ihi, double x_death);
   void check_cells();
   void kill(const std::vector<tagint> &cells);
   void remove_cells(const std::vector<tagint> &cells);

@@ -260,3 +260,37 @@ TEST(Divide, ContactPressureAboveThresholdForTheDwellTimeKills)
     }
   }
 }
+
+// A soft cell flattened between two walls (aspect ratio well above 2, area above any
+// A_death): the shape rule kills it only when its threshold is below the cell's aspect
+// ratio and it has stayed above it for the dwell time.
+TEST(Divide, AnElongatedCellDiesByTheShapeRuleAfterTheDwellTime)
+{
+  struct Case {
+    double x_death, dwell;
+    bool dies;
+  };
+  for (const Case c : {Case{2.0, 10.0, true}, Case{2.0, 1.0e4, false}, Case{50.0, 10.0, false}}) {
+    LammpsSession s;
+    tissue_box(s, 30.0, false);
+    add_cell(s, 2, 0.0, 0.0);
+    s.cmd("fix p all epicell/pressure type * 20");
+    s.cmd("fix div all epicell/divide 100 pressure p type * 1000 0 0 " + std::to_string(c.dwell) +
+          " aspect * " + std::to_string(c.x_death));
+    s.cmd("variable wall equal 6.0-3.5*ramp(0,1)");
+    s.cmd("variable wall_lo equal -v_wall");
+    s.cmd("fix walls all wall/harmonic xlo v_wall_lo 1.0e4 0.0 0.5 xhi v_wall 1.0e4 0.0 0.5 units box");
+    dynamics(s);
+    s.cmd("run 40000 post no");
+    const auto r = rings(s);
+    const auto shape = EpiCell::Ring::shape(r.at(1));
+    if (c.dies) {
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 4), 1.0) << "X " << c.x_death << " dwell " << c.dwell;
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 2), 1.0);
+    } else {
+      EXPECT_DOUBLE_EQ(s.fix_value("div", 4), 0.0) << "X " << c.x_death << " dwell " << c.dwell;
+      EXPECT_GT(shape.aspect, 2.0) << "the walls flattened the living cell";
+      EXPECT_GT(EpiCell::Ring::signed_area(r.at(1)), 40.0);
+    }
+  }
+}

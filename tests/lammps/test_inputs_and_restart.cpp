@@ -115,6 +115,9 @@ TEST(Inputs, BadInputGivesErrorsThatNameCommandArgumentAndRemedy)
   expect_error(s, "fix p all epicell/pressure type 1 -5", "pressure must be >= 0");
   expect_error(s, "fix p all epicell/pressure type 1 1e400", "finite");
   expect_error(s, "fix p all epicell/pressure law sometimes type 1 5", "unknown growth law");
+  expect_error(s, "fix d all epicell/divide 100 pressure p type * 100 0 0 0 aspect * 0.5",
+               "aspect ratio must be > 1");
+  expect_error(s, "fix d all epicell/divide 100 pressure p aspect 1", "'aspect T X'");
   s.cmd("pair_style epicell/contact");
   expect_error(s, "pair_coeff 1 1 1e4 0.5 100 0.4 0", "rA > rR");
   expect_error(s, "pair_coeff 1 1 1e4 0.5 100 0.75 -3", "mu must be >= 0");
