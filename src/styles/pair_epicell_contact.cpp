@@ -262,8 +262,35 @@ void PairEpiCellContact::set_pair(int i, int j, double kr, double rr, double ka,
   setflag[i][j] = 1;
 }
 
+/* As pair_style eam does with its potential files: the file form sets the mass of each
+   named atom type, the bead mass = the cell's `mass` / its `beads` (a later `mass` command
+   overrides it). Types whose cell has no `mass` key keep their mass. */
+void PairEpiCellContact::set_masses_from_file(const EpiCell::ParamFile &params,
+                                              const std::vector<std::string> &names)
+{
+  if (!atom->mass) return;    // per-atom masses (atom_style sphere ...): nothing per type
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (names[i] == "NULL" || !params.cell_has(names[i], "mass")) continue;
+    double cell_mass = 0.0, beads = 0.0;
+    try {
+      cell_mass = params.cell(names[i], "mass");
+      beads = params.cell(names[i], "beads");
+    } catch (EpiCell::ParamError &e) {
+      error->all(FLERR, "{}: {} (the bead mass is the cell's mass / beads)", coeff_cmd, e.what());
+    }
+    if (!(cell_mass > 0.0) || !(beads >= 3.0))
+      error->all(FLERR, "{}: cell '{}' needs mass > 0 and beads >= 3 for the bead mass (got {} "
+                 "and {})", coeff_cmd, names[i], cell_mass, beads);
+    atom->set_mass(FLERR, i, cell_mass / beads);
+    if (comm->me == 0)
+      utils::logmesg(lmp, "{}: atom type {} ({}): bead mass {} / {} = {:.10g} pg\n", coeff_cmd,
+                     i, names[i], cell_mass, beads, cell_mass / beads);
+  }
+}
+
 /* pair_coeff I J kR rR kA rA mu
-   pair_coeff * * file <params> <cell-type name per atom type> */
+   pair_coeff * * file <params> <cell-type name per atom type> [overrides]: also the bead
+   masses (set_masses_from_file) */
 void PairEpiCellContact::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -309,6 +336,7 @@ void PairEpiCellContact::coeff(int narg, char **arg)
           error->all(FLERR, "{}: {}", coeff_cmd, e.what());
         }
       }
+    set_masses_from_file(params, names);
     return;
   }
 

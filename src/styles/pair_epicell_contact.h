@@ -20,9 +20,12 @@ PairStyle(epicell/contact,PairEpiCellContact);
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace EpiCell {
+class ParamFile;
 class RingTopology;
 }
 
@@ -118,6 +121,7 @@ class PairEpiCellContact : public Pair {
 
   void allocate();
   void set_pair(int i, int j, double kr, double rr, double ka, double ra, double mu_one);
+  void set_masses_from_file(const EpiCell::ParamFile &params, const std::vector<std::string> &names);
   void compute_tangents();
 };
 

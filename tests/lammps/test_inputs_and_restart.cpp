@@ -15,6 +15,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <map>
 
 using namespace EpiCell::Test;
@@ -84,6 +86,63 @@ TEST(Inputs, ParameterFileSetsBondPairAndPressureCoefficients)
   s.cmd("run 200 post no");
   EXPECT_NEAR(s.fix_value("p", 2), 0.025, 1e-12);
   EXPECT_DOUBLE_EQ(s.fix_value("p", 1), 2.0);
+}
+
+// The parameter file is the one source of the model's values: each value changed in a copy
+// of the file reaches the run through the file forms (no number of the model in the input).
+TEST(Inputs, AValueChangedInACopyOfTheParameterFileReachesTheRun)
+{
+  std::ifstream in(params);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string changed = text.str();
+  const auto replace = [&](const std::string &from, const std::string &to) {
+    const auto at = changed.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    changed.replace(at, from.size(), to);
+  };
+  replace("cell stiff K       4000.0", "cell stiff K       3000.0");
+  replace("cell stiff mass    1000.0", "cell stiff mass    2000.0");
+  replace("cell soft  P       100.0", "cell soft  P       80.0");
+  replace("pair stiff soft  mu  0.0", "pair stiff soft  mu  50.0");
+  const std::string copy = ::testing::TempDir() + "epicell2d-changed.params";
+  std::ofstream(copy) << changed;
+
+  for (const auto &file : {params, copy}) {
+    const bool edited = file == copy;
+    LammpsSession s;
+    s.cmds(box_commands(30.0, 2, false));
+    add_cell(s, 1, -5.0, 0.0);
+    add_cell(s, 2, 5.0, 0.0);
+    s.cmd("comm_modify vel yes");
+    s.cmd("mass * 1.0");    // overwritten by the file form, as pair_style eam does
+    s.cmd("bond_coeff * file " + file + " stiff soft");
+    s.cmd("pair_style epicell/contact");
+    s.cmd("pair_coeff * * file " + file + " stiff soft");
+    s.cmd("fix p all epicell/pressure file " + file + " stiff soft");
+    s.cmd("run 0 post no");
+    auto *atom = s.lmp()->atom;
+    EXPECT_DOUBLE_EQ(atom->mass[1], (edited ? 2000.0 : 1000.0) / 76);
+    EXPECT_DOUBLE_EQ(atom->mass[2], 1000.0 / 76);
+    EXPECT_DOUBLE_EQ(extract1(s, "k", 1), edited ? 3000.0 : 4000.0);
+    EXPECT_DOUBLE_EQ(extract1(s, "k", 2), 1000.0);
+    EXPECT_DOUBLE_EQ(extract2(s, "mu", 1, 2), edited ? 50.0 : 0.0);
+    EXPECT_DOUBLE_EQ(extract2(s, "mu", 1, 1), 0.0);
+    // law constant: the mean over the two cells of 100 (stiff) and 100 or 80 (soft)
+    EXPECT_DOUBLE_EQ(s.fix_value("p", 2), edited ? 90.0 : 100.0);
+    // and the run feels it: one step from rest, a bead's velocity is F dt / m
+    s.cmd("fix nve all nve");
+    s.cmd("run 1 post no");
+    double f_over_v = 0.0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->type[i] == 1 && std::hypot(atom->v[i][0], atom->v[i][1]) > 0.0) {
+        f_over_v = std::hypot(atom->f[i][0], atom->f[i][1]) /
+                   std::hypot(atom->v[i][0], atom->v[i][1]);
+        break;
+      }
+    // velocity Verlet from rest: v = (f0 + f1) dt / 2m, f1 ~ f0: m ~ |f| dt / |v|
+    EXPECT_NEAR(f_over_v * 0.005, atom->mass[1], 0.02 * atom->mass[1]);
+  }
 }
 
 TEST(Inputs, MembraneModulusIsKTimesRestLength)
