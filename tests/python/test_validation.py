@@ -168,3 +168,10 @@ def test_the_boundary_force_verdict_needs_low_forces_far_away_and_the_top_cells_
     assert validation.boundary_force_verdict(240, 439, 0.30, 0.27) == "partly"    # top cells spread evenly
     assert validation.boundary_force_verdict(500, 439, 0.69, 0.27) == "partly"    # far cells not the lowest
     assert validation.boundary_force_verdict(500, 439, 0.20, 0.27) == "not reproduced"
+
+
+def test_the_tail_reason_places_the_share_between_the_gaussian_and_the_exponential():
+    assert "more sharply than a Gaussian" in validation.tail_shape(0.015)
+    assert "nearer the Gaussian" in validation.tail_shape(0.034)
+    assert "nearer the exponential" in validation.tail_shape(0.045)
+    assert "exponential's 5% or more" in validation.tail_shape(0.06)

@@ -120,13 +120,21 @@ def tail_verdict(e_mix, e_one, n_mix, n_one):
     return verdict(heavy and lighter, heavy or lighter)
 
 
+def tail_shape(share):
+    """Words for a share of contacts beyond mean + 2 sd against the two references."""
+    if share < 0.023:
+        return "fewer than a Gaussian's 2.3%: it ends more sharply than a Gaussian"
+    if share <= 0.035:
+        return "between a Gaussian's 2.3% and an exponential's 5%, nearer the Gaussian"
+    if share < 0.05:
+        return "between a Gaussian's 2.3% and an exponential's 5%, nearer the exponential"
+    return "as many as an exponential's 5% or more"
+
+
 def tail_reason(run, e_mix, e_one):
-    if e_mix <= 0.035:
-        what = (f"The mixture has no exponential tail: {100 * e_mix:.1f}% of its contacts lie beyond mean + 2 sd, "
-                "less than a Gaussian's 2.3%, so its distribution ends more sharply than a Gaussian")
-    else:
-        what = (f"The mixture's tail is heavy ({100 * e_mix:.1f}%), the one-type tissue's "
-                f"{'as heavy' if e_one >= e_mix else 'lighter'} ({100 * e_one:.1f}%)")
+    what = (f"Beyond mean + 2 sd lie {100 * e_mix:.1f}% of the mixture's contacts, {tail_shape(e_mix)}; "
+            f"{100 * e_one:.1f}% of the one-type tissue's, "
+            f"{'as many or more' if e_one >= e_mix else 'fewer'}")
     return (what + ". At one pressure for all a contact carries about the pressure times its length (" +
             force_scale(run) + "; F_ab and contact length correlate, r = "
             f"{np.corrcoef(run['fmag'], run['length'])[0, 1]:.2f}): the contact lengths of a confluent tissue, "
