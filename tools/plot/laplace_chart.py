@@ -7,17 +7,19 @@ from pathlib import Path
 import numpy as np
 
 
-
 def read_thermo(path):
-    """Columns of the last thermo table of a LAMMPS log, by header name."""
+    """Columns of the last thermo table of a LAMMPS log, by header name (up to its "Loop
+    time" line; messages inside the table, such as fix halt's, are skipped)."""
     lines = Path(path).read_text().splitlines()
     start = max(i for i, line in enumerate(lines) if line.split()[:1] == ["Step"])
     rows = []
     for line in lines[start + 1:]:
+        if line.startswith("Loop time"):
+            break
         try:
             rows.append([float(v) for v in line.split()])
         except ValueError:
-            break
+            continue
     data = np.array([r for r in rows if len(r) == len(lines[start].split())])
     return {name: data[:, k] for k, name in enumerate(lines[start].split())}
 
