@@ -2,26 +2,13 @@
 """Area against pressure of isolated cells (examples/single-cell) next to the discrete
 Laplace law A(P) of a ring of N harmonic springs, and the relative deviation."""
 import argparse
+import sys
 from pathlib import Path
 
 import numpy as np
 
-
-def read_thermo(path):
-    """Columns of the last thermo table of a LAMMPS log, by header name (up to its "Loop
-    time" line; messages inside the table, such as fix halt's, are skipped)."""
-    lines = Path(path).read_text().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.split()[:1] == ["Step"])
-    rows = []
-    for line in lines[start + 1:]:
-        if line.startswith("Loop time"):
-            break
-        try:
-            rows.append([float(v) for v in line.split()])
-        except ValueError:
-            continue
-    data = np.array([r for r in rows if len(r) == len(lines[start].split())])
-    return {name: data[:, k] for k, name in enumerate(lines[start].split())}
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from epicell2d import dumps  # noqa: E402
 
 
 def laplace_area(pressure, K, l0, n):
@@ -52,7 +39,7 @@ def main(argv=None):
     for k, spec in enumerate(args.logs):
         kind, path = spec.split("=", 1)
         K = args.K[k] if args.K else {"stiff": 4000.0, "soft": 1000.0}[kind]
-        thermo = read_thermo(path)
+        thermo = dumps.read_log(path)[-1]
         p, area = thermo["f_p[2]"], thermo["f_p[4]"]
         theory = laplace_area(p, K, l0, args.beads)
         colour = {"stiff": "tab:red", "soft": "tab:blue"}.get(kind, None)
