@@ -18,6 +18,7 @@
 using namespace LAMMPS_NS;
 
 static const char cmd[] = "bond_coeff for bond style epicell/membrane";
+static const char style[] = "bond style epicell/membrane";
 
 BondEpiCellMembrane::BondEpiCellMembrane(LAMMPS *lmp) : Bond(lmp), k(nullptr), l0(nullptr), beads(nullptr)
 {
@@ -82,9 +83,9 @@ void BondEpiCellMembrane::blow_up(int i1, int i2, int type, double r)
                     fmt::format("{}: the bond between atoms {} and {} (cell {}) is {:.4g} um "
                                 "long, {:.3g} times its rest length {:.4g} um, at step {}: the "
                                 "simulation is blowing up. Reduce the time step (now {} us; "
-                                "examples/charts/timestep.png shows where it fails) or the "
+                                "examples/charts/stability.png shows where it fails) or the "
                                 "pressure or contact stiffness",
-                                cmd, atom->tag[i1], atom->tag[i2], atom->molecule[i1], r,
+                                style, atom->tag[i1], atom->tag[i2], atom->molecule[i1], r,
                                 r / l0[type], l0[type], update->ntimestep, update->dt));
 }
 

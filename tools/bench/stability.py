@@ -1,0 +1,210 @@
+#!/usr/bin/env python3
+"""The largest stable time step of the model against its stiff and dissipative
+parameters, measured by bisection and drawn over the theoretical limits. A
+benchmark-style script (prints a table, writes a CSV and a chart), not a test:
+
+    /usr/bin/python3 tools/bench/stability.py [--out examples/charts] [--span 20]
+
+The system: 7 cells (4 stiff around 3 soft, a hexagonal patch 0.5 um apart) inflated
+at the file's constant pressure for --span us (about three isolated soft division times),
+so membranes stretch and contacts press, with friction mu = 200 ug/s on. One parameter
+at a time is scaled (kR, K of both types, mu, gamma_m, P); for each value the time step
+is bisected on a log scale between 0.001 and 0.2 us. A step is stable when the run ends
+without an error (the styles stop on a non-finite position or a torn bond) and the cells'
+mean area at the end is within 2% of the one at dt = 0.001 us.
+
+Theoretical limits (velocity Verlet, bead mass m = cell mass / N):
+  membrane   the chain's fastest mode, omega = 2 sqrt(K/m): dt < 2/omega = sqrt(m/K)
+  contact    a bead pressed by z beads of a neighbour (z = 2): omega^2 = 2 z kR / m
+  combined   omega^2 = (4 K_stiff + 2 z kR) / m
+  friction   relative velocity damped at rate 2 mu / m (two beads): dt < m / mu
+  medium     velocity damped at rate gamma / m: dt < 2 m / gamma
+Integrators: fix nve + fix viscous (the scenes'), fix nve/limit + fix viscous (a
+displacement cap of 0.05 um per step: stable by construction, exact only below the cap),
+and fix langevin at zero temperature with damp = m / gamma + fix nve (the same drag).
+"""
+import argparse
+import csv
+import math
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tools" / "bench"))
+from division_cycle import plugin_and_lmp  # noqa: E402
+
+PARAMS = ROOT / "potentials" / "epicell2d.params"
+MASS = 1000.0 / 76
+BASE = {"kR": 1.0e4, "K": 1.0, "mu": 200.0, "gamma": 100.0, "P": 100.0}   # K: factor on the file's
+SCAN = {"kR": (2.5e3, 1.0e4, 4.0e4, 1.6e5), "K": (0.25, 1.0, 4.0, 16.0), "mu": (0.0, 200.0, 800.0, 3200.0),
+        "gamma": (25.0, 100.0, 400.0, 1600.0), "P": (25.0, 100.0, 200.0)}
+INTEGRATORS = {
+    "nve + viscous": "fix nve all nve\nfix medium all viscous {gamma}",
+    "nve/limit + viscous": "fix nve all nve/limit 0.05\nfix medium all viscous {gamma}",
+    "langevin T=0 + nve": "fix nve all nve\nfix medium all langevin 0.0 0.0 {damp} 4817",
+}
+
+SCRIPT = """plugin load {plugin}
+units micro
+dimension 2
+atom_style bond
+boundary f f p
+atom_modify map array
+read_data {data}
+special_bonds lj 0.0 0.0 0.0
+bond_style epicell/membrane
+bond_coeff * file {params} stiff soft
+pair_style epicell/contact self yes
+pair_coeff * * file {params} stiff soft kR {kR} mu {mu}
+comm_modify vel yes cutoff 3.0
+neighbor 0.3 bin
+fix p all epicell/pressure file {params} stiff soft
+{integrator}
+fix 2d all enforce2d
+timestep {dt}
+thermo_style custom step f_p[4]
+thermo_modify format float %.10g
+thermo {steps}
+run {steps}
+print "AREA $(f_p[4]/f_p[1])"
+"""
+
+
+def params_copy(folder, k_factor, pressure):
+    out = []
+    for line in PARAMS.read_text().splitlines():
+        w = line.split()
+        if len(w) >= 4 and w[0] == "cell" and w[2] == "K":
+            line = f"cell {w[1]} K {float(w[3]) * k_factor}"
+        elif len(w) >= 4 and w[0] == "cell" and w[2] == "P":
+            line = f"cell {w[1]} P {pressure}"
+        out.append(line)
+    path = Path(folder, "params")
+    path.write_text("\n".join(out) + "\n")
+    return path
+
+
+def mean_area(lmp, plugin, data, folder, values, dt, span, integrator):
+    params = params_copy(folder, values["K"], values["P"])
+    steps = max(1, round(span / dt))
+    fixes = INTEGRATORS[integrator].format(gamma=values["gamma"], damp=MASS / values["gamma"])
+    Path(folder, "in.stab").write_text(SCRIPT.format(
+        plugin=plugin, data=data, params=params, kR=values["kR"], mu=values["mu"], dt=dt,
+        steps=steps, integrator=fixes))
+    res = subprocess.run([lmp, "-in", "in.stab", "-screen", "none", "-log", "log"], cwd=folder,
+                         capture_output=True, text=True)
+    log = Path(folder, "log").read_text(errors="replace") if Path(folder, "log").exists() else ""
+    for line in log.splitlines():
+        if line.startswith("AREA "):
+            area = float(line.split()[1])
+            return area if res.returncode == 0 and math.isfinite(area) else None
+    return None
+
+
+def largest_stable(lmp, plugin, data, folder, values, span, integrator, iterations=7):
+    ref = mean_area(lmp, plugin, data, folder, values, 0.001, span, integrator)
+    if ref is None:
+        return None, None
+    lo, hi = math.log(0.001), math.log(0.2)
+    top = mean_area(lmp, plugin, data, folder, values, 0.2, span, integrator)
+    if top is not None and abs(top / ref - 1) < 0.02:
+        return 0.2, ref
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        a = mean_area(lmp, plugin, data, folder, values, math.exp(mid), span, integrator)
+        if a is not None and abs(a / ref - 1) < 0.02:
+            lo = mid
+        else:
+            hi = mid
+    return math.exp(lo), ref
+
+
+def theory(values):
+    k_stiff = 4000.0 * values["K"]
+    z = 2
+    out = {"membrane": math.sqrt(MASS / k_stiff),
+           "contact": 2.0 / math.sqrt(2 * z * values["kR"] / MASS),
+           "combined": 2.0 / math.sqrt((4 * k_stiff + 2 * z * values["kR"]) / MASS),
+           "medium": 2 * MASS / values["gamma"]}
+    out["friction"] = MASS / values["mu"] if values["mu"] > 0 else math.inf
+    return out
+
+
+def chart(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(SCAN), figsize=(4 * len(SCAN), 4.2), sharey=True)
+    styles = {"nve + viscous": ("o", "tab:red"), "nve/limit + viscous": ("s", "tab:green"),
+              "langevin T=0 + nve": ("^", "tab:blue")}
+    lines = {"membrane": ":", "contact": "--", "combined": "-", "friction": "-.", "medium": (0, (1, 3))}
+    for ax, name in zip(axes, SCAN):
+        pts = [r for r in rows if r["parameter"] == name]
+        xs = sorted({r["value"] for r in pts})
+        grid = np.geomspace(max(min(xs), 1e-9) if min(xs) > 0 else sorted(xs)[1] / 4, max(xs), 50)
+        for key, ls in lines.items():
+            ys = [theory(dict(BASE, **{name: g}))[key] for g in grid]
+            ax.plot(grid, ys, ls=ls, color="0.3", lw=1, label=f"theory: {key}")
+        for integ, (marker, colour) in styles.items():
+            sel = [r for r in pts if r["integrator"] == integ and r["dt_max"]]
+            x = [r["value"] if r["value"] > 0 else grid[0] for r in sel]
+            ax.plot(x, [r["dt_max"] for r in sel], marker=marker, color=colour, ls="none",
+                    label=f"measured: {integ}", ms=7, alpha=0.85)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_ylim(1e-3, 0.5)
+        ax.axhline(0.005, color="tab:red", lw=0.6, ls="--")
+        ax.set_xlabel({"kR": "kR (nN/um)", "K": "K / file K (stiff 4000, soft 1000 nN/um)",
+                       "mu": "mu (ug/s; 0 drawn at left)", "gamma": "gamma_m (ug/s per bead)",
+                       "P": "P (nN/um)"}[name])
+    axes[0].set_ylabel("largest stable time step (us); red dashes: the scenes' 0.005")
+    axes[-1].legend(fontsize=6, loc="lower left")
+    fig.suptitle("largest stable time step: measured (bisection, 7 cells, tools/bench/stability.py) "
+                 "over the theoretical limits", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", default=str(ROOT / "examples" / "charts"))
+    ap.add_argument("--span", type=float, default=20.0, help="simulated us per trial")
+    ap.add_argument("--integrators", nargs="*", default=list(INTEGRATORS))
+    a = ap.parse_args()
+    lmp, plugin = plugin_and_lmp()
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        data = Path(tmp, "cells.data")
+        subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells"), "data", "--layout",
+                        "cluster", "--count", "7", "--cluster", "3", "--box", "-40", "40", "-40", "40",
+                        "-o", str(data)], check=True, capture_output=True)
+        for name, scan in SCAN.items():
+            for value in scan:
+                values = dict(BASE, **{name: value})
+                for integ in a.integrators:
+                    dt, area = largest_stable(lmp, plugin, data, tmp, values, a.span, integ)
+                    th = theory(values)
+                    row = {"parameter": name, "value": value, "integrator": integ,
+                           "dt_max": round(dt, 5) if dt else None,
+                           "mean_area": round(area, 3) if area else None,
+                           **{f"theory_{k}": round(v, 5) for k, v in th.items()}}
+                    rows.append(row)
+                    print(f"{name:6s} {value:10g} {integ:20s} dt_max {row['dt_max']}  "
+                          f"theory: combined {th['combined']:.4f}, friction {th['friction']:.4f}, "
+                          f"medium {th['medium']:.4f}", flush=True)
+    out = Path(a.out)
+    with open(out / "stability.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    print(f"wrote {out / 'stability.csv'}")
+    chart(rows, out / "stability.png")
+
+
+if __name__ == "__main__":
+    main()
