@@ -107,3 +107,20 @@ def contact_list(centres, cutoff):
     d = np.linalg.norm(centres[:, None] - centres[None], axis=-1)
     i, j = np.nonzero(np.triu(d < cutoff, k=1))
     return i + 1, j + 1
+
+
+def gauss_exp_tail_share(f0, s, f1, fc):
+    """Mass share of the tail of the continuous Gaussian-core + exponential-tail density
+    (epicell2d.stats): the core up to fc, then exp(-(F - fc)/f1) from the core's value."""
+    from scipy import special
+    g = np.exp(-0.5 * ((fc - f0) / s) ** 2)
+    core = s * np.sqrt(2 * np.pi) * 0.5 * (1 + special.erf((fc - f0) / (s * np.sqrt(2))))
+    return g * f1 / (g * f1 + core)
+
+
+def gauss_exp_samples(rng, count, f0, s, f1, fc):
+    """``count`` forces from that density (the core's part below 0 left out)."""
+    n_tail = rng.binomial(count, gauss_exp_tail_share(f0, s, f1, fc))
+    core = rng.normal(f0, s, 3 * count + 100)
+    core = core[(core > 0) & (core < fc)][:count - n_tail]
+    return rng.permutation(np.concatenate([core, fc + rng.exponential(f1, n_tail)]))

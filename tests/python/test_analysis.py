@@ -12,17 +12,14 @@ from matplotlib import colors
 import synthetic
 from epicell2d import cells, dumps, draw, orientation, stats, tissue
 
-F0, S, F1, FC = 40.0, 10.0, 25.0, 80.0
+F0, S, F1, FC = 40.0, 10.0, 25.0, 55.0
+# the continuous density (stats module docstring): the core up to FC, 1.5 s above F0
+G_FC = np.exp(-0.5 * ((FC - F0) / S) ** 2)
+TAIL = synthetic.gauss_exp_tail_share(F0, S, F1, FC)
 
 
-def force_samples(seed, count=20000, tail=0.2):
-    """80% from N(F0, S) truncated at 0, 20% from FC + Exp(F1), with FC where
-    the Gaussian has decayed (4 standard deviations above F0)."""
-    rng = np.random.default_rng(seed)
-    n_tail = int(tail * count)
-    core = rng.normal(F0, S, 2 * count)
-    core = core[core > 0][:count - n_tail]
-    return np.concatenate([core, FC + rng.exponential(F1, n_tail)])
+def force_samples(seed, count=20000):
+    return synthetic.gauss_exp_samples(np.random.default_rng(seed), count, F0, S, F1, FC)
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
@@ -32,10 +29,10 @@ def test_fit_recovers_core_and_tail(seed):
     assert fit["s"] == pytest.approx(S, rel=0.05)
     assert fit["F1"] == pytest.approx(F1, rel=0.05)
     assert fit["crossover"] == pytest.approx(FC, rel=0.05)
-    assert fit["tail_fraction"] == pytest.approx(0.2, rel=0.05)
-    # density amplitudes: 0.8 of a normalised Gaussian, and the tail's 0.2 / F1 at FC
-    assert fit["a"] == pytest.approx(0.8 / (S * np.sqrt(2 * np.pi)), rel=0.05)
-    assert fit["b"] * np.exp(-FC / fit["F1"]) == pytest.approx(0.2 / F1, rel=0.1)
+    assert fit["tail_fraction"] == pytest.approx(TAIL, rel=0.05)
+    # density amplitudes: the tail's share over F1 at FC, and the core meets it there
+    assert fit["b"] * np.exp(-fit["crossover"] / fit["F1"]) == pytest.approx(TAIL / F1, rel=0.1)
+    assert fit["a"] * G_FC == pytest.approx(TAIL / F1, rel=0.1)
     assert fit["n"] == 20000
 
 
@@ -79,6 +76,16 @@ def test_fit_of_a_small_monotone_sample_stays_finite(seed):
     # the fitted density still describes the sample: it integrates to about one
     grid = np.linspace(fit["edges"][0], fit["edges"][-1], 20001)
     assert np.trapz(stats.gauss_exp_density(grid, fit), grid) == pytest.approx(1.0, abs=0.1)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_the_fitted_density_is_continuous_at_the_crossover(seed):
+    """No jump where the tail takes over, on a sample whose halves were fitted apart."""
+    for samples in (force_samples(seed), np.random.default_rng(seed).exponential(60.0, 3000)):
+        fit = stats.fit_gauss_exp(samples)
+        fc, eps = fit["crossover"], 1e-9 * max(fit["crossover"], 1.0)
+        below, above = stats.gauss_exp_density([fc - eps, fc + eps], fit)
+        assert above == pytest.approx(below, rel=1e-6)
 
 
 def test_fit_refuses_too_few_bins():

@@ -63,14 +63,13 @@ def data(tmp_path_factory):
         frames.append((step, {"bounds": box}, columns))
     synthetic.write_dump(where / "tissue.dump.gz", frames)
 
-    # contacts between lattice neighbours; forces 80% Gaussian core, 20% exponential tail
+    # contacts between lattice neighbours; forces from a Gaussian core (40, 10) continued by
+    # an exponential tail (25) from 55 nN
     i, j = synthetic.contact_list(centres, 1.1 * SPACING)
     local = []
     for step in (0, 100, 200):
         k = len(i)
-        tail = rng.uniform(size=k * 40) < 0.2
-        core = rng.normal(40.0, 10.0, k * 80)
-        force = np.where(tail, 80.0 + rng.exponential(25.0, k * 40), core[core > 0][:k * 40])
+        force = synthetic.gauss_exp_samples(rng, k * 40, 40.0, 10.0, 25.0, 55.0)
         # forty contact rows per pair (as if per bead pair): same cells, many forces
         local.append((step, {"bounds": box}, {"c_contact[1]": np.repeat(i, 40), "c_contact[2]": np.repeat(j, 40),
                                               "c_contact[3]": np.zeros(k * 40), "c_contact[4]": np.zeros(k * 40),
@@ -165,7 +164,7 @@ def test_forces_with_classes(data):
     table, summary = outputs(png)
     fit = summary["classes"]["all"]["fit"]
     assert fit["F0"] == pytest.approx(40, rel=0.05) and fit["s"] == pytest.approx(10, rel=0.05)
-    assert fit["F1"] == pytest.approx(25, rel=0.05) and fit["crossover"] == pytest.approx(80, rel=0.05)
+    assert fit["F1"] == pytest.approx(25, rel=0.05) and fit["crossover"] == pytest.approx(55, rel=0.05)
     assert summary["columns"] == {"cell1": "c_contact[1]", "cell2": "c_contact[2]", "force": "c_contact[5]"}
     i, j = data["contacts"]
     ti, tj = data["types"][i - 1], data["types"][j - 1]

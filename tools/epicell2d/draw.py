@@ -286,6 +286,11 @@ def plot_forces(fits, samples):
         ax.set_ylabel("P(F) (1/nN)")
         if log:
             ax.set_yscale("log")
+            # the data set the range: a steep fitted tail must not stretch it to 1e-300
+            positive = [d[d > 0] for _, d, _ in samples.values() if np.any(d > 0)]
+            if positive:
+                low = min(p.min() for p in positive)
+                ax.set_ylim(low / 10.0, 2.0 * max(p.max() for p in positive))
             ax.set_title("log scale: exponential tail is a line", fontsize="small")
         else:
             ax.set_ylim(bottom=0)

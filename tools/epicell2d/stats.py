@@ -5,7 +5,11 @@ density P(F) with a Gaussian core below a crossover Fc and an exponential
 tail above it,
 
     P(F) = a exp(-(F - F0)^2 / (2 s^2))   for F < Fc
-    P(F) = b exp(-F / F1)                 for F >= Fc.
+    P(F) = b exp(-F / F1)                 for F >= Fc,
+
+continuous at Fc: b = a exp(-(Fc - F0)^2 / (2 s^2)) exp(Fc / F1), so the fitted
+curve is one density with five parameters (a, F0, s, F1, Fc) and a kink, not a jump,
+where the tail takes over.
 
 Method (chosen to be robust to sparse tails and empty bins):
   * the histogram counts are taken as Poisson; each piece predicts the count
@@ -21,18 +25,19 @@ Method (chosen to be robust to sparse tails and empty bins):
     mode that leaves at least ``min_bins`` non-empty bins on each side is
     tried, and the one with the smallest total Poisson deviance (all bins,
     both pieces) wins;
-  * from there all six parameters (a, F0, s, b, F1, Fc) are refined together
-    by Poisson maximum likelihood with Fc free between bin edges (the bin
-    holding Fc gets its share of each piece), so Fc is not quantised to the
-    bin width;
-  * ``crossover=`` fixes Fc instead (the profile starts from the nearest bin
-    edge, and the refinement keeps Fc where it was put), and
-    ``tail_quantile=q`` fixes it at the q-quantile of the forces (the "fit
-    the tail above a quantile" variant);
+  * from there the five parameters (a, F0, s, F1, Fc) of the continuous
+    density are refined together by Poisson maximum likelihood with Fc free
+    between bin edges (the bin holding Fc gets its share of each piece), so Fc
+    is not quantised to the bin width;
+  * ``crossover=`` fixes Fc instead, and ``tail_quantile=q`` fixes it at the
+    q-quantile of the forces (the "fit the tail above a quantile" variant):
+    the tail above it is then fitted on its own (F1 = the mean excess, the
+    exponential's maximum likelihood) and the core (F0, s) by Poisson maximum
+    likelihood so that it meets the tail at Fc;
   * a and b are the amplitudes in density units (1/nN), i.e. the curves are
     directly comparable with ``np.histogram(..., density=True)``.
-The pieces are not forced to meet at Fc: a real distribution whose tail grows
-out of the core meets it by itself, and a forced join would bias both.
+The independent fits of the profile are only the start: they may jump at Fc,
+and a density that jumps where the fit chose to cut is an artefact of the cut.
 """
 
 import numpy as np
@@ -107,7 +112,7 @@ def _fit_exp(edges, counts):
     width = np.diff(edges).mean()
     span = edges[-1] - edges[0]
     result = optimize.minimize_scalar(lambda q: _multinomial_nll(counts, _exp_bin_probability(edges, np.exp(q))),
-                                      bounds=(np.log(width / 100.0), np.log(100.0 * span)), method="bounded",
+                                      bounds=(np.log(0.5 * width), np.log(100.0 * span)), method="bounded",
                                       options={"xatol": 1e-8})
     f1 = np.exp(result.x)
     probability = _exp_bin_probability(edges, f1)
@@ -139,33 +144,48 @@ def _expected_counts(edges, n, a, f0, s, b_c, f1, fc):
     return n * (core + tail)
 
 
-def _refine(edges, counts, start, crossover=None):
-    """Joint Poisson maximum likelihood of all six parameters from the
-    profiled fit ``start``, the crossover free between bin edges, or held at
-    ``crossover`` when given."""
+def _refine(edges, counts, start, crossover=None, tail=None):
+    """Joint Poisson maximum likelihood of the continuous density's five
+    parameters (a, F0, s, F1, Fc) from the profiled fit ``start``, the
+    crossover free between bin edges. With ``crossover`` and ``tail`` = (F1,
+    P(Fc)) given, the tail is held as fitted on its own and the core (F0, s)
+    is fitted to meet it at Fc (a follows from continuity)."""
     n = counts.sum()
+    width, span = np.diff(edges).mean(), edges[-1] - edges[0]
+    core_bounds = [(edges[0] - span, edges[-1]), (np.log(0.5 * width), np.log(2.0 * span))]
+
+    def unpack(p):
+        if tail is not None:
+            f0, s = p[0], np.exp(p[1])
+            f1, fc = tail[0], crossover
+            a = tail[1] * np.exp(min(0.5 * ((fc - f0) / s) ** 2, 700.0))
+            return a, f0, s, f1, fc
+        return np.exp(p[0]), p[1], np.exp(p[2]), np.exp(p[3]), p[4]
 
     def nll(p):
-        fc = p[5] if crossover is None else crossover
-        expected = _expected_counts(edges, n, np.exp(p[0]), p[1], *np.exp(p[2:5]), fc)
-        return np.sum(expected - counts * np.log(np.maximum(expected, 1e-300)))
+        a, f0, s, f1, fc = unpack(p)
+        b_c = a * np.exp(-0.5 * ((fc - f0) / s) ** 2)     # continuity at fc
+        e = _expected_counts(edges, n, a, f0, s, b_c, f1, fc)
+        return np.sum(e - counts * np.log(np.maximum(e, 1e-300)))
 
-    fc = start["crossover"] if crossover is None else crossover
-    p0 = np.array([np.log(start["a"]), start["F0"], np.log(start["s"]),
-                   np.log(start["b"]) - fc / start["F1"], np.log(start["F1"]), fc])
-    free = slice(None) if crossover is None else slice(0, 5)
-    # the same limits as the profiled fits, amplitudes kept where exp() and n * exp() are finite
-    width, span = np.diff(edges).mean(), edges[-1] - edges[0]
-    bounds = [(-300.0, 300.0), (edges[0] - span, edges[-1]), (np.log(0.5 * width), np.log(2.0 * span)),
-              (-300.0, 300.0), (np.log(width / 100.0), np.log(100.0 * span)), (edges[1], edges[-2])][free]
-    p0 = np.r_[[np.clip(v, lo, hi) for v, (lo, hi) in zip(p0[free], bounds)], p0[len(bounds):]]
-    result = optimize.minimize(lambda q: nll(np.r_[q, p0[len(q):]]), p0[free], method="Nelder-Mead",
-                               bounds=bounds,
-                               options={"xatol": 1e-7, "fatol": 1e-9, "maxiter": 20000, "maxfev": 20000,
-                                        "adaptive": True})
-    p = np.r_[result.x, p0[len(result.x):]] if result.fun <= nll(p0) else p0
-    return {"a": np.exp(p[0]), "F0": p[1], "s": np.exp(p[2]), "b": np.exp(p[3] + p[5] / np.exp(p[4])),
-            "F1": np.exp(p[4]), "crossover": p[5]}
+    if tail is not None:
+        x0 = np.array([start["F0"], np.log(start["s"])])
+        bounds = core_bounds
+    else:
+        x0 = np.array([np.log(start["a"]), start["F0"], np.log(start["s"]), np.log(start["F1"]),
+                       start["crossover"]])
+        # the same limits as the profiled fits, the amplitude kept where exp() and n * exp() are finite
+        bounds = [(-300.0, 300.0)] + core_bounds + [(np.log(0.5 * width), np.log(100.0 * span)),
+                                                    (edges[1], edges[-2])]
+    x = np.array([np.clip(v, lo, hi) for v, (lo, hi) in zip(x0, bounds)])
+    # the profiled start may jump at Fc, far from the continuous optimum: restart once
+    for _ in range(2):
+        x = optimize.minimize(nll, x, method="Nelder-Mead", bounds=bounds,
+                              options={"xatol": 1e-7, "fatol": 1e-9, "maxiter": 20000, "maxfev": 20000,
+                                       "adaptive": True}).x
+    a, f0, s, f1, fc = unpack(x)
+    b = a * np.exp(-0.5 * ((fc - f0) / s) ** 2 + fc / f1)
+    return {"a": a, "F0": f0, "s": s, "b": b, "F1": f1, "crossover": fc}
 
 
 def fit_gauss_exp(samples, edges=None, crossover=None, tail_quantile=None, min_bins=4):
@@ -205,23 +225,35 @@ def fit_gauss_exp(samples, edges=None, crossover=None, tail_quantile=None, min_b
     tail_integral = best["F1"] * (np.exp(-edges[k] / best["F1"]) - np.exp(-edges[-1] / best["F1"]))
     fit = {"a": best["core_count"] / (n * core_integral), "F0": best["F0"], "s": best["s"],
            "b": best["tail_count"] / (n * tail_integral), "F1": best["F1"], "crossover": edges[k]}
-    fit = _refine(edges, counts, fit, crossover)
+    tail = None
+    if fixed:
+        # the tail where it was put, fitted on its own (unbinned: the exponential's MLE)
+        above = samples[samples >= crossover] - crossover
+        if len(above) == 0 or above.mean() <= 0:
+            raise ValueError(f"no forces above the crossover {crossover:g}")
+        tail = (above.mean(), len(above) / (len(samples) * above.mean()))
+    fit = _refine(edges, counts, fit, crossover, tail)
     expected = _expected_counts(edges, n, fit["a"], fit["F0"], fit["s"],
-                                fit["b"] * np.exp(-fit["crossover"] / fit["F1"]), fit["F1"], fit["crossover"])
+                                tail_start(fit), fit["F1"], fit["crossover"])
     n_tail = int(np.count_nonzero(samples >= fit["crossover"]))
     width = np.diff(edges)
     return {**{key: float(value) for key, value in fit.items()},
             "n": int(n), "n_tail": n_tail, "tail_fraction": n_tail / n,
             "deviance": float(_deviance(counts, expected)),
-            "dof": int(np.count_nonzero(counts) - (5 if fixed else 6)), "bin_width": float(width.mean()),
+            "dof": int(np.count_nonzero(counts) - (4 if fixed else 5)), "bin_width": float(width.mean()),
             "edges": edges, "density": counts / (n * width)}
+
+
+def tail_start(fit):
+    """P(Fc): the density where the tail takes over (the core's value there: continuous)."""
+    return fit["a"] * np.exp(-0.5 * ((fit["crossover"] - fit["F0"]) / fit["s"]) ** 2)
 
 
 def gauss_exp_density(force, fit):
     """The fitted piecewise density at ``force``."""
     force = np.asarray(force, float)
     core = fit["a"] * np.exp(-0.5 * ((force - fit["F0"]) / fit["s"]) ** 2)
-    tail = fit["b"] * np.exp(-force / fit["F1"])
+    tail = tail_start(fit) * np.exp(-(force - fit["crossover"]) / fit["F1"])
     return np.where(force < fit["crossover"], core, tail)
 
 
