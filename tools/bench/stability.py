@@ -15,9 +15,12 @@ mean area at the end is within 2% of the one at dt = 0.001 us.
 
 Theoretical limits (velocity Verlet, bead mass m = cell mass / N):
   membrane   the chain's fastest mode, omega = 2 sqrt(K/m): dt < 2/omega = sqrt(m/K)
-  contact    a bead pressed by z beads of a neighbour (z = 2): omega^2 = 2 z kR / m
-  combined   omega^2 = (4 K_stiff + 2 z kR) / m
-  friction   relative velocity damped at rate 2 mu / m (two beads): dt < m / mu
+  contact    a bead pressed by z beads of a neighbour: omega^2 = 2 z kR / m (drawn for
+             reference: a one-sided contact is left by a bead that overshoots, so it
+             jitters rather than blows up, and the measurement does not see it)
+  friction   each bead rubs against the z beads of the facing membrane within rA at
+             contact distance rR, z = 2 sqrt(rA^2 - rR^2) / l0 = 3.4; the alternating
+             mode's relative velocity is damped at 2 z mu / m: dt < m / (z mu)
   medium     velocity damped at rate gamma / m: dt < 2 m / gamma
 Integrators: fix nve + fix viscous (the scenes'), fix nve/limit + fix viscous (a
 displacement cap of 0.05 um per step: stable by construction, exact only below the cap),
@@ -123,14 +126,17 @@ def largest_stable(lmp, plugin, data, folder, values, span, integrator, iteratio
     return math.exp(lo), ref
 
 
+L0, RR, RA = 2 * 4.0 * math.sin(math.pi / 76), 0.5, 0.75
+Z = 2 * math.sqrt(RA ** 2 - RR ** 2) / L0      # facing beads within rA at contact distance
+
+
 def theory(values):
     k_stiff = 4000.0 * values["K"]
-    z = 2
     out = {"membrane": math.sqrt(MASS / k_stiff),
-           "contact": 2.0 / math.sqrt(2 * z * values["kR"] / MASS),
-           "combined": 2.0 / math.sqrt((4 * k_stiff + 2 * z * values["kR"]) / MASS),
+           "contact": 2.0 / math.sqrt(2 * Z * values["kR"] / MASS),
            "medium": 2 * MASS / values["gamma"]}
-    out["friction"] = MASS / values["mu"] if values["mu"] > 0 else math.inf
+    out["friction"] = MASS / (Z * values["mu"]) if values["mu"] > 0 else math.inf
+    out["lowest"] = min(out["membrane"], out["friction"], out["medium"])
     return out
 
 
@@ -138,33 +144,43 @@ def chart(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(SCAN), figsize=(4 * len(SCAN), 4.2), sharey=True)
+    fig, grid_axes = plt.subplots(2, 3, figsize=(13, 8), sharey=True)
+    axes, key_ax = grid_axes.flat[:len(SCAN)], grid_axes.flat[-1]
     styles = {"nve + viscous": ("o", "tab:red"), "nve/limit + viscous": ("s", "tab:green"),
               "langevin T=0 + nve": ("^", "tab:blue")}
-    lines = {"membrane": ":", "contact": "--", "combined": "-", "friction": "-.", "medium": (0, (1, 3))}
+    lines = {"membrane": ":", "contact": "--", "friction": "-.", "medium": (0, (1, 3)),
+             "lowest": "-"}
     for ax, name in zip(axes, SCAN):
         pts = [r for r in rows if r["parameter"] == name]
         xs = sorted({r["value"] for r in pts})
-        grid = np.geomspace(max(min(xs), 1e-9) if min(xs) > 0 else sorted(xs)[1] / 4, max(xs), 50)
+        low = min(xs) if min(xs) > 0 else sorted(xs)[1] / 4
+        grid = np.linspace(low, max(xs), 50) if name == "P" else np.geomspace(low, max(xs), 50)
         for key, ls in lines.items():
             ys = [theory(dict(BASE, **{name: g}))[key] for g in grid]
-            ax.plot(grid, ys, ls=ls, color="0.3", lw=1, label=f"theory: {key}")
+            ax.plot(grid, ys, ls=ls, color="0.2" if key == "lowest" else "0.55",
+                    lw=2.0 if key == "lowest" else 1.0,
+                    label="theory: lowest of membrane, friction, medium" if key == "lowest"
+                    else f"theory: {key}")
         for integ, (marker, colour) in styles.items():
             sel = [r for r in pts if r["integrator"] == integ and r["dt_max"]]
             x = [r["value"] if r["value"] > 0 else grid[0] for r in sel]
             ax.plot(x, [r["dt_max"] for r in sel], marker=marker, color=colour, ls="none",
                     label=f"measured: {integ}", ms=7, alpha=0.85)
-        ax.set_xscale("log")
+        ax.set_xscale("linear" if name == "P" else "log")
         ax.set_yscale("log")
         ax.set_ylim(1e-3, 0.5)
         ax.axhline(0.005, color="tab:red", lw=0.6, ls="--")
         ax.set_xlabel({"kR": "kR (nN/um)", "K": "K / file K (stiff 4000, soft 1000 nN/um)",
                        "mu": "mu (ug/s; 0 drawn at left)", "gamma": "gamma_m (ug/s per bead)",
                        "P": "P (nN/um)"}[name])
-    axes[0].set_ylabel("largest stable time step (us); red dashes: the scenes' 0.005")
-    axes[-1].legend(fontsize=6, loc="lower left")
-    fig.suptitle("largest stable time step: measured (bisection, 7 cells, tools/bench/stability.py) "
-                 "over the theoretical limits", fontsize=10)
+    for ax in grid_axes[:, 0]:
+        ax.set_ylabel("largest stable time step (us)")
+    handles, labels = axes[0].get_legend_handles_labels()
+    key_ax.axis("off")
+    key_ax.legend(handles + [plt.Line2D([], [], color="tab:red", lw=0.6, ls="--")],
+                  labels + ["the scenes' time step, 0.005 us"], fontsize=8, loc="center")
+    fig.suptitle("largest stable time step: measured (bisection, 7 cells, mu = 200 unless scanned; "
+                 "tools/bench/stability.py) over the theoretical limits", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
@@ -175,7 +191,14 @@ def main():
     ap.add_argument("--out", default=str(ROOT / "examples" / "charts"))
     ap.add_argument("--span", type=float, default=20.0, help="simulated us per trial")
     ap.add_argument("--integrators", nargs="*", default=list(INTEGRATORS))
+    ap.add_argument("--chart-only", metavar="CSV", help="redraw the chart from a CSV of this script")
     a = ap.parse_args()
+    if a.chart_only:
+        with open(a.chart_only) as f:
+            rows = [{**r, "value": float(r["value"]), "dt_max": float(r["dt_max"]) if r["dt_max"] else None}
+                    for r in csv.DictReader(f)]
+        chart(rows, Path(a.out) / "stability.png")
+        return
     lmp, plugin = plugin_and_lmp()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -195,7 +218,7 @@ def main():
                            **{f"theory_{k}": round(v, 5) for k, v in th.items()}}
                     rows.append(row)
                     print(f"{name:6s} {value:10g} {integ:20s} dt_max {row['dt_max']}  "
-                          f"theory: combined {th['combined']:.4f}, friction {th['friction']:.4f}, "
+                          f"theory: membrane {th['membrane']:.4f}, friction {th['friction']:.4f}, "
                           f"medium {th['medium']:.4f}", flush=True)
     out = Path(a.out)
     with open(out / "stability.csv", "w", newline="") as f:
