@@ -140,6 +140,24 @@ add_library(epicell2dplugin MODULE src/plugin/epicell2d_plugin.cpp ${EPICELL_STY
 target_include_directories(epicell2dplugin PRIVATE src)
 target_link_libraries(epicell2dplugin PRIVATE epicell_core lammps_headers)
 target_compile_options(epicell2dplugin PRIVATE ${EPICELL_WARNINGS})
+
+# The /omp styles (src/omp) build on LAMMPS's OPENMP package: its headers, and at load time
+# its classes in the LAMMPS library. Off for a LAMMPS built without OPENMP (the plugin would
+# not load there); tools/setup builds LAMMPS with it.
+set(_omp_default OFF)
+if(EXISTS "${LAMMPS_SOURCE_DIR}/OPENMP/thr_omp.h")
+  set(_omp_default ON)
+endif()
+option(EPICELL_OMP "Build the /omp styles (needs LAMMPS with the OPENMP package)" ${_omp_default})
+if(EPICELL_OMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  file(GLOB EPICELL_OMP_SOURCES CONFIGURE_DEPENDS src/omp/*.cpp)
+  target_sources(epicell2dplugin PRIVATE ${EPICELL_OMP_SOURCES})
+  target_include_directories(epicell2dplugin PRIVATE "${LAMMPS_SOURCE_DIR}/OPENMP")
+  target_compile_definitions(epicell2dplugin PRIVATE EPICELL_HAVE_OMP=1 LMP_OPENMP)
+  target_link_libraries(epicell2dplugin PRIVATE OpenMP::OpenMP_CXX)
+endif()
+message(STATUS "EpiCell2D /omp styles: ${EPICELL_OMP}")
 set_target_properties(epicell2dplugin PROPERTIES PREFIX "" LINK_FLAGS "-rdynamic")
 
 install(TARGETS epicell2dplugin LIBRARY DESTINATION lib/epicell2d)

@@ -25,6 +25,9 @@ if(LAMMPS_LIBRARY)
   target_compile_definitions(test_lammps PRIVATE
     EPICELL_PLUGIN="$<TARGET_FILE:epicell2dplugin>"
     EPICELL_POTENTIALS="${PROJECT_SOURCE_DIR}/potentials")
+  if(EPICELL_OMP)
+    target_compile_definitions(test_lammps PRIVATE EPICELL_HAVE_OMP=1)
+  endif()
   add_dependencies(test_lammps epicell2dplugin)
   gtest_discover_tests(test_lammps DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 else()

@@ -12,6 +12,11 @@
 #include "styles/fix_epicell_divide.h"
 #include "styles/fix_epicell_pressure.h"
 #include "styles/pair_epicell_contact.h"
+#ifdef EPICELL_HAVE_OMP
+#include "omp/bond_epicell_membrane_omp.h"
+#include "omp/fix_epicell_pressure_omp.h"
+#include "omp/pair_epicell_contact_omp.h"
+#endif
 
 #include <cstdio>
 
@@ -79,6 +84,14 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
        factory2<FixEpiCellPressure>()},
       {"fix", "epicell/divide", "EpiCell2D division, death and topology insertion of ring cells",
        nullptr, factory2<FixEpiCellDivide>()},
+#ifdef EPICELL_HAVE_OMP
+      {"bond", "epicell/membrane/omp", "EpiCell2D membrane spring, OpenMP threads",
+       factory1<BondEpiCellMembraneOMP>(), nullptr},
+      {"pair", "epicell/contact/omp", "EpiCell2D cell-cell contact, OpenMP threads",
+       factory1<PairEpiCellContactOMP>(), nullptr},
+      {"fix", "epicell/pressure/omp", "EpiCell2D growth pressure, OpenMP threads", nullptr,
+       factory2<FixEpiCellPressureOMP>()},
+#endif
   };
 
   auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);

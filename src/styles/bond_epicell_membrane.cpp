@@ -41,16 +41,28 @@ BondEpiCellMembrane::~BondEpiCellMembrane()
 void BondEpiCellMembrane::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  const int torn = eval(0, neighbor->nbondlist, atom->f, nullptr);
+  if (torn >= 0) blow_up(torn);
+}
 
+void BondEpiCellMembrane::tally_bond(int i1, int i2, int nlocal, int newton_bond, double ebond,
+                                     double fbond, double delx, double dely, double delz, void *)
+{
+  ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+}
+
+// The bonds bondlist[from, to): forces into f (atom->f, or a thread's share), energy and
+// virial through tally_bond (`ctx` passed on). Returns the index of a bond stretched to
+// kMaxStretch rest lengths (the caller stops the run), -1 when none is.
+int BondEpiCellMembrane::eval(int from, int to, double **f, void *ctx)
+{
   double **x = atom->x;
-  double **f = atom->f;
   int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
   double ebond = 0.0;
 
-  for (int n = 0; n < nbondlist; n++) {
+  for (int n = from; n < to; n++) {
     const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
     const double delx = x[i1][0] - x[i2][0];
     const double dely = x[i1][1] - x[i2][1];
@@ -59,9 +71,9 @@ void BondEpiCellMembrane::compute(int eflag, int vflag)
     const double dr = r - l0[type];
     // a growing membrane stretches by tens of percent; ten rest lengths is a blow-up
     // (K = 0, allowed with a warning, is no spring and may stretch at will)
-    if (!(r < kMaxStretch * l0[type]) && k[type] > 0.0) blow_up(i1, i2, type, r);
+    if (!(r < kMaxStretch * l0[type]) && k[type] > 0.0) return n;
     const double fbond = r > 0.0 ? -k[type] * dr / r : 0.0;
-    if (eflag) ebond = 0.5 * k[type] * dr * dr;
+    if (eflag_either) ebond = 0.5 * k[type] * dr * dr;
 
     if (newton_bond || i1 < nlocal) {
       f[i1][0] += delx * fbond;
@@ -73,12 +85,18 @@ void BondEpiCellMembrane::compute(int eflag, int vflag)
       f[i2][1] -= dely * fbond;
       f[i2][2] -= delz * fbond;
     }
-    if (evflag) ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+    if (evflag) tally_bond(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz, ctx);
   }
+  return -1;
 }
 
-void BondEpiCellMembrane::blow_up(int i1, int i2, int type, double r)
+void BondEpiCellMembrane::blow_up(int n)
 {
+  const int i1 = neighbor->bondlist[n][0], i2 = neighbor->bondlist[n][1];
+  const int type = neighbor->bondlist[n][2];
+  double **x = atom->x;
+  const double r = sqrt(pow(x[i1][0] - x[i2][0], 2) + pow(x[i1][1] - x[i2][1], 2) +
+                        pow(x[i1][2] - x[i2][2], 2));
   EpiCell::stop_one(lmp, FLERR,
                     fmt::format("{}: the bond between atoms {} and {} (cell {}) is {:.4g} um "
                                 "long, {:.3g} times its rest length {:.4g} um, at step {}: the "

@@ -38,8 +38,12 @@ class BondEpiCellMembrane : public Bond {
   // so that the cell convention check can refuse a ring of another N
   double *beads;
   void allocate();
-  // stops the run naming the bond, the stretch and the remedy
-  [[noreturn]] void blow_up(int i1, int i2, int type, double r);
+  // stops the run naming bond n of the bond list, its stretch and the remedy
+  [[noreturn]] void blow_up(int n);
+  int eval(int from, int to, double **f, void *ctx);
+  // energy and virial of one bond (Bond::ev_tally; the /omp style: per thread)
+  virtual void tally_bond(int i1, int i2, int nlocal, int newton_bond, double ebond,
+                          double fbond, double delx, double dely, double delz, void *ctx);
   static constexpr double kMaxStretch = 10.0;
   void set_type(int type, double k_one, double l0_one, double beads_one = 0.0);
 };

@@ -72,7 +72,8 @@ PairEpiCellContact *find_contact_pair(LAMMPS *lmp)
 {
   // LAMMPS deletes force before modify: a compute's destructor may find none
   if (!lmp->force) return nullptr;
-  return dynamic_cast<PairEpiCellContact *>(lmp->force->pair_match("epicell/contact", 1));
+  // the style or its /omp variant, alone or in pair_style hybrid
+  return dynamic_cast<PairEpiCellContact *>(lmp->force->pair_match("^epicell/contact", 0));
 }
 
 std::unordered_map<tagint, std::array<double, 2>>

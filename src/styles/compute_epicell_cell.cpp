@@ -81,7 +81,7 @@ void ComputeEpiCellCell::init()
       error->all(FLERR, "{}: no fix with ID '{}' (keyword 'lineage'); define the fix "
                  "epicell/divide first", cmd, lineage_id);
     // its columns are pressure and growing, which would pass for mother and generation
-    if (strcmp(lineage->style, "epicell/pressure") == 0)
+    if (dynamic_cast<FixEpiCellPressure *>(lineage))
       error->all(FLERR, "{}: fix '{}' (keyword 'lineage') is the fix epicell/pressure; give the "
                  "ID of the cells' fix epicell/divide (its pressure goes with 'pressure {}')",
                  cmd, lineage_id, lineage_id);

@@ -361,9 +361,9 @@ void FixEpiCellDivide::init()
 {
   choose_data_section();
   Fix *f = EpiCell::find_fix(modify, pressure_id);
-  if (!f || strcmp(f->style, "epicell/pressure") != 0)
+  pressure = dynamic_cast<FixEpiCellPressure *>(f);    // or its /omp variant
+  if (!pressure)
     error->all(FLERR, "{}: 'pressure {}' is not a fix epicell/pressure", cmd, pressure_id);
-  pressure = static_cast<FixEpiCellPressure *>(f);
 
   if (const int any = EpiCell::first_unset_type(lmp, groupbit, typeset))
     error->all(FLERR, "{}: atom type {} is in the group but has no division area; add 'type {} "

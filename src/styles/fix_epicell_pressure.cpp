@@ -32,8 +32,8 @@ static const char cmd[] = "fix epicell/pressure";
                                 file <params> <names>          (keys P0, Pmax, rate)
    Units: pressure nN/um (2D), rate nN/um/us. A dead cell (fix epicell/divide) has P = 0. */
 FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
-    FixEpiCellState(lmp, narg, arg, NSTATE), law(CONSTANT), tissue_time(0.0), ring(nullptr),
-    vector_step(-1)
+    FixEpiCellState(lmp, narg, arg, NSTATE), ring(nullptr), vector_step(-1), law(CONSTANT),
+    tissue_time(0.0)
 {
   if (atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "{}: needs a molecular atom style with bonds (atom_style bond)", cmd);
@@ -214,6 +214,25 @@ void FixEpiCellPressure::post_force(int vflag)
   apply_forces(vflag);
 }
 
+int FixEpiCellPressure::ring_prev(int i) const
+{
+  return ring->prev(i);
+}
+
+int FixEpiCellPressure::ring_next(int i) const
+{
+  return ring->next(i);
+}
+
+void FixEpiCellPressure::non_finite(int i)
+{
+  EpiCell::stop_one(lmp, FLERR,
+                    fmt::format("{}: atom {} (cell {}) has a non-finite position at step {}: the "
+                                "simulation blew up (reduce the timestep, now {} us, or the "
+                                "pressure)", cmd, atom->tag[i], atom->molecule[i],
+                                update->ntimestep, update->dt));
+}
+
 void FixEpiCellPressure::apply_forces(int vflag)
 {
   ring->update();
@@ -229,19 +248,11 @@ void FixEpiCellPressure::apply_forces(int vflag)
   // between this force evaluation and the end of the step.
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (!std::isfinite(x[i][0]) || !std::isfinite(x[i][1]))
-      EpiCell::stop_one(lmp, FLERR,
-                        fmt::format("{}: atom {} (cell {}) has a non-finite position at step "
-                                    "{}: the simulation blew up (reduce the timestep, now {} us, "
-                                    "or the pressure)", cmd, atom->tag[i], atom->molecule[i],
-                                    update->ntimestep, update->dt));
-    const int ip = ring->prev(i), in = ring->next(i);
-    const double p = state[i][PRESSURE];
-    const double fx = 0.5 * p * (x[in][1] - x[ip][1]);
-    const double fy = 0.5 * p * (x[ip][0] - x[in][0]);
-    f[i][0] += fx;
-    f[i][1] += fy;
+    if (!std::isfinite(x[i][0]) || !std::isfinite(x[i][1])) non_finite(i);
+    const double fx0 = f[i][0], fy0 = f[i][1];
+    pressure_force(i, x, f);
     if (evflag) {
+      const double fx = f[i][0] - fx0, fy = f[i][1] - fy0;
       double xu[3];
       domain->unmap(x[i], atom->image[i], xu);
       double v[6] = {fx * xu[0], fy * xu[1], 0.0, fx * xu[1], 0.0, 0.0};

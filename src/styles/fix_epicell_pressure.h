@@ -12,6 +12,7 @@ FixStyle(epicell/pressure,FixEpiCellPressure);
 #ifndef EPICELL_FIX_PRESSURE_H
 #define EPICELL_FIX_PRESSURE_H
 
+#include "geometry/ring_geometry.h"
 #include "styles/fix_cell_state.h"
 
 #include <vector>
@@ -53,20 +54,35 @@ class FixEpiCellPressure : public FixEpiCellState {
   std::vector<double> global_state() const override { return {(double) law, tissue_time}; }
   void set_global_state(const std::vector<double> &) override;
 
- private:
   enum { PRESSURE, GROWING, NSTATE };
+  EpiCell::RingTopology *ring;
+  bigint vector_step;
+  // the pressure forces (and their virial when asked): the /omp style threads them
+  virtual void apply_forces(int vflag);
+  // the force on local bead i of the group (Ring::pressure_force), added to f
+  void pressure_force(int i, double **x, double **f) const
+  {
+    const int ip = ring_prev(i), in = ring_next(i);
+    const auto force = EpiCell::Ring::pressure_force({x[ip][0], x[ip][1]}, {x[in][0], x[in][1]},
+                                                     state[i][PRESSURE]);
+    f[i][0] += force.x;
+    f[i][1] += force.y;
+  }
+  int ring_prev(int i) const;
+  int ring_next(int i) const;
+  // stops the run: bead i has a non-finite position (a blow-up)
+  [[noreturn]] void non_finite(int i);
+
+ private:
   Law law;
   double tissue_time;    // us since the fix was defined (law tissue)
   const char *law_name() const;
   double tissue_pressure(int type) const;
   std::vector<double> p0, pmax, rate;
   std::vector<int> typeset;
-  EpiCell::RingTopology *ring;
-  bigint vector_step;
   double vector_values[4];
 
   void parse_type(int ilo, int ihi, double p0_one, double pmax_one, double rate_one);
-  void apply_forces(int vflag);
   void local_area_energy(double &area, double &energy);
   void reduce_vector();
 };

@@ -91,6 +91,14 @@ void PairEpiCellContact::compute_tangents()
 void PairEpiCellContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  const bool tally = prepare_step();
+  eval(0, list->inum, atom->f, tally ? &contacts : nullptr, nullptr);
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+// Tangents for friction; whether this step's evaluation is tallied (then the map is reset).
+bool PairEpiCellContact::prepare_step()
+{
   if (any_friction) compute_tangents();
   // tally only for a force evaluation somebody will read: the hash map costs a few per
   // cent of a step, and outputs run every 10^4 steps
@@ -104,22 +112,33 @@ void PairEpiCellContact::compute(int eflag, int vflag)
     contacts.clear();
     tallied_at = update->ntimestep;
   }
+  return tally;
+}
 
+void PairEpiCellContact::tally_pair(int i, int j, int nlocal, int newton_pair, double energy,
+                                    double fx, double fy, double delx, double dely, void *)
+{
+  ev_tally_xyz(i, j, nlocal, newton_pair, energy, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+}
+
+// The neighbour-list entries ilist[from, to): forces into f (atom->f, or a thread's share),
+// per-cell-pair sums into `tally` (nullptr: none), energy and virial through tally_pair
+// (`ctx` is passed on: the thread's data in the /omp style).
+void PairEpiCellContact::eval(int from, int to, double **f, ContactMap *tally, void *ctx)
+{
   double **x = atom->x;
   double **v = atom->v;
-  double **f = atom->f;
   int *type = atom->type;
   tagint *molecule = atom->molecule;
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
 
-  const int inum = list->inum;
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = from; ii < to; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     const tagint moli = molecule[i];
@@ -181,7 +200,7 @@ void PairEpiCellContact::compute(int eflag, int vflag)
       if (tally && !same_cell && (j < nlocal || newton_pair || tag[i] < tag[j])) {
         // the force on the lower-ID cell
         const double s = moli < molecule[j] ? 1.0 : -1.0;
-        auto &c = contacts[contact_key(moli, molecule[j])];
+        auto &c = (*tally)[contact_key(moli, molecule[j])];
         c.fc[0] += s * fx;
         c.fc[1] += s * fy;
         c.ff[0] += s * ffx;
@@ -190,14 +209,12 @@ void PairEpiCellContact::compute(int eflag, int vflag)
       }
 
       if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, eflag ? energy : 0.0, 0.0, fx + ffx, fy + ffy,
-                     0.0, delx, dely, 0.0);
+        tally_pair(i, j, nlocal, newton_pair, eflag_either ? energy : 0.0, fx + ffx, fy + ffy, delx,
+                   dely, ctx);
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
   }
-
-  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 void PairEpiCellContact::allocate()

@@ -123,6 +123,11 @@ class PairEpiCellContact : public Pair {
   void set_pair(int i, int j, double kr, double rr, double ka, double ra, double mu_one);
   void set_masses_from_file(const EpiCell::ParamFile &params, const std::vector<std::string> &names);
   void compute_tangents();
+  bool prepare_step();
+  void eval(int from, int to, double **f, ContactMap *tally, void *ctx);
+  // energy and virial of one bead pair (Pair::ev_tally_xyz; the /omp style: per thread)
+  virtual void tally_pair(int i, int j, int nlocal, int newton_pair, double energy, double fx,
+                          double fy, double delx, double dely, void *ctx);
 };
 
 }    // namespace LAMMPS_NS

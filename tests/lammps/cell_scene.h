@@ -38,8 +38,9 @@ inline double measured(const std::string &name, double value)
 inline void add_cell(LammpsSession &s, int type, double x, double y, double radius = kRadius)
 {
   const std::string mol = "ring" + std::to_string(type) + "_" + std::to_string(int(radius * 1000));
-  s.cmd("molecule " + mol + " " +
-        write_ring_molecule(mol, kBeads, radius, type, kCellMass));
+  // one template per type and radius, defined with the first such cell
+  if (s.lmp()->atom->find_molecule(const_cast<char *>(mol.c_str())) < 0)
+    s.cmd("molecule " + mol + " " + write_ring_molecule(mol, kBeads, radius, type, kCellMass));
   s.cmd("create_atoms 0 single " + std::to_string(x) + " " + std::to_string(y) + " 0 mol " + mol +
         " 4321 rotate 0 0 0 1 units box");
 }
