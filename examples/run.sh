@@ -4,6 +4,7 @@
 #   SCENE: single-cell two-cells mixture friction tumour
 #   EPICELL_VARS  more LAMMPS variables for every run, e.g. "-var law constant -var cycle 200"
 #   EPICELL_OUT   output folder instead of examples/SCENE/out/SIZE
+#   EPICELL_LMP, EPICELL_PLUGIN   a LAMMPS binary and plugin instead of the bundled build
 # Output goes to examples/SCENE/out/SIZE/ (quick: minutes on 2 cores; paper: the cell
 # counts of the paper's figures, hours on 2 cores: better on a cluster). The size goes to
 # the input scripts as -var size; they read the cells from examples/data/.
@@ -15,7 +16,12 @@ size=${2:-quick}
 ranks=${3:-$(nproc)}
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
-read -r lmp plugin < <(bash "$root/tools/setup/plugin.sh")
+# EPICELL_LMP and EPICELL_PLUGIN: a LAMMPS binary and plugin to use instead of the bundled build
+if [ -n "${EPICELL_LMP:-}" ] && [ -n "${EPICELL_PLUGIN:-}" ]; then
+  lmp=$EPICELL_LMP plugin=$EPICELL_PLUGIN
+else
+  read -r lmp plugin < <(bash "$root/tools/setup/plugin.sh")
+fi
 cells() { "$py" "$root/tools/epicell-cells" "$@" 2>/dev/null; }
 analyse() { "$py" "$root/tools/epicell-analyse" "$@"; }
 lammps() {
@@ -23,16 +29,23 @@ lammps() {
   local log=log.lammps a
   for a in "$@"; do [ "${prev:-}" = -log ] && log=$a; local prev=$a; done
   rm -f "$log"
+  # LAMMPS's screen output goes to $log.screen, not to -screen none: an error LAMMPS raises
+  # on one rank is printed there only (with -screen none a paper run died without a word;
+  # rank 0's log is not flushed before the abort)
   mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$lmp" -in "$input" \
     -var plugin "$plugin" -var params "$root/potentials/epicell2d.params" \
-    -var common "$here/common" -var data_dir "$here/data" -var size "$size" -screen none \
-    ${EPICELL_VARS:-} "$@" &
+    -var common "$here/common" -var data_dir "$here/data" -var size "$size" \
+    ${EPICELL_VARS:-} "$@" > "$log.screen" 2>&1 &
   local pid=$! status=0
   progress "$log" "$pid" &
   local watcher=$!
   wait "$pid" || status=$?
   kill "$watcher" 2> /dev/null || true
   wait "$watcher" 2> /dev/null || true
+  if [ "$status" -ne 0 ]; then
+    echo "[$scene/$size] LAMMPS failed (exit $status) in $PWD; the end of $log.screen:" >&2
+    grep -v '^ *[0-9]' "$log.screen" | tail -n 15 >&2
+  fi
   return $status
 }
 
@@ -63,7 +76,7 @@ out=${EPICELL_OUT:-$here/$scene/out/$size}
 mkdir -p "$out"
 cd "$out"
 # a run folder starts empty of an earlier run's results, so no stale picture survives a failure
-fresh() { rm -f -- *.png *.csv *.json *.dump.gz *.log; }
+fresh() { rm -f -- *.png *.csv *.json *.dump.gz *.log *.screen; }
 echo "[$scene/$size] in $out" >&2
 
 tissue_pictures() {    # $1: tag for file names

@@ -119,3 +119,19 @@ def test_tumour_wall_on_its_rim_group_equals_the_wall_on_all_beads(tmp_path):
     assert frames["rim"] == frames["all"], "the rim group missed a bead the wall pushes"
     moved = sum(frames["rim"][k] != frames["far"][k] for k in frames["rim"])
     assert moved > 100, f"the wall at 37.6 um should push the outer cells ({moved} beads moved)"
+
+
+def test_an_error_lammps_raises_on_one_rank_reaches_the_user_of_run_sh(tmp_path):
+    """A wall region smaller than the tumour: LAMMPS's fix wall/region stops on the rank
+    that owns a bead outside it (error->one), which prints to the screen only. run.sh keeps
+    the screen in a file and shows its end; with -screen none the message was lost."""
+    lmp, plugin = os.environ.get("EPICELL_LMP"), os.environ.get("EPICELL_PLUGIN")
+    if not lmp or not plugin or not Path(lmp).exists() or not Path(plugin).exists():
+        pytest.skip("EPICELL_LMP and EPICELL_PLUGIN name no lmp binary and plugin")
+    env = dict(lammps_env(lmp), EPICELL_LMP=lmp, EPICELL_PLUGIN=plugin, EPICELL_OUT=str(tmp_path),
+               EPICELL_VARS="-var arena 20.0 -var cycles 0.01")
+    result = subprocess.run(["bash", str(EXAMPLES / "run.sh"), "tumour", "quick", "2"], env=env,
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode != 0
+    assert "Particle outside surface of region" in result.stderr, result.stderr[-2000:]
+    assert "Particle outside surface of region" in (tmp_path / "mu0" / "log.lammps.screen").read_text()

@@ -13,12 +13,13 @@ read -r lmp plugin < <(bash "$root/tools/setup/plugin.sh")
 py=/usr/bin/python3
 mkdir -p "$out"
 cd "$out"
-rm -f ./*.data ./*.restart ./counts-*.txt ./log.* ./in.*
+rm -f ./*.data ./*.restart ./counts-*.txt ./log.* ./screen.* ./in.*
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_mpi_yield_when_idle=1
 params=$root/potentials/epicell2d.params
 run() {    # NAME: runs in.NAME on 4 ranks
+  # the screen to a file, not -screen none: an error raised on one rank is printed there only
   mpirun --oversubscribe -np 4 "$lmp" -in "in.$1" -var plugin "$plugin" -log "log.$1" \
-    -screen none -nocite
+    -nocite > "screen.$1" 2>&1
 }
 head="plugin load \${plugin}
 units micro
