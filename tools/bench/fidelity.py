@@ -11,8 +11,9 @@ cycles once per setting, one axis at a time, then the combined presets:
   skin    neighbour skin (um)                   frame   us between outputs (dumps, thermo)
   terms   adhesion off (kA = 0), same-cell repulsion off (self no)
   beads   beads per cell N at fixed cell radius and membrane modulus E_m = K l0, the
-          contact ranges fixed, the contact stiffnesses and frictions per bead in
-          proportion to l0 (scaled_params), the cell mass fixed
+          contact ranges fixed, the contact stiffnesses and frictions per bead pair in
+          proportion to l0^2 and the medium friction per bead to l0 (scaled_params), the
+          cell mass fixed
 and the reference: the finest setting (dt = 0.0025 us, checks every 0.5 us) at three
 division seeds. For each run:
   cost      wall seconds per division cycle and core-ns per bead-step (loop time x ranks
@@ -28,6 +29,7 @@ else meanwhile.
 import argparse
 import csv
 import gzip
+import hashlib
 import json
 import re
 import subprocess
@@ -63,7 +65,7 @@ AXES = [
     ("check", "check 5 us", {"check": 5.0}),
     ("check", "check 10 us", {"check": 10.0}),
     ("frame", "frame 10 us", {"frame": 10.0}),
-    ("frame", "frame 50 us", {"frame": 50.0}),
+    ("frame", "frame 70 us", {"frame": 70.0}),
     ("terms", "no adhesion", {"kA": 0.0}),
     ("terms", "self no", {"self": "no"}),
     ("beads", "N 56", {"beads": 56}),
@@ -71,8 +73,9 @@ AXES = [
     ("beads", "N 100", {"beads": 100}),
 ]
 PRESET_CHOICES = {
-    "fast": {"dt": 0.01, "check": 5.0, "skin": 0.5},
-    "fast-N56": {"dt": 0.01, "check": 5.0, "skin": 0.5, "beads": 56},
+    "fast": {"dt": 0.01},
+    "fast-N56": {"dt": 0.01, "beads": 56},
+    "fast-N64": {"dt": 0.01, "beads": 64},
 }
 
 
@@ -85,8 +88,9 @@ def scaled_params(beads, kA, folder):
     radius, cell mass (the bead mass follows from `beads`) and contact ranges (a membrane
     separation, not a bead spacing: N must keep l0 below rR, N > 2 pi R0 / rR = 50), and
     the same stiffness and friction per membrane length: K = E_m / l0 (E_m = K l0 of the
-    file), kR, kA and mu in proportion to l0 (each bead carries l0 of membrane). kA given:
-    that adhesion for every pair instead."""
+    file); kR, kA and mu in proportion to l0^2 (a bead pair's force, summed over the beads
+    of both membranes, 1/l0 per length on each side: force per length ~ k / l0^2). kA
+    given: that adhesion for every pair instead."""
     ratio = l0(beads) / l0(76)
     out = []
     for line in PARAMS.read_text().splitlines():
@@ -95,7 +99,7 @@ def scaled_params(beads, kA, folder):
             value = beads if w[2] == "beads" else float(w[3]) / ratio
             line = f"cell {w[1]} {w[2]} {value}"
         elif len(w) >= 5 and w[0] == "pair" and w[3] in ("kR", "kA", "mu"):
-            value = float(w[4]) * ratio
+            value = float(w[4]) * ratio ** 2
             if w[3] == "kA" and kA is not None:
                 value = kA
             line = f"pair {w[1]} {w[2]} {w[3]} {value}"
@@ -118,6 +122,26 @@ def scaled_data(scene, beads, folder):
     subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells")] + args, check=True,
                    capture_output=True, text=True)
     return out
+
+
+SCALING = "kR kA mu ~ l0^2, gamma ~ l0"     # part of a cached run's key (scaled_params)
+
+
+def cached_run(cache, lmp, plugin, scene, setting, cycles, ranks):
+    """run(), or its result from an earlier invocation with the same inputs (--cache)."""
+    key = json.dumps({"scene": scene, "cycles": cycles, "ranks": ranks, "scaling": SCALING,
+                      **dict(DEFAULT, **setting)}, sort_keys=True)
+    if cache:
+        Path(cache).mkdir(parents=True, exist_ok=True)
+        path = Path(cache, hashlib.sha1(key.encode()).hexdigest()[:16] + ".json")
+        for candidate in Path(cache).glob("*.json"):
+            stored = json.loads(candidate.read_text())
+            if stored["key"] == key:
+                return stored["result"]
+    result = run(lmp, plugin, scene, setting, cycles, ranks)
+    if cache and not result["failed"]:
+        path.write_text(json.dumps({"key": key, "result": result}))
+    return result
 
 
 def run(lmp, plugin, scene, setting, cycles, ranks):
@@ -203,10 +227,11 @@ def chart(rows, floor, scene, cycles, path):
         ax.set_xscale("log")
         ax.set_xlabel(f"cost: wall s per division cycle ({rows[0]['ranks']} ranks)")
         ax.set_title(title, fontsize=9)
-    axes[0].legend(fontsize=7, loc="upper right")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=len(labels))
     fig.suptitle(f"quick {scene}, {cycles} division cycles: distance to the finest setting "
                  "against cost (tools/bench/fidelity.py)", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
 
@@ -218,13 +243,16 @@ def main():
     ap.add_argument("--ranks", type=int, default=2)
     ap.add_argument("--only", nargs="*", help="axes to run (default: all)")
     ap.add_argument("--out", default=str(ROOT / "examples" / "charts"))
+    ap.add_argument("--cache", default="/tmp/epicell-fidelity-cache",
+                    help="folder of finished runs to reuse ('' for none; timings then come from "
+                         "several invocations: keep the machine idle for all)")
     a = ap.parse_args()
     lmp, plugin = plugin_and_lmp()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
 
     def one(axis, label, setting):
-        r = run(lmp, plugin, a.scene, setting, a.cycles, a.ranks)
+        r = cached_run(a.cache, lmp, plugin, a.scene, setting, a.cycles, a.ranks)
         r.update(axis=axis, label=label, ranks=a.ranks, setting=json.dumps(setting))
         if r["failed"]:
             print(f"{axis:9s} {label:14s} FAILED: {r['why']}", flush=True)
