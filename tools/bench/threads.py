@@ -6,8 +6,7 @@
 
 Runs examples/mixture/in.mixture (quick, default growth law) for C division cycles as
   1 rank, serial styles        1 rank, 2 threads (-sf omp -pk omp 2)
-  2 ranks, serial styles       2 ranks x 2 threads (oversubscribed on 2 cores: a check of
-                               the results, not a timing)
+  2 ranks, serial styles
 and prints the loop time, the speed-up over 1 rank, core-ns per bead-step, LAMMPS's
 timing breakdown (pair, bond, modify, comm) and the living cells at the end: the same in
 every run (divisions do not depend on ranks or threads). Timings are ratios within one
@@ -30,13 +29,15 @@ sys.path.insert(0, str(ROOT / "tools" / "bench"))
 from division_cycle import plugin_and_lmp  # noqa: E402
 from epicell2d import dumps  # noqa: E402
 
-CONFIGS = [("1 rank", 1, 0), ("1 rank x 2 threads", 1, 2), ("2 ranks", 2, 0),
-           ("2 ranks x 2 threads", 2, 2)]
+# 2 ranks x 2 threads oversubscribe the 2 cores: its spinning threads took 285 s for half a
+# cycle (the same cells and divisions); it is left out of the timing
+CONFIGS = [("1 rank", 1, 0), ("1 rank x 2 threads", 1, 2), ("2 ranks", 2, 0)]
 
 
 def run(lmp, plugin, ranks, threads, cycles):
     with tempfile.TemporaryDirectory() as tmp:
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "-x",
+        # --bind-to none: OpenMPI binds each rank to one core, where its threads would queue
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-np", str(ranks), "-x",
                f"OMP_NUM_THREADS={max(threads, 1)}", lmp,
                "-in", str(ROOT / "examples" / "mixture" / "in.mixture"), "-screen", "none",
                "-log", "log.lammps", "-var", "plugin", plugin,
