@@ -87,8 +87,9 @@ tissue_pictures() {    # $1: tag for file names
   analyse areas beads.dump.gz --alive 'c_cell[3]' -o "$1-areas.png"
   # the last 10 frames pool enough contacts for the fits at the quick size
   analyse forces contacts.dump.gz --dump beads.dump.gz --frame=-10: -o "$1-forces.png"
+  # time from the log's v_time column (us), right for any -var dt
   analyse growth --log log.lammps --columns 'f_div[6]' 'f_div[8]' --labels stiff soft \
-    --time-column Step --dt 0.005 -o "$1-growth.png" > /dev/null
+    --time-column v_time --dt 1 -o "$1-growth.png" > /dev/null
 }
 
 case "$scene" in
