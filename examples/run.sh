@@ -89,7 +89,7 @@ tissue_pictures() {    # $1: tag for file names
   analyse forces contacts.dump.gz --dump beads.dump.gz --frame=-10: -o "$1-forces.png"
   # time from the log's v_time column (us), right for any -var dt
   analyse growth --log log.lammps --columns 'f_div[6]' 'f_div[8]' --labels stiff soft \
-    --time-column v_time --dt 1 -o "$1-growth.png" > /dev/null
+    --time-column v_time --time-label 'time (us)' -o "$1-growth.png" > /dev/null
 }
 
 case "$scene" in

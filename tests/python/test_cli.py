@@ -218,6 +218,10 @@ def test_growth_from_dump_and_log(data):
     assert [int(float(n)) for n in table["n soft"]] == [2, 4, 8, 16]
     assert summary["time_axis"] == "time (µs)"
     assert summary["classes"]["soft"]["doubling"] == pytest.approx(500)
+    # any thermo column as the time axis, with its label (run.sh: v_time in us)
+    run("growth", "--log", data["dir"] / "log.lammps", "--columns", "v_n2", "--time-column", "Time",
+        "--time-label", "time (us)", "-o", png)
+    assert outputs(png)[1]["time_axis"] == "time (us)"
 
 
 def test_neighbours(data):
