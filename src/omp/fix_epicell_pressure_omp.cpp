@@ -31,7 +31,9 @@ void FixEpiCellPressureOMP::apply_forces(int vflag)
       if (i < bad) bad = i;
       continue;
     }
-    pressure_force(i, x, f);
+    const auto force = pressure_force(i, x);
+    f[i][0] += force.x;
+    f[i][1] += force.y;
   }
   if (bad < nlocal) non_finite(bad);
   vector_step = -1;

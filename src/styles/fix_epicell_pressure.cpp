@@ -214,14 +214,11 @@ void FixEpiCellPressure::post_force(int vflag)
   apply_forces(vflag);
 }
 
-int FixEpiCellPressure::ring_prev(int i) const
+EpiCell::Ring::Vec2 FixEpiCellPressure::pressure_force(int i, double **x) const
 {
-  return ring->prev(i);
-}
-
-int FixEpiCellPressure::ring_next(int i) const
-{
-  return ring->next(i);
+  const int ip = ring->prev(i), in = ring->next(i);
+  return EpiCell::Ring::pressure_force({x[ip][0], x[ip][1]}, {x[in][0], x[in][1]},
+                                       state[i][PRESSURE]);
 }
 
 void FixEpiCellPressure::non_finite(int i)
@@ -249,10 +246,11 @@ void FixEpiCellPressure::apply_forces(int vflag)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (!std::isfinite(x[i][0]) || !std::isfinite(x[i][1])) non_finite(i);
-    const double fx0 = f[i][0], fy0 = f[i][1];
-    pressure_force(i, x, f);
+    const auto force = pressure_force(i, x);
+    f[i][0] += force.x;
+    f[i][1] += force.y;
     if (evflag) {
-      const double fx = f[i][0] - fx0, fy = f[i][1] - fy0;
+      const double fx = force.x, fy = force.y;
       double xu[3];
       domain->unmap(x[i], atom->image[i], xu);
       double v[6] = {fx * xu[0], fy * xu[1], 0.0, fx * xu[1], 0.0, 0.0};

@@ -59,17 +59,8 @@ class FixEpiCellPressure : public FixEpiCellState {
   bigint vector_step;
   // the pressure forces (and their virial when asked): the /omp style threads them
   virtual void apply_forces(int vflag);
-  // the force on local bead i of the group (Ring::pressure_force), added to f
-  void pressure_force(int i, double **x, double **f) const
-  {
-    const int ip = ring_prev(i), in = ring_next(i);
-    const auto force = EpiCell::Ring::pressure_force({x[ip][0], x[ip][1]}, {x[in][0], x[in][1]},
-                                                     state[i][PRESSURE]);
-    f[i][0] += force.x;
-    f[i][1] += force.y;
-  }
-  int ring_prev(int i) const;
-  int ring_next(int i) const;
+  // the pressure force on local bead i of the group (Ring::pressure_force)
+  EpiCell::Ring::Vec2 pressure_force(int i, double **x) const;
   // stops the run: bead i has a non-finite position (a blow-up)
   [[noreturn]] void non_finite(int i);
 
