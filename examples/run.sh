@@ -16,6 +16,8 @@ size=${2:-quick}
 ranks=${3:-$(nproc)}
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
+# the Python tools import this checkout's package (tools/epicell2d), not an installed copy
+export PYTHONPATH="$root/tools${PYTHONPATH:+:$PYTHONPATH}"
 # EPICELL_LMP and EPICELL_PLUGIN: a LAMMPS binary and plugin to use instead of the bundled build
 if [ -n "${EPICELL_LMP:-}" ] && [ -n "${EPICELL_PLUGIN:-}" ]; then
   lmp=$EPICELL_LMP plugin=$EPICELL_PLUGIN

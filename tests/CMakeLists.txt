@@ -34,22 +34,40 @@ else()
   message(WARNING "No liblammps found under ${LAMMPS_PREFIX}: in-process LAMMPS tests skipped")
 endif()
 
+# pytest, one CTest test per test_*.py file (python.test_cli, mpi.test_mpi_data, ...),
+# labelled python or mpi (ctest -L mpi). PYTHONPATH puts this checkout's package root
+# first: the tests run tools/epicell2d, never an installed copy (README.md, "The Python tools").
+set(_pytest_env "PYTHONPATH=${PROJECT_SOURCE_DIR}/tools" "PYTHONDONTWRITEBYTECODE=1")
 if(LAMMPS_EXECUTABLE)
   find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
-  set(_pytest_env
+  list(APPEND _pytest_env
     "EPICELL_LMP=${LAMMPS_EXECUTABLE}"
     "EPICELL_PLUGIN=$<TARGET_FILE:epicell2dplugin>"
     "EPICELL_MPIRUN=${MPIEXEC_EXECUTABLE}"
     "EPICELL_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-    "OMPI_MCA_rmaps_base_oversubscribe=1" "OMPI_MCA_mpi_yield_when_idle=1"
-    "PYTHONDONTWRITEBYTECODE=1")
-  add_test(NAME mpi COMMAND ${EPICELL_PYTHON} -m pytest -q -p no:cacheprovider
-    ${CMAKE_CURRENT_SOURCE_DIR}/mpi)
-  set_tests_properties(mpi PROPERTIES ENVIRONMENT "${_pytest_env}" TIMEOUT 1200)
+    "OMPI_MCA_rmaps_base_oversubscribe=1" "OMPI_MCA_mpi_yield_when_idle=1")
+  # seconds per file, 1200 in all as when they were one test: the division tests grow
+  # tissues on 1, 2 and 4 ranks, the others run small tissues for a few thousand steps
+  set(_mpi_timeout_test_mpi_division 600)
+  file(GLOB _mpi_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_*.py")
+  foreach(_file IN LISTS _mpi_tests)
+    get_filename_component(_name "${_file}" NAME_WE)
+    set(_timeout 120)
+    if(DEFINED _mpi_timeout_${_name})
+      set(_timeout ${_mpi_timeout_${_name}})
+    endif()
+    add_test(NAME mpi.${_name} COMMAND ${EPICELL_PYTHON} -m pytest -q -p no:cacheprovider "${_file}")
+    # one mpi file at a time, as in the one test they were: each runs up to 4 ranks
+    set_tests_properties(mpi.${_name} PROPERTIES ENVIRONMENT "${_pytest_env}" TIMEOUT ${_timeout}
+      LABELS mpi RESOURCE_LOCK epicell_mpirun)
+  endforeach()
 endif()
 
-add_test(NAME python COMMAND ${EPICELL_PYTHON} -m pytest -q -p no:cacheprovider
-  ${CMAKE_CURRENT_SOURCE_DIR}/python)
-set_tests_properties(python PROPERTIES ENVIRONMENT "${_pytest_env};PYTHONDONTWRITEBYTECODE=1"
-  TIMEOUT 1200)
+file(GLOB _python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+foreach(_file IN LISTS _python_tests)
+  get_filename_component(_name "${_file}" NAME_WE)
+  add_test(NAME python.${_name} COMMAND ${EPICELL_PYTHON} -m pytest -q -p no:cacheprovider "${_file}")
+  set_tests_properties(python.${_name} PROPERTIES ENVIRONMENT "${_pytest_env}" TIMEOUT 1200
+    LABELS python)
+endforeach()

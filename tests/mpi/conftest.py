@@ -1,14 +1,28 @@
-"""Runs LAMMPS with the plugin under mpirun; paths come from CTest's environment."""
+"""Runs LAMMPS with the plugin under mpirun; paths come from CTest's environment, also
+PYTHONPATH=<checkout>/tools for this checkout's epicell2d (never a copy installed
+elsewhere, which may be older than the code under test)."""
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
-from epicell2d import cells, lammpsio  # noqa: E402
+try:
+    from epicell2d import cells, lammpsio
+except ImportError:
+    cells = lammpsio = None
+
+PACKAGE = Path(__file__).resolve().parents[2] / "tools" / "epicell2d"
+
+
+def pytest_configure(config):
+    found = Path(cells.__file__).resolve().parent if cells else None
+    if found != PACKAGE:
+        raise pytest.UsageError(
+            f"these tests need the checkout's package {PACKAGE}, but import epicell2d finds "
+            f"{found or 'nothing'}: run them with PYTHONPATH={PACKAGE.parent} (as CTest does)")
+
 
 POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
                                  Path(__file__).resolve().parents[2] / "potentials"))

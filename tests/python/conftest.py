@@ -1,7 +1,21 @@
-"""Makes the epicell2d package in tools/ importable without installing it."""
+"""The tests run this checkout's epicell2d (tools/epicell2d), found through PYTHONPATH
+(tests/CMakeLists.txt sets PYTHONPATH=<checkout>/tools): never a copy installed
+elsewhere, which may be older than the code under test."""
 
-import sys
 from pathlib import Path
 
-TOOLS = Path(__file__).resolve().parents[2] / "tools"
-sys.path.insert(0, str(TOOLS))
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[2] / "tools" / "epicell2d"
+
+
+def pytest_configure(config):
+    try:
+        import epicell2d
+        found = Path(epicell2d.__file__).resolve().parent
+    except ImportError:
+        found = None
+    if found != PACKAGE:
+        raise pytest.UsageError(
+            f"these tests need the checkout's package {PACKAGE}, but import epicell2d finds "
+            f"{found or 'nothing'}: run them with PYTHONPATH={PACKAGE.parent} (as CTest does)")

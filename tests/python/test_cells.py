@@ -1,8 +1,10 @@
 """Ring geometry, cell placement and LAMMPS file writing of tools/epicell2d and
-tools/epicell-cells. Files are written, parsed back and checked for the
+epicell-cells (epicell2d.cli.cells.main, called in this process; the last tests run
+tools/epicell-cells as a program). Files are written, parsed back and checked for the
 properties the plugin relies on, above all the bead-order convention: tags
 consecutive and counter-clockwise within each cell."""
 
+import os
 import subprocess
 from pathlib import Path
 
@@ -10,6 +12,8 @@ import numpy as np
 import pytest
 
 from epicell2d import cells, lammpsio
+from epicell2d.cli import cells as cells_cli
+from inprocess import run_main
 
 CLI = Path(__file__).resolve().parents[2] / "tools" / "epicell-cells"
 N, R0, GAP = 76, 4.0, 0.5
@@ -311,7 +315,7 @@ def test_without_wrap_beads_outside_the_box_are_an_error(tmp_path):
 
 
 def run_cli(*args):
-    return subprocess.run([str(CLI), *args], capture_output=True, text=True)
+    return run_main(cells_cli.main, args)
 
 
 @pytest.mark.parametrize("command", [[], ["molecule"], ["data"]])
@@ -322,6 +326,20 @@ def test_cli_help(command):
 
 def test_cli_uses_debian_python():
     assert CLI.read_text().splitlines()[0] == "#!/usr/bin/python3"
+
+
+def test_cli_runs_as_a_program_from_another_directory(tmp_path):
+    """tools/epicell-cells finds its package beside itself, with no PYTHONPATH, and
+    writes the command line it ran into the file's title."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    result = subprocess.run([str(CLI), "molecule", "--type", "2", "-o", "cell.mol"], cwd=tmp_path, env=env,
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    title = (tmp_path / "cell.mol").read_text().splitlines()[0]
+    assert title.endswith("| epicell-cells molecule --type 2 -o cell.mol")
+    result = subprocess.run([str(CLI), "data", "--box", "0", "5", "0", "5"], cwd=tmp_path, env=env,
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 1 and "outside the box" in result.stderr
 
 
 def test_cli_molecule(tmp_path):

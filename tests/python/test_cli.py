@@ -1,11 +1,14 @@
-"""End to end: tools/epicell-analyse run as a program on synthetic dumps and
-logs; every subcommand writes its picture and its numbers (STEM.csv,
-STEM.json), and the numbers are the ones the synthetic data was built with."""
+"""End to end: epicell-analyse (epicell2d.cli.analyse.main, called in this process)
+on synthetic dumps and logs; every subcommand writes its picture and its numbers
+(STEM.csv, STEM.json), and the numbers are the ones the synthetic data was built with.
+The last tests run it as a program: tools/epicell-analyse and python3 -m."""
 
 import csv
 import json
+import os
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +16,8 @@ import pytest
 
 import synthetic
 from epicell2d import cells, dumps
+from epicell2d.cli import analyse
+from inprocess import run_main
 
 CLI = Path(__file__).resolve().parents[2] / "tools" / "epicell-analyse"
 SUBCOMMANDS = ["snapshot", "areas", "forces", "growth", "neighbours", "orientation"]
@@ -20,9 +25,8 @@ SPACING, ROWS, COLS = 10.0, 6, 8
 R_CELL, R_COLLAPSED = 5.6, 2.5
 
 
-def run(*args, cwd=None, ok=True):
-    result = subprocess.run(["/usr/bin/python3", str(CLI), *map(str, args)], capture_output=True, text=True,
-                            cwd=cwd, timeout=300)
+def run(*args, ok=True):
+    result = run_main(analyse.main, args)
     if ok:
         assert result.returncode == 0, result.stderr
     return result
@@ -277,8 +281,20 @@ def test_errors_are_reported(data):
 
 
 def test_runs_by_its_shebang_from_another_directory(data, tmp_path):
-    """The script runs as a program and finds its package beside itself."""
+    """tools/epicell-analyse runs as a program and finds its package beside itself,
+    with no PYTHONPATH."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     result = subprocess.run([str(CLI), "areas", str(data["dir"] / "tissue.dump.gz"), "-o", "a.png"],
-                            cwd=tmp_path, capture_output=True, text=True, timeout=300)
+                            cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     assert (tmp_path / "a.json").exists() and (tmp_path / "a.csv").exists()
+    result = subprocess.run([str(CLI), "growth"], cwd=tmp_path, env=env, capture_output=True, text=True,
+                            timeout=300)
+    assert result.returncode == 1 and result.stderr.startswith("epicell-analyse growth: give either")
+
+
+def test_runs_as_a_module(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "epicell2d.cli.analyse", "--help"], cwd=tmp_path,
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("usage: epicell-analyse") and "orientation" in result.stdout

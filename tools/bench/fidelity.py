@@ -2,7 +2,7 @@
 """Speed against accuracy of the tissue scenes' method settings. A benchmark-style script
 (prints a table, writes a CSV and a chart), not a test:
 
-    /usr/bin/python3 tools/bench/fidelity.py [--scene mixture|tumour] [--cycles C]
+    PYTHONPATH=tools /usr/bin/python3 tools/bench/fidelity.py [--scene mixture|tumour] [--cycles C]
         [--ranks 2] [--only AXIS ...] [--out examples/charts]
 
 Runs the quick scene (examples/SCENE/in.SCENE, the default growth law) for C division
@@ -41,11 +41,10 @@ from pathlib import Path
 import numpy as np
 from scipy import stats as sps
 
+from division_cycle import plugin_and_lmp
+from epicell2d import dumps
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
-sys.path.insert(0, str(ROOT / "tools" / "bench"))
-from division_cycle import plugin_and_lmp  # noqa: E402
-from epicell2d import dumps  # noqa: E402
 
 PARAMS = ROOT / "potentials" / "epicell2d.params"
 DEFAULT = {"dt": 0.005, "check": 1.0, "skin": 0.3, "frame": 20.0, "self": "yes", "kA": None,

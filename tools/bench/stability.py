@@ -30,15 +30,14 @@ import argparse
 import csv
 import math
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from division_cycle import plugin_and_lmp
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools" / "bench"))
-from division_cycle import plugin_and_lmp  # noqa: E402
 
 PARAMS = ROOT / "potentials" / "epicell2d.params"
 MASS = 1000.0 / 76

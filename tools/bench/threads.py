@@ -2,7 +2,7 @@
 """OpenMP threads against MPI ranks on the quick mixture. A benchmark-style script
 (prints a table, writes a CSV), not a test:
 
-    /usr/bin/python3 tools/bench/threads.py [--cycles 3] [--out examples/charts/threads.csv]
+    PYTHONPATH=tools /usr/bin/python3 tools/bench/threads.py [--cycles 3] [--out examples/charts/threads.csv]
 
 Runs examples/mixture/in.mixture (quick, default growth law) for C division cycles as
   1 rank, serial styles        1 rank, 2 threads (-sf omp -pk omp 2)
@@ -23,11 +23,10 @@ from pathlib import Path
 
 import numpy as np
 
+from division_cycle import plugin_and_lmp
+from epicell2d import dumps
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
-sys.path.insert(0, str(ROOT / "tools" / "bench"))
-from division_cycle import plugin_and_lmp  # noqa: E402
-from epicell2d import dumps  # noqa: E402
 
 # 2 ranks x 2 threads oversubscribe the 2 cores: its spinning threads took 285 s for half a
 # cycle (the same cells and divisions); it is left out of the timing

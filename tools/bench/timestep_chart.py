@@ -6,7 +6,7 @@ cost of the run. The error is the RMS bead displacement from the run at the smal
 step; a run that blows up is marked unstable (the pressure fix stops it on a non-finite
 position). Prints the table and writes a PNG and a CSV.
 
-    tools/bench/timestep_chart.py [--dt 0.0025 0.005 0.01 0.02 0.04] [--time 40] [--repeat 3] [-o out.png]
+    PYTHONPATH=tools tools/bench/timestep_chart.py [--dt 0.0025 0.005 0.01 0.02 0.04] [--time 40] [--repeat 3] [-o out.png]
 """
 import argparse
 import csv
@@ -19,9 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
+from epicell2d import cells, lammpsio
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
-from epicell2d import cells, lammpsio  # noqa: E402
 
 SCRIPT = """
 plugin load {plugin}

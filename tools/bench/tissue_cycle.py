@@ -3,7 +3,7 @@
 the medium friction gamma_m. A benchmark-style script (prints a table, writes a CSV),
 not a test:
 
-    /usr/bin/python3 tools/bench/tissue_cycle.py [--size paper] [--ranks 2]
+    PYTHONPATH=tools /usr/bin/python3 tools/bench/tissue_cycle.py [--size paper] [--ranks 2]
         [--out examples/charts/tissue_cycle.csv]
 
 Runs the mixture scene (examples/mixture/in.mixture, default growth law, mu = 0) for
@@ -22,10 +22,9 @@ from pathlib import Path
 import numpy as np
 
 from division_cycle import plugin_and_lmp, write_csv
+from epicell2d import dumps
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
-from epicell2d import dumps  # noqa: E402
 
 BASE_US = 150.0      # run length at gamma_m = 100 (the mixture's first two doublings)
 FIRST_US = 15.0      # the starting cells' synchronous first division at gamma_m = 100

@@ -18,8 +18,7 @@ cell centres and an ``(m,)`` int array of LAMMPS atom types, ``STIFF`` or
 
 import numpy as np
 
-STIFF = 1
-SOFT = 2
+from .celltypes import SOFT, STIFF
 
 
 def rest_length(radius, n):

@@ -8,11 +8,7 @@ column whose name contains "fmag", else the fifth column.
 
 import numpy as np
 
-TYPE_NAMES = {1: "stiff", 2: "soft"}
-
-
-def type_name(cell_type):
-    return TYPE_NAMES.get(int(cell_type), f"type{int(cell_type)}")
+from .celltypes import type_name
 
 
 def contact_columns(names, cells=None, force=None):

@@ -17,14 +17,14 @@ from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch, Rectangle
 
-from .contacts import type_name
+from .celltypes import SOFT, STIFF, type_name
 from .stats import gauss_exp_density
 from .tissue import ring_next
 
-TYPE_COLOURS = {1: "#d62728", 2: "#1f77b4"}
+TYPE_COLOURS = {STIFF: "#d62728", SOFT: "#1f77b4"}
 DEAD_COLOUR = "#9e9e9e"
-CLASS_COLOURS = {"stiff": TYPE_COLOURS[1], "soft": TYPE_COLOURS[2], "stiff-stiff": TYPE_COLOURS[1],
-                 "stiff-soft": "#9467bd", "soft-soft": TYPE_COLOURS[2], "all": "black", "dead": DEAD_COLOUR}
+CLASS_COLOURS = {"stiff": TYPE_COLOURS[STIFF], "soft": TYPE_COLOURS[SOFT], "stiff-stiff": TYPE_COLOURS[STIFF],
+                 "stiff-soft": "#9467bd", "soft-soft": TYPE_COLOURS[SOFT], "all": "black", "dead": DEAD_COLOUR}
 _OTHERS = ["#2ca02c", "#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"]
 
 

@@ -2,13 +2,10 @@
 """Area against pressure of isolated cells (examples/single-cell) next to the discrete
 Laplace law A(P) of a ring of N harmonic springs, and the relative deviation."""
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from epicell2d import dumps  # noqa: E402
+from epicell2d import dumps
 
 
 def laplace_area(pressure, K, l0, n):

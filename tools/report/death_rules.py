@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Screen death rules on finished runs: which living cells each rule would kill, and where.
 
-    /usr/bin/python3 tools/report/death_rules.py RUN_FOLDER [RUN_FOLDER ...] [-o table.md]
+    PYTHONPATH=tools /usr/bin/python3 tools/report/death_rules.py RUN_FOLDER [RUN_FOLDER ...] [-o table.md]
 
 A RUN_FOLDER holds a scene's cells.dump.gz and contacts.dump.gz (examples/run.sh). For
 every frame after the first and every living cell the script evaluates each rule's
@@ -18,16 +18,13 @@ what choosing a rule and its threshold needs; the chosen rule then runs in the s
 (fix epicell/divide: `Adeath`, `Pdeath` and `dwell`).
 """
 import argparse
-import sys
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
-from epicell2d import dumps  # noqa: E402
+from epicell2d import dumps
+from epicell2d.celltypes import SOFT, STIFF
 
-STIFF, SOFT = 1, 2
 # rule name -> (measure, comparison, thresholds)
 RULES = {
     "area below A (um^2)": ("area", np.less, (30.0, 40.0)),

@@ -2,7 +2,7 @@
 """Holds the scenes' results against the paper's claims, claim by claim, and writes
 examples/VALIDATION.md (numbers, verdicts, and the pictures examples/run.sh drew).
 
-    tools/report/validation.py [--size quick|paper] [--run] [--keep] [-o FILE]
+    PYTHONPATH=tools /usr/bin/python3 tools/report/validation.py [--size quick|paper] [--run] [--keep] [-o FILE]
 
 The mixture claims (Fig. 2) come from examples/mixture, the friction, area and force
 claims (Figs. 3, 4) from examples/friction, the tumour claims (Figs. 5-7) from
@@ -16,16 +16,15 @@ examples/VALIDATION-paper.md (paper) unless -o says otherwise.
 import argparse
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
-from epicell2d import contacts as contact_rules, dumps, stats  # noqa: E402
+from epicell2d import contacts as contact_rules, dumps, stats
+from epicell2d.celltypes import SOFT, STIFF
 
-STIFF, SOFT = 1, 2
+ROOT = Path(__file__).resolve().parents[2]
+
 CELL = {"id": "c_cell[1]", "type": "c_cell[2]", "alive": "c_cell[3]", "area": "c_cell[4]",
         "perimeter": "c_cell[5]", "pressure": "c_cell[6]", "aspect": "c_cell[12]", "strain": "c_cell[13]", "ftotal": "c_cell[15]",
         "fmean": "c_cell[16]"}

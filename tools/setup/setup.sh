@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project needs and builds a LAMMPS with the
 # PLUGIN package from Debian's own source package, cached outside the repository.
+# Installs a copy of the Python package epicell2d (tools/epicell2d: import epicell2d,
+# epicell-analyse, epicell-cells) for /usr/bin/python3, offline, when its sources differ
+# from the last copy installed; the repository's own scripts use the checkout instead.
 #
 # usage: tools/setup/setup.sh [--print-prefix]
 #   EPICELL_CACHE  cache folder (default /var/cache/epicell2d); the LAMMPS build goes to
@@ -17,17 +20,19 @@ print_prefix=0
 for a in "$@"; do
   case "$a" in
     --print-prefix) print_prefix=1 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown argument '$a' (see --help)" >&2; exit 2 ;;
   esac
 done
 
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 log() { echo "[setup] $*" >&2; }
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
 packages=(build-essential cmake dpkg-dev libopenmpi-dev openmpi-bin libeigen3-dev
   libgtest-dev libgmock-dev libpng-dev libjpeg-dev zlib1g-dev libfftw3-dev
-  python3-numpy python3-scipy python3-matplotlib python3-pytest ffmpeg xz-utils)
+  python3-numpy python3-scipy python3-matplotlib python3-pytest ffmpeg xz-utils
+  python3-pip python3-setuptools python3-wheel python3-venv)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -130,6 +135,39 @@ if [ ${#missing[@]} -gt 0 ]; then
   log "installing: ${missing[*]}"
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
 fi
+
+# The Python package for notebooks and the shell (import epicell2d in /usr/bin/python3,
+# the commands epicell-analyse and epicell-cells): a regular install of a copy, built
+# offline by Debian's setuptools, into /usr/local (pip's place for the system python; it
+# needs --break-system-packages). Not an editable install: that would point at whichever
+# clone ran setup.sh last, and break when a temporary clone is deleted. The copy is
+# reinstalled when the sources differ from the copy's (a checksum in the cache folder).
+# Scripts of the repository never use it: they run the checkout through PYTHONPATH.
+install_python_package() {
+  local stamp=$cache/python-epicell2d.sha256 sum tmp
+  sum=$(cd "$root/tools" && find pyproject.toml epicell2d -type f \( -name '*.py' -o -name '*.toml' \) \
+    -not -path '*/__pycache__/*' | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1)
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$sum" ] &&
+      (cd / && /usr/bin/python3 -I -c 'import epicell2d' 2> /dev/null); then
+    return 0
+  fi
+  # built from a copy: building in tools/ would leave build/ and an egg-info there
+  tmp=$(mktemp -d)
+  cp -r "$root/tools/pyproject.toml" "$root/tools/epicell2d" "$tmp/"
+  find "$tmp" -name __pycache__ -prune -exec rm -rf {} +
+  chmod -R a+rX "$tmp"
+  as_root env -u PYTHONPATH /usr/bin/python3 -m pip install --no-build-isolation --no-index --no-deps \
+    --break-system-packages --root-user-action=ignore --disable-pip-version-check -q "$tmp" >&2
+  rm -rf "$tmp"
+  echo "$sum" | as_root tee "$stamp" > /dev/null
+  log "installed the Python package epicell2d for /usr/bin/python3 (a copy of $root/tools/epicell2d;" \
+    "import epicell2d, epicell-analyse, epicell-cells); the repository's scripts use the checkout"
+}
+as_root mkdir -p "$cache"
+(
+  flock 8
+  install_python_package
+) 8> "$cache/.lock-python"
 
 # The source package version of the asked-for suite (or its -security/-updates
 # pocket, when newer): apt-cache madison names the suite of every Sources entry.
