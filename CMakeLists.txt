@@ -76,7 +76,6 @@ endif()
 # API features of the host, read from its headers (src/compat/epicell_compat.h falls
 # back to release dates when these are not given).
 file(STRINGS "${LAMMPS_SOURCE_DIR}/comm.h" _lmp_comm_pair REGEX "forward_comm\\(class Pair \\*")
-file(STRINGS "${LAMMPS_SOURCE_DIR}/utils.h" _lmp_logical REGEX "[ \t]logical\\(")
 file(STRINGS "${LAMMPS_SOURCE_DIR}/neighbor.h" _lmp_add_request REGEX "[ \t\*]add_request\\(")
 set(EPICELL_HAVE_COMM_OVERLOADS 0)
 if(_lmp_comm_pair)
@@ -85,10 +84,6 @@ endif()
 set(EPICELL_HAVE_NEIGH_ADD_REQUEST 0)
 if(_lmp_add_request)
   set(EPICELL_HAVE_NEIGH_ADD_REQUEST 1)
-endif()
-set(EPICELL_HAVE_UTILS_LOGICAL 0)
-if(_lmp_logical)
-  set(EPICELL_HAVE_UTILS_LOGICAL 1)
 endif()
 # both came with feature release 24 Mar 2022: say so when a header disagrees
 set(_after_20220324 0)
@@ -108,7 +103,7 @@ else()
 endif()
 message(STATUS "LAMMPS version ${_day} ${_mon} ${_year}${_update} (${EPICELL_LAMMPS_VERSION}), "
   "sizes ${LAMMPS_SIZES}; API: comm overloads ${EPICELL_HAVE_COMM_OVERLOADS}, "
-  "neighbor add_request ${EPICELL_HAVE_NEIGH_ADD_REQUEST}, utils::logical ${EPICELL_HAVE_UTILS_LOGICAL}")
+  "neighbor add_request ${EPICELL_HAVE_NEIGH_ADD_REQUEST}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -117,8 +112,7 @@ target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}")
 target_compile_definitions(lammps_headers INTERFACE LAMMPS_${LAMMPS_SIZES_UPPER}
   EPICELL_LAMMPS_VERSION=${EPICELL_LAMMPS_VERSION}
   EPICELL_HAVE_COMM_OVERLOADS=${EPICELL_HAVE_COMM_OVERLOADS}
-  EPICELL_HAVE_NEIGH_ADD_REQUEST=${EPICELL_HAVE_NEIGH_ADD_REQUEST}
-  EPICELL_HAVE_UTILS_LOGICAL=${EPICELL_HAVE_UTILS_LOGICAL})
+  EPICELL_HAVE_NEIGH_ADD_REQUEST=${EPICELL_HAVE_NEIGH_ADD_REQUEST})
 if(LAMMPS_MPI)
   set(MPI_CXX_SKIP_MPICXX TRUE)
   find_package(MPI REQUIRED COMPONENTS CXX)

@@ -54,21 +54,29 @@ lammps() {
 # Every 30 s while LAMMPS runs: its step, simulated time, living and dead cells and an
 # estimate of the time left, from the thermo lines of its log (the scenes' tissue.lmp
 # flushes the log at each thermo output and prints step, time, atoms, living, dead, ...).
+# A step costs in proportion to the atoms, and a growing tissue keeps adding them: the
+# estimate is the wall time per atom-step so far times the atom-steps left, the atom count
+# extrapolated at its growth over the last ten thermo lines.
 progress() {
   local log=$1 pid=$2 start=$SECONDS
   while kill -0 "$pid" 2> /dev/null; do
     sleep 30
     [ -f "$log" ] || continue
     awk -v took=$((SECONDS - start)) -v where="$PWD" '
-      /^run +[0-9]+/ { total = $2 + 0; first = -1 }
+      /^run +[0-9]+/ { total = $2 + 0; first = -1; n = 0; work = 0 }
       /^ *Step +v_time +Atoms +f_div\[1\] +f_div\[2\]/ { tissue = 1 }
       $1 ~ /^[0-9]+$/ && NF >= 5 && total > 0 && tissue {
         if (first < 0) first = $1
-        step = $1; time = $2; living = $4; dead = $5 }
+        else work += atoms * ($1 - step)
+        step = $1; time = $2; atoms = $3; living = $4; dead = $5
+        s[n % 10] = step; a[n % 10] = atoms; n++ }
       END {
         if (!total || step == "") exit
         done = step - first; left = total - done
-        eta = done > 0 ? took * left / done : 0
+        old = n > 10 ? n % 10 : 0
+        growth = step > s[old] ? (atoms - a[old]) / (step - s[old]) : 0
+        if (growth < 0) growth = 0
+        eta = work > 0 ? took / work * (atoms * left + 0.5 * growth * left * left) : 0
         left_text = eta < 120 ? sprintf("%d s", eta + 0.5) : sprintf("%d min", eta / 60 + 0.5)
         printf "[progress] %s: step %d of %d (%.0f%%), %.0f us, %d living and %d dead cells, about %s left\n",
           where, done, total, 100 * done / total, time, living, dead, left_text }' "$log" >&2

@@ -20,7 +20,6 @@
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "pair.h"
-#include "utils.h"
 
 #include <string>
 #include <type_traits>
@@ -40,20 +39,6 @@
 #define EPICELL_HAVE_COMM_OVERLOADS 1
 #else
 #define EPICELL_HAVE_COMM_OVERLOADS 0
-#endif
-#endif
-// old name of the macro above
-#define EPICELL_NEW_COMM_API EPICELL_HAVE_COMM_OVERLOADS
-
-// utils::logical() (yes/no, on/off, true/false, 1/0) came with lammps PR #2951 (opened
-// 20 Sep 2021), after 29 Sep 2021 (which lacks it); 4 Feb 2025 has it. The first release
-// with it is presumably 27 Oct 2021 (not checked against that release: CMake reads
-// utils.h, so the date below is only a fallback).
-#ifndef EPICELL_HAVE_UTILS_LOGICAL
-#if EPICELL_LAMMPS_VERSION >= 20211027
-#define EPICELL_HAVE_UTILS_LOGICAL 1
-#else
-#define EPICELL_HAVE_UTILS_LOGICAL 0
 #endif
 #endif
 
@@ -92,42 +77,14 @@ namespace detail {
 
 // ---- communication ---------------------------------------------------------------
 
-// Forward/reverse communication of a Fix (size 0: the fix's comm_forward/comm_reverse).
-template <class Style> inline void forward_comm(LAMMPS_NS::Comm *comm, Style *style, int size = 0)
-{
-#if EPICELL_HAVE_COMM_OVERLOADS
-  comm->forward_comm(static_cast<LAMMPS_NS::Fix *>(style), size);
-#else
-  comm->forward_comm_fix(style, size);
-#endif
-}
-
-template <class Style> inline void reverse_comm(LAMMPS_NS::Comm *comm, Style *style, int size = 0)
-{
-#if EPICELL_HAVE_COMM_OVERLOADS
-  comm->reverse_comm(static_cast<LAMMPS_NS::Fix *>(style), size);
-#else
-  comm->reverse_comm_fix(style, size);
-#endif
-}
-
-// Forward/reverse communication of a Pair, always of the pair's comm_forward/comm_reverse
-// values (29 Sep 2021 has no size argument for pairs).
+// Forward communication of a Pair, always of the pair's comm_forward values (29 Sep 2021
+// has no size argument for pairs).
 inline void forward_comm_pair(LAMMPS_NS::Comm *comm, LAMMPS_NS::Pair *pair)
 {
 #if EPICELL_HAVE_COMM_OVERLOADS
   comm->forward_comm(pair);
 #else
   comm->forward_comm_pair(pair);
-#endif
-}
-
-inline void reverse_comm_pair(LAMMPS_NS::Comm *comm, LAMMPS_NS::Pair *pair)
-{
-#if EPICELL_HAVE_COMM_OVERLOADS
-  comm->reverse_comm(pair);
-#else
-  comm->reverse_comm_pair(pair);
 #endif
 }
 
@@ -138,31 +95,26 @@ inline void reverse_comm_pair(LAMMPS_NS::Comm *comm, LAMMPS_NS::Pair *pair)
 enum NeighFlags : int {
   REQ_DEFAULT = LAMMPS_NS::NeighConst::REQ_DEFAULT,    // half list, built every reneighboring
   REQ_FULL = LAMMPS_NS::NeighConst::REQ_FULL,
-  REQ_GHOST = LAMMPS_NS::NeighConst::REQ_GHOST,
-  REQ_SIZE = LAMMPS_NS::NeighConst::REQ_SIZE,
   REQ_OCCASIONAL = LAMMPS_NS::NeighConst::REQ_OCCASIONAL    // built by neighbor->build_one()
 };
 #else
 enum NeighFlags : int {
   REQ_DEFAULT = 0,
   REQ_FULL = 1 << 0,
-  REQ_GHOST = 1 << 1,
-  REQ_SIZE = 1 << 2,
   REQ_OCCASIONAL = 1 << 4
 };
 #endif
 
 // Requests a neighbor list for a Pair, Fix or Compute (call in its init() / init_style();
 // the list arrives in init_list()). `instance` is the style's instance_me (used by the
-// old API only). cutoff > 0 asks for that cutoff instead of the force cutoff + skin.
+// old API only).
 template <class Style>
 inline void request_neighbor_list(LAMMPS_NS::Neighbor *neighbor, Style *style, int instance,
-                                  int flags = REQ_DEFAULT, double cutoff = 0.0)
+                                  int flags = REQ_DEFAULT)
 {
 #if EPICELL_HAVE_NEIGH_ADD_REQUEST
   (void) instance;
-  auto *req = neighbor->add_request(style, flags);
-  if (cutoff > 0.0) req->set_cutoff(cutoff);
+  neighbor->add_request(style, flags);
 #else
   const int irequest = neighbor->request(style, instance);
   LAMMPS_NS::NeighRequest *req = neighbor->requests[irequest];
@@ -181,13 +133,7 @@ inline void request_neighbor_list(LAMMPS_NS::Neighbor *neighbor, Style *style, i
     req->half = 0;
     req->full = 1;
   }
-  if (flags & REQ_GHOST) req->ghost = 1;
-  if (flags & REQ_SIZE) req->size = 1;
   if (flags & REQ_OCCASIONAL) req->occasional = 1;
-  if (cutoff > 0.0) {
-    req->cut = 1;
-    req->cutoff = cutoff;
-  }
 #endif
 }
 
@@ -216,39 +162,13 @@ inline LAMMPS_NS::Compute *find_compute(M *modify, const std::string &id)
   }
 }
 
-// ---- keyword values --------------------------------------------------------------
-
-// Boolean keyword value: yes/no, on/off, true/false, 1/0 (as utils::logical()); other
-// values are an error (Error::one() if do_abort, else Error::all()). Returns 0 or 1.
-inline int logical(const char *file, int line, const std::string &str, bool do_abort,
-                   LAMMPS_NS::LAMMPS *lmp)
-{
-#if EPICELL_HAVE_UTILS_LOGICAL
-  return LAMMPS_NS::utils::logical(file, line, str, do_abort, lmp);
-#else
-  if (str == "yes" || str == "on" || str == "true" || str == "1") return 1;
-  if (str == "no" || str == "off" || str == "false" || str == "0") return 0;
-  const std::string msg = str.empty()
-      ? std::string("Expected boolean parameter instead of NULL or empty string in input script "
-                    "or data file")
-      : "Expected boolean parameter instead of '" + str + "' in input script or data file";
-  if (do_abort)
-    lmp->error->one(file, line, msg);
-  else
-    lmp->error->all(file, line, msg);
-  return 0;
-#endif
-}
-
 // ---- extra per-bond values (compute bond/local b1 ... bN) ------------------------
 // Since the BPM package (feature release 4 May 2022) Bond has `int single_extra` (number
 // of extra values) and `double *svector` (their values, filled by Bond::single() for
 // the bond it was called for; Bond allocates nothing and frees nothing: the style owns
 // svector). compute bond/local calls single() for every bond and reports svector[N-1]
 // as bN; it refuses bN > single_extra at init. 29 Sep 2021 has neither member: there
-// these helpers do nothing and bond_extra_supported is false.
-
-constexpr bool bond_extra_supported = detail::has_single_extra<LAMMPS_NS::Bond>::value;
+// these helpers do nothing.
 
 // In the bond style's constructor: export n extra values.
 template <class B> inline void bond_extra_init(B *bond, int n)

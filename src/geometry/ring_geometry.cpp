@@ -112,23 +112,32 @@ Vec2 area_centroid(const Vec2 *pts, int n) {
   return o + acc / (3.0 * twice_area);
 }
 
+void AreaIntegrals::add_edge(Vec2 a, Vec2 b) {
+  const double w = cross(a, b);
+  area += 0.5 * w;
+  sx += (a.x + b.x) * w / 6.0;
+  sy += (a.y + b.y) * w / 6.0;
+  sxx += (a.x * a.x + a.x * b.x + b.x * b.x) * w / 12.0;
+  syy += (a.y * a.y + a.y * b.y + b.y * b.y) * w / 12.0;
+  sxy += (a.x * b.y + 2.0 * a.x * a.y + 2.0 * b.x * b.y + b.x * a.y) * w / 24.0;
+}
+
+Moments AreaIntegrals::central_moments() const {
+  const Vec2 c = centroid();
+  return {sxx - area * c.x * c.x, syy - area * c.y * c.y, sxy - area * c.x * c.y};
+}
+
 Moments second_moments(const Vec2 *pts, int n) {
   if (n < 3) return {0.0, 0.0, 0.0};
-  // Evaluating about the centroid directly avoids the parallel-axis shift,
-  // which would subtract two large numbers for cells far from the origin.
+  // Summed about the centroid, so the parallel-axis shift is tiny: no two large
+  // numbers are subtracted for cells far from the origin.
   const Vec2 c = area_centroid(pts, n);
-  double twice_area = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const Vec2 a = pts[i] - c;
-    const Vec2 b = pts[i + 1 == n ? 0 : i + 1] - c;
-    const double w = cross(a, b);
-    twice_area += w;
-    sxx += w * (a.x * a.x + a.x * b.x + b.x * b.x);
-    syy += w * (a.y * a.y + a.y * b.y + b.y * b.y);
-    sxy += w * (a.x * b.y + 2.0 * a.x * a.y + 2.0 * b.x * b.y + b.x * a.y);
-  }
-  const double sign = twice_area < 0.0 ? -1.0 : 1.0;
-  return {sign * sxx / 12.0, sign * syy / 12.0, sign * sxy / 24.0};
+  AreaIntegrals s;
+  for (int i = 0; i < n; ++i) s.add_edge(pts[i] - c, pts[i + 1 == n ? 0 : i + 1] - c);
+  if (s.area == 0.0) return {0.0, 0.0, 0.0};
+  const Moments m = s.central_moments();
+  const double sign = s.area < 0.0 ? -1.0 : 1.0;
+  return {sign * m.ixx, sign * m.iyy, sign * m.ixy};
 }
 
 Shape shape(const Vec2 *pts, int n) {

@@ -68,6 +68,21 @@ struct Moments {
   double ixx, iyy, ixy;
 };
 Moments second_moments(const Vec2 *pts, int n);
+
+// Integrals over the region a ring encloses, about the origin, summed edge by edge
+// (Green's theorem), so that parts of a ring held on different processors add up:
+//   area = int dA,  (sx, sy) = int (x, y) dA,
+//   sxx = int x^2 dA,  syy = int y^2 dA,  sxy = int x y dA.
+// Negative for a clockwise ring. second_moments() sums them about the centroid;
+// per-cell sums over ranks (styles' cell_sums) about the box origin.
+struct AreaIntegrals {
+  double area = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+  // adds the edge from a to b (the ring's next bead after a)
+  void add_edge(Vec2 a, Vec2 b);
+  Vec2 centroid() const { return {sx / area, sy / area}; }
+  // second moments about the centroid (parallel-axis shift), signed as the area
+  Moments central_moments() const;
+};
 inline Moments second_moments(const std::vector<Vec2> &p) {
   return second_moments(p.data(), static_cast<int>(p.size()));
 }

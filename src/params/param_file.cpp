@@ -150,11 +150,4 @@ double ParamFile::pair_or(const std::string &a, const std::string &b, const std:
   return pair_has(a, b, key) ? pair(a, b, key) : fallback;
 }
 
-std::vector<std::string> ParamFile::cell_names() const
-{
-  std::vector<std::string> names;
-  for (const auto &c : cells_) names.push_back(c.first);
-  return names;
-}
-
 }    // namespace EpiCell

@@ -43,8 +43,6 @@ class ParamFile {
                  double fallback) const;
   bool pair_has(const std::string &a, const std::string &b, const std::string &key) const;
 
-  std::vector<std::string> cell_names() const;
-
  private:
   using Values = std::map<std::string, double>;
   static std::pair<std::string, std::string> pair_key(const std::string &a, const std::string &b);

@@ -29,9 +29,6 @@ class BondEpiCellMembrane : public Bond {
   double single(int, double, int, int, double &) override;
   void *extract(const char *, int &) override;
 
-  // Strain (r - l0)/l0 of a bond of `type` at length r, for computes.
-  double strain(int type, double r) const { return (r - l0[type]) / l0[type]; }
-
  protected:
   double *k, *l0;
   // beads per ring the rest length was made for (parameter file form; 0 = not known),

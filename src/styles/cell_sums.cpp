@@ -88,20 +88,20 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
     double xu[3];
     lmp->domain->unmap(x[i], atom->image[i], xu);
     const double dx = x[in][0] - x[i][0], dy = x[in][1] - x[i][1];
-    const double xn = xu[0] + dx, yn = xu[1] + dy;
-    const double c = xu[0] * yn - xn * xu[1];
+    Ring::AreaIntegrals edge;
+    edge.add_edge({xu[0], xu[1]}, {xu[0] + dx, xu[1] + dy});
     const double r = sqrt(dx * dx + dy * dy);
-    v[AREA] += 0.5 * c;
+    v[AREA] += edge.area;
     v[PERIMETER] += r;
-    v[SX] += (xu[0] + xn) * c / 6.0;
-    v[SY] += (xu[1] + yn) * c / 6.0;
-    v[SXX] += (xu[0] * xu[0] + xu[0] * xn + xn * xn) * c / 12.0;
-    v[SYY] += (xu[1] * xu[1] + xu[1] * yn + yn * yn) * c / 12.0;
-    v[SXY] += (xu[0] * yn + 2.0 * xu[0] * xu[1] + 2.0 * xn * yn + xn * xu[1]) * c / 24.0;
+    v[SX] += edge.sx;
+    v[SY] += edge.sy;
+    v[SXX] += edge.sxx;
+    v[SYY] += edge.syy;
+    v[SXY] += edge.sxy;
     v[BEADS] += 1.0;
     if (pressure) v[PRESSURE] += pressure(i);
     const double l0 = ring_bond_rest_length(lmp, i, atom->tag[in]);
-    v[STRAIN] += (r - l0) / l0;
+    v[STRAIN] += Ring::bond_strain(r, l0);
     v[TYPE] += atom->type[i];    // all beads of a cell share its type
     if (nextra) {
       extra(i, more.data());
@@ -119,13 +119,9 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
     const auto it = totals.find(kv.first);
     const std::vector<double> &v = it == totals.end() ? kv.second : it->second;
     CellTotals &t = cells[kv.first];
+    t.integrals = {v[AREA], v[SX], v[SY], v[SXX], v[SYY], v[SXY]};
     t.area = v[AREA];
     t.perimeter = v[PERIMETER];
-    t.sx = v[SX];
-    t.sy = v[SY];
-    t.sxx = v[SXX];
-    t.syy = v[SYY];
-    t.sxy = v[SXY];
     t.beads = v[BEADS];
     t.pressure_sum = v[PRESSURE];
     t.strain_sum = v[STRAIN];

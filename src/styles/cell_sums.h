@@ -18,25 +18,23 @@ namespace EpiCell {
 class RingTopology;
 
 struct CellTotals {
-  // polygon integrals of the ring in unwrapped coordinates
-  double area = 0.0, perimeter = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+  // polygon integrals of the ring in unwrapped coordinates, about the box origin
+  Ring::AreaIntegrals integrals;
+  double area = 0.0, perimeter = 0.0;
   double beads = 0.0, pressure_sum = 0.0, strain_sum = 0.0;
   int type = 0;
   std::vector<double> extra;
 
-  double cx() const { return sx / area; }
-  double cy() const { return sy / area; }
-  // second moments of area about the centroid
-  double ixx() const { return sxx - area * cx() * cx(); }
-  double iyy() const { return syy - area * cy() * cy(); }
-  double ixy() const { return sxy - area * cx() * cy(); }
+  double cx() const { return integrals.centroid().x; }
+  double cy() const { return integrals.centroid().y; }
   double pressure() const { return pressure_sum / beads; }
   double mean_strain() const { return strain_sum / beads; }
   // principal axes and aspect ratio (a ring turned inside out has negative area and moments)
   Ring::Shape shape() const
   {
     const double s = area < 0.0 ? -1.0 : 1.0;
-    return Ring::shape({s * ixx(), s * iyy(), s * ixy()}, s * area);
+    const Ring::Moments m = integrals.central_moments();
+    return Ring::shape({s * m.ixx, s * m.iyy, s * m.ixy}, s * area);
   }
 };
 

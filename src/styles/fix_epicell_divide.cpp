@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
 
 using namespace LAMMPS_NS;
@@ -32,10 +33,8 @@ using EpiCell::Ring::Vec2;
 
 static const char cmd[] = "fix epicell/divide";
 
-namespace {
-
 // A bead of a dividing cell, sent to the rank that computes the division.
-struct BeadDatum {
+struct FixEpiCellDivide::MotherBead {
   tagint tag, cell;
   double x[3], v[3];    // x unwrapped
   double pressure_state[2];    // fix epicell/pressure: pressure, growing
@@ -45,7 +44,7 @@ struct BeadDatum {
 
 // A bead of a daughter, sent to the rank that owns its position.
 // A mother whose ring admits no valid cut comes back unchanged the same way.
-struct NewBead {
+struct FixEpiCellDivide::DaughterBead {
   tagint tag, cell;
   tagint ring[6];    // prev, next, then second and third neighbours
   double x[3], v[3];    // x wrapped into the box
@@ -54,6 +53,12 @@ struct NewBead {
   imageint image;
   int type, bondtype, mask, levels;
 };
+
+namespace {
+
+using MotherBead = FixEpiCellDivide::MotherBead;
+using DaughterBead = FixEpiCellDivide::DaughterBead;
+using Mother = std::vector<const MotherBead *>;
 
 struct DivisionJob {
   FixEpiCellDivide::Settings settings;
@@ -85,116 +90,153 @@ double cut_angle(const FixEpiCellDivide::Settings &s, const std::vector<Vec2> &r
   }
 }
 
+// The mother's outline: its beads sorted into ring order (tags increase counter-clockwise
+// from the cell's first tag).
+std::vector<Vec2> mother_ring(Mother &mother)
+{
+  std::sort(mother.begin(), mother.end(),
+            [](const MotherBead *a, const MotherBead *b) { return a->tag < b->tag; });
+  std::vector<Vec2> ring(mother.size());
+  for (std::size_t k = 0; k < mother.size(); k++) ring[k] = {mother[k]->x[0], mother[k]->x[1]};
+  return ring;
+}
+
+// The cut through the area centroid, trying up to four line directions.
+EpiCell::Ring::Division cut_ring(const DivisionJob &job, const std::vector<Vec2> &ring,
+                                 tagint cell)
+{
+  const Vec2 centroid = EpiCell::Ring::area_centroid(ring);
+  const int nb = static_cast<int>(ring.size());
+  EpiCell::Ring::Division cut{{}, {}, false};
+  for (int attempt = 0; attempt < 4 && !cut.ok; attempt++)
+    cut = EpiCell::Ring::divide(ring, centroid, cut_angle(job.settings, ring, cell, job.step, attempt),
+                                job.settings.gap, nb, job.settings.gap);
+  return cut;
+}
+
+// Bead k of a ring of nb beads whose tags start at `first`: the tags of its ring neighbours.
+void set_ring_tags(DaughterBead &b, tagint first, int k, int nb)
+{
+  const int offsets[6] = {-1, 1, -2, 2, -3, 3};
+  for (int s = 0; s < 6; s++) b.ring[s] = first + ((k + offsets[s]) % nb + nb) % nb;
+}
+
+// Gives b the per-bead constants of `from`, wraps it into the box and queues it.
+void queue(DaughterBead &b, const MotherBead *from, const DivisionJob &job,
+           std::vector<DaughterBead> &out)
+{
+  b.type = from->type;
+  b.bondtype = from->bondtype;
+  b.mask = from->mask;
+  b.levels = from->levels;
+  b.image = ((imageint) IMGMAX << IMG2BITS) | ((imageint) IMGMAX << IMGBITS) | IMGMAX;
+  job.domain->remap(b.x, b.image);
+  out.push_back(b);
+}
+
+// A mother without a valid cut goes back as it came.
+void keep_mother(const Mother &mother, const DivisionJob &job, std::vector<DaughterBead> &out)
+{
+  const int nb = static_cast<int>(mother.size());
+  for (int k = 0; k < nb; k++) {
+    const MotherBead *m = mother[k];
+    DaughterBead b;
+    b.tag = m->tag;
+    b.cell = m->cell;
+    set_ring_tags(b, mother.front()->tag, k, nb);
+    std::copy(m->x, m->x + 3, b.x);
+    std::copy(m->v, m->v + 3, b.v);
+    std::copy(m->pressure_state, m->pressure_state + 2, b.pressure_state);
+    std::copy(m->lineage, m->lineage + FixEpiCellDivide::NLINEAGE, b.lineage);
+    queue(b, m, job, out);
+  }
+}
+
+const MotherBead *nearest_bead(const Mother &mother, Vec2 p)
+{
+  const MotherBead *near = mother.front();
+  double best = 1e300;
+  for (const MotherBead *m : mother) {
+    const double d2 = EpiCell::Ring::norm2(Vec2{m->x[0], m->x[1]} - p);
+    if (d2 < best) {
+      best = d2;
+      near = m;
+    }
+  }
+  return near;
+}
+
+// A daughter's beads: on the cut's outline, with the velocity of the mother's nearest
+// bead, the pressure the growth law gives a newborn, and a new lineage.
+void add_daughter(const std::vector<Vec2> &outline, tagint first, tagint cell,
+                  const Mother &mother, const DivisionJob &job, std::vector<DaughterBead> &out)
+{
+  const int nb = static_cast<int>(outline.size());
+  const MotherBead *m0 = mother.front();
+  for (int k = 0; k < nb; k++) {
+    const MotherBead *near = nearest_bead(mother, outline[k]);
+    DaughterBead b;
+    b.tag = first + k;
+    b.cell = cell;
+    set_ring_tags(b, first, k, nb);
+    b.x[0] = outline[k].x;
+    b.x[1] = outline[k].y;
+    b.x[2] = near->x[2];
+    std::copy(near->v, near->v + 3, b.v);
+    b.pressure_state[0] = job.pressure->newborn_pressure(near->type, m0->pressure_state[0]);
+    b.pressure_state[1] = 1.0;
+    b.lineage[FixEpiCellDivide::MOTHER] = m0->cell;
+    b.lineage[FixEpiCellDivide::GENERATION] = m0->lineage[FixEpiCellDivide::GENERATION] + 1.0;
+    b.lineage[FixEpiCellDivide::BIRTH] = job.step;
+    b.lineage[FixEpiCellDivide::DWELL] = 0.0;
+    b.lineage[FixEpiCellDivide::ALIVE] = 1.0;
+    queue(b, near, job, out);
+  }
+}
+
+// The rendezvous reply: every queued bead to the rank that owns its position.
+int address_to_owners(std::vector<DaughterBead> &out, const DivisionJob &job, int &flag,
+                      int *&procs, char *&outbuf)
+{
+  const int nout = static_cast<int>(out.size());
+  job.memory->create(procs, nout, "epicell/divide:procs");
+  outbuf = static_cast<char *>(
+      job.memory->smalloc((bigint) nout * sizeof(DaughterBead) + 1, "epicell/divide:outbuf"));
+  for (int k = 0; k < nout; k++) {
+    int ix, iy, iz;
+    procs[k] = job.comm->coord2proc(out[k].x, ix, iy, iz);
+    memcpy(outbuf + k * sizeof(DaughterBead), &out[k], sizeof(DaughterBead));
+  }
+  flag = 2;
+  return nout;
+}
+
 // In the rendezvous decomposition: each cell's beads arrive here; cut the ring, re-sample
 // both daughters and address every new bead to the rank that owns its position.
 int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void *ptr)
 {
   auto *job = static_cast<DivisionJob *>(ptr);
-  auto *beads = reinterpret_cast<BeadDatum *>(inbuf);
-  std::map<tagint, std::vector<const BeadDatum *>> by_cell;
+  auto *beads = reinterpret_cast<MotherBead *>(inbuf);
+  std::map<tagint, Mother> by_cell;
   for (int k = 0; k < n; k++) by_cell[beads[k].cell].push_back(&beads[k]);
 
-  std::vector<NewBead> out;
+  std::vector<DaughterBead> out;
   for (auto &entry : by_cell) {
-    auto &mother = entry.second;
-    // tags increase counter-clockwise from the cell's first tag: tag order is ring order
-    std::sort(mother.begin(), mother.end(),
-              [](const BeadDatum *a, const BeadDatum *b) { return a->tag < b->tag; });
-    const int nb = static_cast<int>(mother.size());
-    std::vector<Vec2> ring(nb);
-    for (int k = 0; k < nb; k++) ring[k] = {mother[k]->x[0], mother[k]->x[1]};
-    const Vec2 centroid = EpiCell::Ring::area_centroid(ring);
-
-    EpiCell::Ring::Division cut{{}, {}, false};
-    for (int attempt = 0; attempt < 4 && !cut.ok; attempt++)
-      cut = EpiCell::Ring::divide(ring, centroid,
-                                  cut_angle(job->settings, ring, entry.first, job->step, attempt),
-                                  job->settings.gap, nb, job->settings.gap);
-    const tagint first_a = mother.front()->tag;
-    const auto ring_of = [nb](NewBead &b, tagint first, int k) {
-      const int offsets[6] = {-1, 1, -2, 2, -3, 3};
-      for (int s = 0; s < 6; s++) b.ring[s] = first + ((k + offsets[s]) % nb + nb) % nb;
-    };
-    const auto place = [job, &out](NewBead &b, const BeadDatum *from) {
-      b.type = from->type;
-      b.bondtype = from->bondtype;
-      b.mask = from->mask;
-      b.levels = from->levels;
-      b.image = ((imageint) IMGMAX << IMG2BITS) | ((imageint) IMGMAX << IMGBITS) | IMGMAX;
-      job->domain->remap(b.x, b.image);
-      out.push_back(b);
-    };
-
+    Mother &mother = entry.second;
+    const std::vector<Vec2> ring = mother_ring(mother);
+    const EpiCell::Ring::Division cut = cut_ring(*job, ring, entry.first);
     if (!cut.ok) {
       job->failed++;
-      for (int k = 0; k < nb; k++) {
-        NewBead b;
-        const BeadDatum *m = mother[k];
-        b.tag = m->tag;
-        b.cell = m->cell;
-        ring_of(b, first_a, k);
-        for (int c = 0; c < 3; c++) {
-          b.x[c] = m->x[c];
-          b.v[c] = m->v[c];
-        }
-        std::copy(m->pressure_state, m->pressure_state + 2, b.pressure_state);
-        std::copy(m->lineage, m->lineage + FixEpiCellDivide::NLINEAGE, b.lineage);
-        place(b, m);
-      }
+      keep_mother(mother, *job, out);
       continue;
     }
-
+    // daughter A keeps the mother's tags and ID; B's come from the step's numbering
     const auto index = std::lower_bound(job->order->begin(), job->order->end(), entry.first) -
         job->order->begin();
-    const tagint first_b = (*job->first_tag)[index];
-    const tagint cell_b = job->cell_base + index;
-    for (int d = 0; d < 2; d++) {
-      const auto &outline = d == 0 ? cut.a : cut.b;
-      const tagint first = d == 0 ? first_a : first_b;
-      for (int k = 0; k < nb; k++) {
-        NewBead b;
-        b.tag = first + k;
-        b.cell = d == 0 ? entry.first : cell_b;
-        ring_of(b, first, k);
-        // the velocity of the nearest bead of the mother
-        const BeadDatum *near = mother.front();
-        double best = 1e300;
-        for (const BeadDatum *m : mother) {
-          const double dx = m->x[0] - outline[k].x, dy = m->x[1] - outline[k].y;
-          if (dx * dx + dy * dy < best) {
-            best = dx * dx + dy * dy;
-            near = m;
-          }
-        }
-        b.x[0] = outline[k].x;
-        b.x[1] = outline[k].y;
-        b.x[2] = near->x[2];
-        for (int c = 0; c < 3; c++) b.v[c] = near->v[c];
-        b.pressure_state[0] =
-            job->pressure->newborn_pressure(near->type, mother.front()->pressure_state[0]);
-        b.pressure_state[1] = 1.0;
-        b.lineage[FixEpiCellDivide::MOTHER] = entry.first;
-        b.lineage[FixEpiCellDivide::GENERATION] =
-            mother.front()->lineage[FixEpiCellDivide::GENERATION] + 1.0;
-        b.lineage[FixEpiCellDivide::BIRTH] = job->step;
-        b.lineage[FixEpiCellDivide::DWELL] = 0.0;
-        b.lineage[FixEpiCellDivide::ALIVE] = 1.0;
-        place(b, near);
-      }
-    }
+    add_daughter(cut.a, mother.front()->tag, entry.first, mother, *job, out);
+    add_daughter(cut.b, (*job->first_tag)[index], job->cell_base + index, mother, *job, out);
   }
-
-  const int nout = static_cast<int>(out.size());
-  job->memory->create(procs, nout, "epicell/divide:procs");
-  outbuf = static_cast<char *>(job->memory->smalloc((bigint) nout * sizeof(NewBead) + 1,
-                                                    "epicell/divide:outbuf"));
-  for (int k = 0; k < nout; k++) {
-    int ix, iy, iz;
-    procs[k] = job->comm->coord2proc(out[k].x, ix, iy, iz);
-    memcpy(outbuf + k * sizeof(NewBead), &out[k], sizeof(NewBead));
-  }
-  flag = 2;
-  return nout;
+  return address_to_owners(out, *job, flag, procs, outbuf);
 }
 
 }    // namespace
@@ -231,6 +273,30 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
   typeset.assign(ntypes + 1, 0);
   settings = {RANDOM, 0.0, 0.5, 20141203};
 
+  parse_keywords(narg, arg);
+  if (!pressure_id)
+    error->all(FLERR, "{}: name the cells' fix epicell/pressure with 'pressure <fix-ID>' "
+               "(daughters start at the pressure its growth law gives them; dead cells lose "
+               "their pressure)", cmd);
+
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+  vector_flag = 1;
+  size_vector = 5 + 2 * ntypes;
+  extvector = 0;
+  global_freq = 1;
+  restart_global = 1;
+  vector_values.assign(size_vector, 0.0);
+
+  ring = new EpiCell::RingTopology(lmp, cmd);
+  require_restart_id();
+  init_state();
+}
+
+// The keywords after 'fix ID group epicell/divide N'.
+void FixEpiCellDivide::parse_keywords(int narg, char **arg)
+{
+  const int ntypes = atom->ntypes;
   int iarg = 4;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -253,7 +319,8 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
           [this](int t, const EpiCell::ParamFile &params, const std::string &name) {
             parse_type(t, t, params.cell(name, "Adiv"), params.cell_or(name, "Adeath", 0.0),
                        params.cell_or(name, "Pdeath", 0.0), params.cell_or(name, "dwell", 0.0));
-            parse_aspect(t, t, params.cell_or(name, "Xdeath", 0.0));
+            // a file without Xdeath leaves an 'aspect' keyword's value in place
+            if (params.cell_has(name, "Xdeath")) parse_aspect(t, t, params.cell(name, "Xdeath"));
           });
     } else if (key == "aspect") {
       if (iarg + 3 > narg) error->all(FLERR, "{}: expected 'aspect T X' (X = 0: off)", cmd);
@@ -262,19 +329,7 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
       parse_aspect(ilo, ihi, utils::numeric(FLERR, arg[iarg + 2], false, lmp));
       iarg += 3;
     } else if (key == "plane") {
-      if (iarg + 2 > narg) error->all(FLERR, "{}: 'plane' needs random, long, short or angle", cmd);
-      const std::string p = arg[iarg + 1];
-      iarg += 2;
-      if (p == "random") settings.plane = RANDOM;
-      else if (p == "long") settings.plane = LONG;
-      else if (p == "short") settings.plane = SHORT;
-      else if (p == "angle") {
-        if (iarg + 1 > narg) error->all(FLERR, "{}: 'plane angle' needs an angle in degrees", cmd);
-        settings.plane = FIXED;
-        settings.angle = utils::numeric(FLERR, arg[iarg], false, lmp) * M_PI / 180.0;
-        iarg++;
-      } else
-        error->all(FLERR, "{}: unknown plane rule '{}' (random, long, short or angle DEG)", cmd, p);
+      iarg = parse_plane(narg, arg, iarg + 1);
     } else if (key == "gap") {
       if (iarg + 2 > narg) error->all(FLERR, "{}: 'gap' needs a distance", cmd);
       settings.gap = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -295,23 +350,23 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "{}: unknown keyword '{}'", cmd, key);
     }
   }
-  if (!pressure_id)
-    error->all(FLERR, "{}: name the cells' fix epicell/pressure with 'pressure <fix-ID>' "
-               "(daughters start at the pressure its growth law gives them; dead cells lose "
-               "their pressure)", cmd);
+}
 
-  force_reneighbor = 1;
-  next_reneighbor = -1;
-  vector_flag = 1;
-  size_vector = 5 + 2 * ntypes;
-  extvector = 0;
-  global_freq = 1;
-  restart_global = 1;
-  vector_values.assign(size_vector, 0.0);
-
-  ring = new EpiCell::RingTopology(lmp, cmd);
-  require_restart_id();
-  init_state();
+// 'plane random|long|short|angle DEG' from arg[iarg]; returns the index after it.
+int FixEpiCellDivide::parse_plane(int narg, char **arg, int iarg)
+{
+  if (iarg + 1 > narg) error->all(FLERR, "{}: 'plane' needs random, long, short or angle", cmd);
+  const std::string p = arg[iarg++];
+  if (p == "random") settings.plane = RANDOM;
+  else if (p == "long") settings.plane = LONG;
+  else if (p == "short") settings.plane = SHORT;
+  else if (p == "angle") {
+    if (iarg + 1 > narg) error->all(FLERR, "{}: 'plane angle' needs an angle in degrees", cmd);
+    settings.plane = FIXED;
+    settings.angle = utils::numeric(FLERR, arg[iarg++], false, lmp) * M_PI / 180.0;
+  } else
+    error->all(FLERR, "{}: unknown plane rule '{}' (random, long, short or angle DEG)", cmd, p);
+  return iarg;
 }
 
 FixEpiCellDivide::~FixEpiCellDivide()
@@ -474,22 +529,35 @@ void FixEpiCellDivide::remove_cells(const std::vector<tagint> &cells)
 {
   std::unordered_map<tagint, int> set;
   for (tagint c : cells) set[c] = 1;
-  int i = 0;
-  while (i < atom->nlocal) {
-    if (set.count(atom->molecule[i])) {
-      atom->avec->copy(atom->nlocal - 1, i, 1);
-      atom->nlocal--;
-    } else {
-      i++;
-    }
-  }
+  delete_local_if([&](int i) { return set.count(atom->molecule[i]) > 0; });
   recount();
 }
 
-// `beads`: the cells to divide, with their bead counts (every rank holding a bead of one).
-void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
+// Deletes the owned atoms for which take(i) holds, each after save(i) if given (LAMMPS's
+// idiom: the last owned atom is copied over the deleted one).
+void FixEpiCellDivide::delete_local_if(const std::function<bool(int)> &take,
+                                       const std::function<void(int)> &save)
 {
-  // the global, rank-independent order of this step's divisions fixes the new IDs
+  int i = 0;
+  while (i < atom->nlocal) {
+    if (!take(i)) {
+      i++;
+      continue;
+    }
+    if (save) save(i);
+    atom->avec->copy(atom->nlocal - 1, i, 1);
+    atom->nlocal--;
+  }
+}
+
+// The global, rank-independent order of this step's divisions, which fixes the new IDs:
+// `order` the dividing cells sorted, `first_tag` the first tag of each one's daughter B
+// (after every tag in use), `cell_base` the molecule ID of the first daughter B.
+// Returns the number of divisions. Collective.
+int FixEpiCellDivide::number_divisions(const std::unordered_map<tagint, int> &beads,
+                                       std::vector<tagint> &order, std::vector<tagint> &first_tag,
+                                       tagint &cell_base)
+{
   // each dividing cell once (from the rank of its anchor bead), as (cell, bead count)
   std::vector<tagint> mine;
   tagint maxtag = 0, maxmol = 0;
@@ -506,87 +574,108 @@ void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
   MPI_Allreduce(maxes, maxes_all, 2, MPI_LMP_TAGINT, MPI_MAX, world);
   int nmine = static_cast<int>(mine.size()), nall;
   MPI_Allreduce(&nmine, &nall, 1, MPI_INT, MPI_SUM, world);
-  if (nall == 0) return;
-  const int ntotal = nall / 2;
+  if (nall == 0) return 0;
   std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
   std::vector<tagint> pairs(nall);
   MPI_Allgatherv(mine.data(), nmine, MPI_LMP_TAGINT, pairs.data(), counts.data(), displs.data(),
                  MPI_LMP_TAGINT, world);
+
+  const int ntotal = nall / 2;
   std::vector<std::pair<tagint, tagint>> sorted(ntotal);
   for (int k = 0; k < ntotal; k++) sorted[k] = {pairs[2 * k], pairs[2 * k + 1]};
   std::sort(sorted.begin(), sorted.end());
-  std::vector<tagint> order(ntotal), first_tag(ntotal);
+  order.resize(ntotal);
+  first_tag.resize(ntotal);
   tagint next_tag = maxes_all[0] + 1;
   for (int k = 0; k < ntotal; k++) {
     order[k] = sorted[k].first;
     first_tag[k] = next_tag;
     next_tag += sorted[k].second;
   }
+  cell_base = maxes_all[1] + 1;
+  return ntotal;
+}
 
-  // hand the mothers' beads to rank (cell % nprocs), and take them out here
-  std::vector<BeadDatum> out;
-  std::vector<int> procs;
-  int i = 0;
-  while (i < atom->nlocal) {
-    if (!beads.count(atom->molecule[i])) {
-      i++;
-      continue;
-    }
-    BeadDatum b;
-    b.tag = atom->tag[i];
-    b.cell = atom->molecule[i];
-    domain->unmap(atom->x[i], atom->image[i], b.x);
-    for (int c = 0; c < 3; c++) b.v[c] = atom->v[i][c];
-    b.pressure_state[0] = pressure->pressure(i);
-    b.pressure_state[1] = pressure->growing(i) ? 1.0 : 0.0;
-    std::copy(state[i], state[i] + NLINEAGE, b.lineage);
-    b.type = atom->type[i];
-    b.bondtype = atom->num_bond[i] > 0 ? atom->bond_type[i][0] : atom->type[i];
-    b.mask = atom->mask[i];
-    b.levels = (atom->nspecial[i][1] > atom->nspecial[i][0]) + (atom->nspecial[i][2] > atom->nspecial[i][1]);
-    out.push_back(b);
-    procs.push_back(static_cast<int>(b.cell % comm->nprocs));
-    atom->avec->copy(atom->nlocal - 1, i, 1);
-    atom->nlocal--;
-  }
+// Takes the beads of the dividing cells out of this rank, addressed to rank
+// (cell % nprocs), which cuts them.
+void FixEpiCellDivide::take_out_mothers(const std::unordered_map<tagint, int> &beads,
+                                        std::vector<MotherBead> &out, std::vector<int> &procs)
+{
+  delete_local_if([&](int i) { return beads.count(atom->molecule[i]) > 0; },
+                  [&](int i) {
+                    MotherBead b;
+                    b.tag = atom->tag[i];
+                    b.cell = atom->molecule[i];
+                    domain->unmap(atom->x[i], atom->image[i], b.x);
+                    std::copy(atom->v[i], atom->v[i] + 3, b.v);
+                    b.pressure_state[0] = pressure->pressure(i);
+                    b.pressure_state[1] = pressure->growing(i) ? 1.0 : 0.0;
+                    std::copy(state[i], state[i] + NLINEAGE, b.lineage);
+                    b.type = atom->type[i];
+                    b.bondtype = atom->num_bond[i] > 0 ? atom->bond_type[i][0] : atom->type[i];
+                    b.mask = atom->mask[i];
+                    b.levels = (atom->nspecial[i][1] > atom->nspecial[i][0]) +
+                        (atom->nspecial[i][2] > atom->nspecial[i][1]);
+                    out.push_back(b);
+                    procs.push_back(static_cast<int>(b.cell % comm->nprocs));
+                  });
+}
 
-  DivisionJob job{settings, &order, &first_tag, maxes_all[1] + 1, update->ntimestep,
-                  pressure, domain, comm, memory, 0};
-  char *inbuf = reinterpret_cast<char *>(out.data());
-  char *received = nullptr;
-  const int nnew = comm->rendezvous(0, static_cast<int>(out.size()), inbuf, sizeof(BeadDatum), 0,
-                                    procs.data(), divide_cells, 0, received, sizeof(NewBead), &job);
-
+// A daughter's (or a kept mother's) bead becomes an owned atom here, with its ring bond
+// and its special neighbours.
+void FixEpiCellDivide::insert_bead(DaughterBead &b)
+{
+  atom->avec->create_atom(b.type, b.x);
+  const int j = atom->nlocal - 1;
+  atom->tag[j] = b.tag;
+  atom->molecule[j] = b.cell;
+  atom->mask[j] = b.mask;
+  atom->image[j] = b.image;
+  std::copy(b.v, b.v + 3, atom->v[j]);
+  // the ring bond to the next bead lives on this bead; with newton_bond off every
+  // bead also lists the bond from its previous bead
   const int newton_bond = force->newton_bond;
+  atom->num_bond[j] = newton_bond ? 1 : 2;
+  atom->bond_type[j][0] = b.bondtype;
+  atom->bond_atom[j][0] = b.ring[1];
+  if (!newton_bond) {
+    atom->bond_type[j][1] = b.bondtype;
+    atom->bond_atom[j][1] = b.ring[0];
+  }
+  const int nspecial = 2 * (b.levels + 1);
+  atom->nspecial[j][0] = 2;
+  atom->nspecial[j][1] = b.levels >= 1 ? 4 : 2;
+  atom->nspecial[j][2] = nspecial;
+  for (int s = 0; s < nspecial; s++) atom->special[j][s] = b.ring[s];
+  modify->create_attribute(j);
+  pressure->set_state(j, b.pressure_state[0], b.pressure_state[1] != 0.0);
+  std::copy(b.lineage, b.lineage + NLINEAGE, state[j]);
+}
+
+// `beads`: the cells to divide, with their bead counts (every rank holding a bead of one).
+void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
+{
+  std::vector<tagint> order, first_tag;
+  tagint cell_base = 0;
+  const int ntotal = number_divisions(beads, order, first_tag, cell_base);
+  if (ntotal == 0) return;
+
+  std::vector<MotherBead> mothers;
+  std::vector<int> procs;
+  take_out_mothers(beads, mothers, procs);
+  DivisionJob job{settings, &order,  &first_tag, cell_base, update->ntimestep,
+                  pressure, domain, comm,        memory,    0};
+  char *received = nullptr;
+  const int nnew = comm->rendezvous(0, static_cast<int>(mothers.size()),
+                                    reinterpret_cast<char *>(mothers.data()), sizeof(MotherBead),
+                                    0, procs.data(), divide_cells, 0, received,
+                                    sizeof(DaughterBead), &job);
   for (int k = 0; k < nnew; k++) {
-    NewBead b;
-    memcpy(&b, received + k * sizeof(NewBead), sizeof(NewBead));
-    atom->avec->create_atom(b.type, b.x);
-    const int j = atom->nlocal - 1;
-    atom->tag[j] = b.tag;
-    atom->molecule[j] = b.cell;
-    atom->mask[j] = b.mask;
-    atom->image[j] = b.image;
-    for (int c = 0; c < 3; c++) atom->v[j][c] = b.v[c];
-    // the ring bond to the next bead lives on this bead; with newton_bond off every
-    // bead also lists the bond from its previous bead
-    atom->num_bond[j] = newton_bond ? 1 : 2;
-    atom->bond_type[j][0] = b.bondtype;
-    atom->bond_atom[j][0] = b.ring[1];
-    if (!newton_bond) {
-      atom->bond_type[j][1] = b.bondtype;
-      atom->bond_atom[j][1] = b.ring[0];
-    }
-    const int nspecial = 2 * (b.levels + 1);
-    atom->nspecial[j][0] = 2;
-    atom->nspecial[j][1] = b.levels >= 1 ? 4 : 2;
-    atom->nspecial[j][2] = nspecial;
-    for (int s = 0; s < nspecial; s++) atom->special[j][s] = b.ring[s];
-    modify->create_attribute(j);
-    pressure->set_state(j, b.pressure_state[0], b.pressure_state[1] != 0.0);
-    std::copy(b.lineage, b.lineage + NLINEAGE, state[j]);
+    DaughterBead b;
+    memcpy(&b, received + k * sizeof(DaughterBead), sizeof(DaughterBead));
+    insert_bead(b);
   }
   memory->sfree(received);
 

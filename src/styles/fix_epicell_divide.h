@@ -21,6 +21,7 @@ FixStyle(epicell/divide,FixEpiCellDivide);
 
 #include "styles/fix_cell_state.h"
 
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -45,6 +46,10 @@ class FixEpiCellDivide : public FixEpiCellState {
   // per-atom columns (each bead carries its cell's values)
   enum { MOTHER, GENERATION, BIRTH, DWELL, ALIVE, NLINEAGE };
   enum Plane { RANDOM, LONG, SHORT, FIXED };
+
+  // the rendezvous messages of a division step (defined in the .cpp)
+  struct MotherBead;
+  struct DaughterBead;
 
   struct Settings {
     int plane;
@@ -76,12 +81,21 @@ class FixEpiCellDivide : public FixEpiCellState {
   bigint vector_step;
   std::vector<double> vector_values;
 
+  void parse_keywords(int narg, char **arg);
+  int parse_plane(int narg, char **arg, int iarg);
   void parse_type(int ilo, int ihi, double a_div, double a_death, double p_death, double t_dwell);
   void parse_aspect(int ilo, int ihi, double x_death);
   void check_cells();
   void kill(const std::vector<tagint> &cells);
   void remove_cells(const std::vector<tagint> &cells);
   void divide(const std::unordered_map<tagint, int> &beads);
+  int number_divisions(const std::unordered_map<tagint, int> &beads, std::vector<tagint> &order,
+                       std::vector<tagint> &first_tag, tagint &cell_base);
+  void take_out_mothers(const std::unordered_map<tagint, int> &beads, std::vector<MotherBead> &out,
+                        std::vector<int> &procs);
+  void insert_bead(DaughterBead &b);
+  void delete_local_if(const std::function<bool(int)> &take,
+                       const std::function<void(int)> &save = nullptr);
   void recount();
   void next_check();
   bool any_pressure_death() const;

@@ -26,8 +26,10 @@ static const char cmd[] = "fix epicell/pressure";
                                 type <T or range> <P>          file <params> <names> (key P)
      law ramp                 each cell ramps from P0 at its birth at `rate` to Pmax
      law inherit              as ramp, but a daughter keeps its mother's pressure
-     law tissue               one pressure for the whole tissue, P(t) = min(P0 + rate t, Pmax),
-                              t the time since the fix was defined; daughters get P(t)
+     law tissue               one pressure per cell type, the same for every cell of the type at
+                              each moment: P_T(t) = min(P0_T + rate_T t, Pmax_T), t the time since
+                              the fix was defined; daughters get P_T(t) (one pressure for the
+                              whole tissue when the types share P0, Pmax and rate)
                                 type <T or range> <P0> <Pmax> <rate>
                                 file <params> <names>          (keys P0, Pmax, rate)
    Units: pressure nN/um (2D), rate nN/um/us. A dead cell (fix epicell/divide) has P = 0. */
@@ -188,8 +190,9 @@ void FixEpiCellPressure::init()
 {
   choose_data_section();
   if (const int any = EpiCell::first_unset_type(lmp, groupbit, typeset))
-    error->all(FLERR, "{}: atom type {} is in group {} but has no growth law; add 'type {} P0 "
-               "Pmax rate' or name it in 'file'", cmd, any, group->names[igroup], any);
+    error->all(FLERR, "{}: atom type {} is in group {} but has no growth law; add 'type {} {}' "
+               "or name it in 'file'", cmd, any, group->names[igroup], any,
+               law == CONSTANT ? "P" : "P0 Pmax rate");
 }
 
 void FixEpiCellPressure::setup(int vflag)

@@ -24,7 +24,6 @@ class RingTopology : protected LAMMPS_NS::Pointers {
   // every step: rebuilds only after reneighbouring, during the setup of a run (which
   // sorts the atoms) and after a change in the atom count.
   void update();
-  void invalidate() { built_at_ = -1; }
 
   int prev(int i) const { return prev_[i]; }
   int next(int i) const { return next_[i]; }

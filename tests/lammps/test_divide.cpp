@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -270,13 +271,27 @@ TEST(Divide, AnElongatedCellDiesByTheShapeRuleAfterTheDwellTime)
     double x_death, dwell;
     bool dies;
   };
-  for (const Case c : {Case{2.0, 10.0, true}, Case{2.0, 1.0e4, false}, Case{50.0, 10.0, false}}) {
+  // the same rule from a parameter file without Xdeath after 'aspect': the file's Adiv and
+  // dwell, and the aspect keyword's X (a file without the key leaves it in place)
+  const std::string no_xdeath = ::testing::TempDir() + "no_xdeath.params";
+  {
+    std::ofstream f(no_xdeath);
+    f << "# DATE: 2026-12-15 UNITS: micro\n";
+    for (const char *name : {"stiff", "soft"})
+      f << "cell " << name << " Adiv 1000.0\ncell " << name << " dwell 10.0\n";
+  }
+  for (const Case c : {Case{2.0, 10.0, true}, Case{2.0, 1.0e4, false}, Case{50.0, 10.0, false},
+                       Case{2.0, -1.0, true}}) {
     LammpsSession s;
     tissue_box(s, 30.0, false);
     add_cell(s, 2, 0.0, 0.0);
     s.cmd("fix p all epicell/pressure type * 20");
-    s.cmd("fix div all epicell/divide 100 pressure p type * 1000 0 0 " + std::to_string(c.dwell) +
-          " aspect * " + std::to_string(c.x_death));
+    if (c.dwell < 0.0)
+      s.cmd("fix div all epicell/divide 100 pressure p aspect * " + std::to_string(c.x_death) +
+            " file " + no_xdeath + " stiff soft");
+    else
+      s.cmd("fix div all epicell/divide 100 pressure p type * 1000 0 0 " +
+            std::to_string(c.dwell) + " aspect * " + std::to_string(c.x_death));
     s.cmd("variable wall equal 6.0-3.5*ramp(0,1)");
     s.cmd("variable wall_lo equal -v_wall");
     s.cmd("fix walls all wall/harmonic xlo v_wall_lo 1.0e4 0.0 0.5 xhi v_wall 1.0e4 0.0 0.5 units box");

@@ -205,6 +205,32 @@ TEST(Descriptors, TranslationInvariance) {
   EXPECT_NEAR(mq.ixy, mp.ixy, 1e-10 * scale);
 }
 
+// Edge sums about the box origin, split into two parts as two processors hold them, give
+// the moments about the centroid (parallel-axis shift) of a cell 300 um from the origin:
+// the form the styles sum over ranks agrees with second_moments() to 1e-9 relative.
+TEST(Descriptors, EdgeSumsInTwoPartsGiveTheCentralMoments) {
+  const auto q = translated(deformed_ring(76, 5.0, 0.2, 3), Vec2{300.0, -250.0});
+  const int n = static_cast<int>(q.size());
+  AreaIntegrals first, second;
+  for (int i = 0; i < n; ++i) (i < 30 ? first : second).add_edge(q[i], q[(i + 1) % n]);
+  AreaIntegrals all = first;
+  all.area += second.area;
+  all.sx += second.sx;
+  all.sy += second.sy;
+  all.sxx += second.sxx;
+  all.syy += second.syy;
+  all.sxy += second.sxy;
+  EXPECT_NEAR(all.area, signed_area(q), 1e-10 * signed_area(q));
+  const Vec2 c = area_centroid(q);
+  EXPECT_NEAR(all.centroid().x, c.x, 1e-9);
+  EXPECT_NEAR(all.centroid().y, c.y, 1e-9);
+  const Moments direct = second_moments(q), shifted = all.central_moments();
+  const double scale = direct.ixx + direct.iyy;
+  EXPECT_NEAR(shifted.ixx, direct.ixx, 1e-9 * scale);
+  EXPECT_NEAR(shifted.iyy, direct.iyy, 1e-9 * scale);
+  EXPECT_NEAR(shifted.ixy, direct.ixy, 1e-9 * scale);
+}
+
 TEST(Descriptors, RotationShiftsShapeAngle) {
   const auto p = ellipse(100, 4.0, 2.5, 0.0, {0, 0});
   for (double phi : {0.3, 1.2, -1.4, 2.5}) {
