@@ -105,8 +105,6 @@ message(STATUS "LAMMPS version ${_day} ${_mon} ${_year}${_update} (${EPICELL_LAM
   "sizes ${LAMMPS_SIZES}; API: comm overloads ${EPICELL_HAVE_COMM_OVERLOADS}, "
   "neighbor add_request ${EPICELL_HAVE_NEIGH_ADD_REQUEST}")
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-
 add_library(lammps_headers INTERFACE)
 target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}")
 target_compile_definitions(lammps_headers INTERFACE LAMMPS_${LAMMPS_SIZES_UPPER}
@@ -126,10 +124,9 @@ set(EPICELL_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 # Pure geometry and parameter parsing: no LAMMPS dependency, unit-tested alone.
 add_library(epicell_core STATIC src/geometry/ring_geometry.cpp src/params/param_file.cpp)
 target_include_directories(epicell_core PUBLIC src)
-target_link_libraries(epicell_core PUBLIC Eigen3::Eigen)
 target_compile_options(epicell_core PRIVATE ${EPICELL_WARNINGS})
 
-file(GLOB EPICELL_STYLE_SOURCES CONFIGURE_DEPENDS src/styles/*.cpp)
+file(GLOB EPICELL_STYLE_SOURCES CONFIGURE_DEPENDS src/styles/*.cpp src/cells/*.cpp)
 add_library(epicell2dplugin MODULE src/plugin/epicell2d_plugin.cpp ${EPICELL_STYLE_SOURCES})
 target_include_directories(epicell2dplugin PRIVATE src)
 target_link_libraries(epicell2dplugin PRIVATE epicell_core lammps_headers)

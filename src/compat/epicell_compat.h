@@ -57,22 +57,28 @@
 namespace EpiCell {
 
 namespace detail {
-  template <class M, class = void> struct has_get_fix_by_id : std::false_type {};
+  template <class M, class = void> struct has_get_fix_by_id : std::false_type {
+  };
   template <class M>
-  struct has_get_fix_by_id<M, std::void_t<decltype(std::declval<M &>().get_fix_by_id(std::string()))>>
-      : std::true_type {};
+  struct has_get_fix_by_id<
+      M, std::void_t<decltype(std::declval<M &>().get_fix_by_id(std::string()))>> : std::true_type {
+  };
 
-  template <class M, class = void> struct has_get_compute_by_id : std::false_type {};
+  template <class M, class = void> struct has_get_compute_by_id : std::false_type {
+  };
   template <class M>
   struct has_get_compute_by_id<
-      M, std::void_t<decltype(std::declval<M &>().get_compute_by_id(std::string()))>>
-      : std::true_type {};
+      M, std::void_t<decltype(std::declval<M &>().get_compute_by_id(std::string()))>> :
+      std::true_type {
+  };
 
-  template <class B, class = void> struct has_single_extra : std::false_type {};
+  template <class B, class = void> struct has_single_extra : std::false_type {
+  };
   template <class B>
-  struct has_single_extra<
-      B, std::void_t<decltype(std::declval<B &>().single_extra), decltype(std::declval<B &>().svector)>>
-      : std::true_type {};
+  struct has_single_extra<B,
+                          std::void_t<decltype(std::declval<B &>().single_extra),
+                                      decltype(std::declval<B &>().svector)>> : std::true_type {
+  };
 }    // namespace detail
 
 // ---- communication ---------------------------------------------------------------
@@ -98,11 +104,7 @@ enum NeighFlags : int {
   REQ_OCCASIONAL = LAMMPS_NS::NeighConst::REQ_OCCASIONAL    // built by neighbor->build_one()
 };
 #else
-enum NeighFlags : int {
-  REQ_DEFAULT = 0,
-  REQ_FULL = 1 << 0,
-  REQ_OCCASIONAL = 1 << 4
-};
+enum NeighFlags : int { REQ_DEFAULT = 0, REQ_FULL = 1 << 0, REQ_OCCASIONAL = 1 << 4 };
 #endif
 
 // Requests a neighbor list for a Pair, Fix or Compute (call in its init() / init_style();
@@ -141,7 +143,8 @@ inline void request_neighbor_list(LAMMPS_NS::Neighbor *neighbor, Style *style, i
 // Modify::get_fix_by_id()/get_compute_by_id() (lammps PR #3001, after 29 Sep 2021)
 // replace find_fix()/find_compute() + fix[]/compute[], which 4 Feb 2025 marks deprecated.
 
-template <class M = LAMMPS_NS::Modify> inline LAMMPS_NS::Fix *find_fix(M *modify, const std::string &id)
+template <class M = LAMMPS_NS::Modify>
+inline LAMMPS_NS::Fix *find_fix(M *modify, const std::string &id)
 {
   if constexpr (detail::has_get_fix_by_id<M>::value) {
     return modify->get_fix_by_id(id);

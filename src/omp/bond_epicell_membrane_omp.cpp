@@ -42,9 +42,9 @@ void BondEpiCellMembraneOMP::compute(int eflag, int vflag)
   if (torn >= 0) blow_up(torn);
 }
 
-void BondEpiCellMembraneOMP::tally_bond(int i1, int i2, int nlocal, int newton_bond,
-                                        double ebond, double fbond, double delx, double dely,
-                                        double delz, void *ctx)
+void BondEpiCellMembraneOMP::tally_bond(int i1, int i2, int nlocal, int newton_bond, double ebond,
+                                        double fbond, double delx, double dely, double delz,
+                                        void *ctx)
 {
   ev_tally_thr(this, i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz,
                static_cast<ThrData *>(ctx));

@@ -1,6 +1,6 @@
 #include "omp/fix_epicell_pressure_omp.h"
 
-#include "styles/ring_topology.h"
+#include "cells/ring_topology.h"
 
 #include "atom.h"
 

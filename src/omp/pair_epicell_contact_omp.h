@@ -26,8 +26,8 @@ class PairEpiCellContactOMP : public PairEpiCellContact, public ThrOMP {
   double memory_usage() override;
 
  protected:
-  void tally_pair(int i, int j, int nlocal, int newton_pair, double energy, double fx,
-                  double fy, double delx, double dely, void *ctx) override;
+  void tally_pair(int i, int j, int nlocal, int newton_pair, double energy, double fx, double fy,
+                  double delx, double dely, void *ctx) override;
 
  private:
   std::vector<ContactMap> thread_contacts;

@@ -2,48 +2,48 @@
 
 #include <cerrno>
 #include <cmath>
-#include <set>
 #include <cstdlib>
+#include <set>
 #include <sstream>
 
 namespace EpiCell {
 
 namespace {
 
-std::vector<std::string> split_words(const std::string &line)
-{
-  std::istringstream in(line);
-  std::vector<std::string> words;
-  std::string w;
-  while (in >> w) words.push_back(w);
-  return words;
-}
+  std::vector<std::string> split_words(const std::string &line)
+  {
+    std::istringstream in(line);
+    std::vector<std::string> words;
+    std::string w;
+    while (in >> w) words.push_back(w);
+    return words;
+  }
 
-double parse_number(const std::string &word, const std::string &where)
-{
-  errno = 0;
-  char *end = nullptr;
-  const double v = std::strtod(word.c_str(), &end);
-  if (end == word.c_str() || *end != '\0' || errno == ERANGE)
-    throw ParamError(where + ": '" + word + "' is not a number");
-  if (!std::isfinite(v)) throw ParamError(where + ": '" + word + "' is not a finite number");
-  return v;
-}
+  double parse_number(const std::string &word, const std::string &where)
+  {
+    errno = 0;
+    char *end = nullptr;
+    const double v = std::strtod(word.c_str(), &end);
+    if (end == word.c_str() || *end != '\0' || errno == ERANGE)
+      throw ParamError(where + ": '" + word + "' is not a number");
+    if (!std::isfinite(v)) throw ParamError(where + ": '" + word + "' is not a finite number");
+    return v;
+  }
 
-// The keys the styles read: a misspelt key would otherwise be ignored without a word.
-const std::set<std::string> cell_keys = {"beads", "radius", "K", "modulus", "l0", "mass",
-                                         "P", "P0", "Pmax", "rate", "Adiv", "Adeath",
-                                         "Pdeath", "dwell", "Xdeath"};
-const std::set<std::string> pair_keys = {"kR", "rR", "kA", "rA", "mu"};
+  // The keys the styles read: a misspelt key would otherwise be ignored without a word.
+  const std::set<std::string> cell_keys = {"beads", "radius", "K",      "modulus", "l0",
+                                           "mass",  "P",      "P0",     "Pmax",    "rate",
+                                           "Adiv",  "Adeath", "Pdeath", "dwell",   "Xdeath"};
+  const std::set<std::string> pair_keys = {"kR", "rR", "kA", "rA", "mu"};
 
-void require_known(const std::set<std::string> &known, const std::string &key,
-                   const std::string &where, const char *what)
-{
-  if (known.count(key)) return;
-  std::string list;
-  for (const auto &k : known) list += (list.empty() ? "" : " ") + k;
-  throw ParamError(where + ": unknown " + what + " key '" + key + "' (known: " + list + ")");
-}
+  void require_known(const std::set<std::string> &known, const std::string &key,
+                     const std::string &where, const char *what)
+  {
+    if (known.count(key)) return;
+    std::string list;
+    for (const auto &k : known) list += (list.empty() ? "" : " ") + k;
+    throw ParamError(where + ": unknown " + what + " key '" + key + "' (known: " + list + ")");
+  }
 
 }    // namespace
 
@@ -66,8 +66,7 @@ ParamFile::ParamFile(const std::string &text, const std::string &source) : sourc
     const auto words = split_words(line.substr(0, hash));
     if (words.empty()) continue;
     if (words[0] == "cell") {
-      if (words.size() != 4)
-        throw ParamError(where + ": expected 'cell <name> <key> <value>'");
+      if (words.size() != 4) throw ParamError(where + ": expected 'cell <name> <key> <value>'");
       require_known(cell_keys, words[2], where, "cell");
       auto &values = cells_[words[1]];
       if (values.count(words[2]))
@@ -105,7 +104,10 @@ const ParamFile::Values *ParamFile::find_pair(const std::string &a, const std::s
   return it == pairs_.end() ? nullptr : &it->second;
 }
 
-bool ParamFile::has_cell(const std::string &name) const { return find_cell(name) != nullptr; }
+bool ParamFile::has_cell(const std::string &name) const
+{
+  return find_cell(name) != nullptr;
+}
 
 bool ParamFile::cell_has(const std::string &name, const std::string &key) const
 {

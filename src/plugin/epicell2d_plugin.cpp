@@ -58,8 +58,9 @@ bool sizes_match(void *lmp)
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   if (!sizes_match(lmp)) {
-    fprintf(stderr, "epicell2dplugin: built for other LAMMPS integer sizes (LAMMPS_SIZES) than "
-                    "this LAMMPS; rebuild the plugin with the host's -D LAMMPS_SIZES=...\n");
+    fprintf(stderr,
+            "epicell2dplugin: built for other LAMMPS integer sizes (LAMMPS_SIZES) than "
+            "this LAMMPS; rebuild the plugin with the host's -D LAMMPS_SIZES=...\n");
     return;
   }
   struct Entry {
@@ -78,8 +79,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       {"compute", "epicell/contact",
        "EpiCell2D cell-cell contact forces, one row per pair of cells in contact", nullptr,
        factory2<ComputeEpiCellContact>()},
-      {"compute", "epicell/strain", "EpiCell2D membrane strain per ring bond and per bead",
-       nullptr, factory2<ComputeEpiCellStrain>()},
+      {"compute", "epicell/strain", "EpiCell2D membrane strain per ring bond and per bead", nullptr,
+       factory2<ComputeEpiCellStrain>()},
       {"fix", "epicell/pressure", "EpiCell2D internal growth pressure of ring cells", nullptr,
        factory2<FixEpiCellPressure>()},
       {"fix", "epicell/divide", "EpiCell2D division, death and topology insertion of ring cells",

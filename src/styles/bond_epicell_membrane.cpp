@@ -1,8 +1,8 @@
 #include "styles/bond_epicell_membrane.h"
 
+#include "cells/epicell_error.h"
+#include "cells/epicell_params.h"
 #include "compat/epicell_compat.h"
-#include "styles/epicell_error.h"
-#include "styles/epicell_params.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -20,7 +20,8 @@ using namespace LAMMPS_NS;
 static const char cmd[] = "bond_coeff for bond style epicell/membrane";
 static const char style[] = "bond style epicell/membrane";
 
-BondEpiCellMembrane::BondEpiCellMembrane(LAMMPS *lmp) : Bond(lmp), k(nullptr), l0(nullptr), beads(nullptr)
+BondEpiCellMembrane::BondEpiCellMembrane(LAMMPS *lmp) :
+    Bond(lmp), k(nullptr), l0(nullptr), beads(nullptr)
 {
   reinitflag = 1;
   // LAMMPS versions with per-bond extras: compute bond/local ... b1 is the strain
@@ -95,8 +96,8 @@ void BondEpiCellMembrane::blow_up(int n)
   const int i1 = neighbor->bondlist[n][0], i2 = neighbor->bondlist[n][1];
   const int type = neighbor->bondlist[n][2];
   double **x = atom->x;
-  const double r = sqrt(pow(x[i1][0] - x[i2][0], 2) + pow(x[i1][1] - x[i2][1], 2) +
-                        pow(x[i1][2] - x[i2][2], 2));
+  const double r =
+      sqrt(pow(x[i1][0] - x[i2][0], 2) + pow(x[i1][1] - x[i2][1], 2) + pow(x[i1][2] - x[i2][2], 2));
   EpiCell::stop_one(lmp, FLERR,
                     fmt::format("{}: the bond between atoms {} and {} (cell {}) is {:.4g} um "
                                 "long, {:.3g} times its rest length {:.4g} um, at step {}: the "
@@ -137,8 +138,10 @@ void BondEpiCellMembrane::set_type(int type, double k_one, double l0_one, double
     error->all(FLERR, "{}: stiffness K must be >= 0 and finite (got {}) for bond type {}", cmd,
                k_one, type);
   if (k_one == 0.0 && comm->me == 0)
-    error->warning(FLERR, "{}: K = 0 for bond type {}: its membranes have no stiffness, so any "
-                   "internal pressure inflates them without bound", cmd, type);
+    error->warning(FLERR,
+                   "{}: K = 0 for bond type {}: its membranes have no stiffness, so any "
+                   "internal pressure inflates them without bound",
+                   cmd, type);
   k[type] = k_one;
   l0[type] = l0_one;
   beads[type] = beads_one;
@@ -154,31 +157,38 @@ void BondEpiCellMembrane::set_type(int type, double k_one, double l0_one, double
 void BondEpiCellMembrane::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
-  if (narg < 2) error->all(FLERR, "{}: expected 'T K l0', 'T modulus E_m l0' or '* file F names'", cmd);
+  if (narg < 2)
+    error->all(FLERR, "{}: expected 'T K l0', 'T modulus E_m l0' or '* file F names'", cmd);
 
   if (strcmp(arg[1], "file") == 0) {
     if (strcmp(arg[0], "*") != 0)
       error->all(FLERR, "{}: the file form maps every bond type: use 'bond_coeff * file ...'", cmd);
     if (narg < 3) error->all(FLERR, "{}: 'file' needs a parameter file name", cmd);
     const auto params = EpiCell::load_param_file(lmp, arg[2], cmd);
-    const auto names = EpiCell::map_type_names(lmp, params, atom->nbondtypes, narg - 3, &arg[3],
-                                               cmd, "bond");
+    const auto names =
+        EpiCell::map_type_names(lmp, params, atom->nbondtypes, narg - 3, &arg[3], cmd, "bond");
     for (int t = 1; t <= atom->nbondtypes; t++) {
       const std::string &name = names[t];
       if (name == "NULL") continue;
       try {
         if (!params.cell_has(name, "K") && !params.cell_has(name, "modulus"))
-          error->all(FLERR, "{}: cell type '{}' in {} needs the membrane stiffness: key K (nN/um) "
-                     "or modulus (E_m = K l0, nN)", cmd, name, arg[2]);
+          error->all(FLERR,
+                     "{}: cell type '{}' in {} needs the membrane stiffness: key K (nN/um) "
+                     "or modulus (E_m = K l0, nN)",
+                     cmd, name, arg[2]);
         if (!params.cell_has(name, "l0") &&
             !(params.cell_has(name, "radius") && params.cell_has(name, "beads")))
-          error->all(FLERR, "{}: cell type '{}' in {} needs the rest length: key l0 (um), or "
-                     "radius (um) and beads", cmd, name, arg[2]);
+          error->all(FLERR,
+                     "{}: cell type '{}' in {} needs the rest length: key l0 (um), or "
+                     "radius (um) and beads",
+                     cmd, name, arg[2]);
         double l0_one;
         const double n = params.cell_or(name, "beads", 0.0);
         if (params.cell_has(name, "beads") && !(n >= 3.0 && n == std::floor(n)))
-          error->all(FLERR, "{}: cell type '{}' in {}: beads must be a whole number >= 3 (got "
-                     "{})", cmd, name, arg[2], n);
+          error->all(FLERR,
+                     "{}: cell type '{}' in {}: beads must be a whole number >= 3 (got "
+                     "{})",
+                     cmd, name, arg[2], n);
         if (params.cell_has(name, "l0"))
           l0_one = params.cell(name, "l0");
         else

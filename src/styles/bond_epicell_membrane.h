@@ -39,8 +39,8 @@ class BondEpiCellMembrane : public Bond {
   [[noreturn]] void blow_up(int n);
   int eval(int from, int to, double **f, void *ctx);
   // energy and virial of one bond (Bond::ev_tally; the /omp style: per thread)
-  virtual void tally_bond(int i1, int i2, int nlocal, int newton_bond, double ebond,
-                          double fbond, double delx, double dely, double delz, void *ctx);
+  virtual void tally_bond(int i1, int i2, int nlocal, int newton_bond, double ebond, double fbond,
+                          double delx, double dely, double delz, void *ctx);
   static constexpr double kMaxStretch = 10.0;
   void set_type(int type, double k_one, double l0_one, double beads_one = 0.0);
 };

@@ -1,11 +1,11 @@
 #include "styles/compute_epicell_cell.h"
 
+#include "cells/cell_contacts.h"
+#include "cells/ring_topology.h"
 #include "compat/epicell_compat.h"
 #include "geometry/ring_geometry.h"
-#include "styles/cell_contacts.h"
 #include "styles/fix_epicell_pressure.h"
 #include "styles/pair_epicell_contact.h"
-#include "styles/ring_topology.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -25,7 +25,6 @@ using namespace LAMMPS_NS;
 
 static const char cmd[] = "compute epicell/cell";
 
-
 /* compute ID group epicell/cell [pressure <fix-ID>] [lineage <fix-ID>] */
 ComputeEpiCellCell::ComputeEpiCellCell(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pressure(nullptr), lineage(nullptr), pair(nullptr), ring(nullptr),
@@ -37,8 +36,10 @@ ComputeEpiCellCell::ComputeEpiCellCell(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     const bool is_pressure = strcmp(arg[iarg], "pressure") == 0;
     if (!is_pressure && strcmp(arg[iarg], "lineage") != 0)
-      error->all(FLERR, "{}: unknown keyword '{}' (expected 'pressure <fix-ID>' or 'lineage "
-                 "<fix-ID>')", cmd, arg[iarg]);
+      error->all(FLERR,
+                 "{}: unknown keyword '{}' (expected 'pressure <fix-ID>' or 'lineage "
+                 "<fix-ID>')",
+                 cmd, arg[iarg]);
     if (iarg + 2 > narg) error->all(FLERR, "{}: '{}' needs a fix ID", cmd, arg[iarg]);
     (is_pressure ? pressure_id : lineage_id) = arg[iarg + 1];
     iarg += 2;
@@ -67,32 +68,41 @@ void ComputeEpiCellCell::init()
   if (!pressure_id.empty()) {
     Fix *fix = EpiCell::find_fix(modify, pressure_id);
     if (!fix)
-      error->all(FLERR, "{}: no fix with ID '{}' (keyword 'pressure'); define it first with "
-                 "'fix {} <group> epicell/pressure ...'", cmd, pressure_id, pressure_id);
+      error->all(FLERR,
+                 "{}: no fix with ID '{}' (keyword 'pressure'); define it first with "
+                 "'fix {} <group> epicell/pressure ...'",
+                 cmd, pressure_id, pressure_id);
     pressure = dynamic_cast<FixEpiCellPressure *>(fix);
     if (!pressure)
-      error->all(FLERR, "{}: fix '{}' (keyword 'pressure') is a fix {}, not epicell/pressure",
-                 cmd, pressure_id, fix->style);
+      error->all(FLERR, "{}: fix '{}' (keyword 'pressure') is a fix {}, not epicell/pressure", cmd,
+                 pressure_id, fix->style);
   }
   lineage = nullptr;
   if (!lineage_id.empty()) {
     lineage = EpiCell::find_fix(modify, lineage_id);
     if (!lineage)
-      error->all(FLERR, "{}: no fix with ID '{}' (keyword 'lineage'); define the fix "
-                 "epicell/divide first", cmd, lineage_id);
+      error->all(FLERR,
+                 "{}: no fix with ID '{}' (keyword 'lineage'); define the fix "
+                 "epicell/divide first",
+                 cmd, lineage_id);
     // its columns are pressure and growing, which would pass for mother and generation
     if (dynamic_cast<FixEpiCellPressure *>(lineage))
-      error->all(FLERR, "{}: fix '{}' (keyword 'lineage') is the fix epicell/pressure; give the "
+      error->all(FLERR,
+                 "{}: fix '{}' (keyword 'lineage') is the fix epicell/pressure; give the "
                  "ID of the cells' fix epicell/divide (its pressure goes with 'pressure {}')",
                  cmd, lineage_id, lineage_id);
     if (!lineage->peratom_flag || lineage->size_peratom_cols < 2)
-      error->all(FLERR, "{}: fix '{}' (keyword 'lineage') has no per-atom array with mother "
-                 "and generation in columns 1 and 2; give a fix epicell/divide", cmd, lineage_id);
+      error->all(FLERR,
+                 "{}: fix '{}' (keyword 'lineage') has no per-atom array with mother "
+                 "and generation in columns 1 and 2; give a fix epicell/divide",
+                 cmd, lineage_id);
   }
 
   pair = EpiCell::find_contact_pair(lmp);
   if (pair)
-    pair->add_contact_tally(this, [this](bigint step) { return matchstep(step) != 0; });
+    pair->add_contact_tally(this, [this](bigint step) {
+      return matchstep(step) != 0;
+    });
   else if (comm->me == 0)
     error->warning(FLERR, "{}: no pair_style epicell/contact, so the contact columns 14-16 are 0",
                    cmd);
@@ -106,7 +116,10 @@ void ComputeEpiCellCell::evaluate()
 
   enum { GROWING, MOTHER_SUM, GENERATION_SUM, NEXTRA };
   std::function<double(int)> bead_pressure;
-  if (pressure) bead_pressure = [this](int i) { return pressure->pressure(i); };
+  if (pressure)
+    bead_pressure = [this](int i) {
+      return pressure->pressure(i);
+    };
   const auto extra = [this](int i, double *v) {
     v[GROWING] = pressure ? (pressure->growing(i) ? 1.0 : 0.0) : 1.0;
     v[MOTHER_SUM] = lineage ? lineage->array_atom[i][0] : 0.0;

@@ -41,7 +41,7 @@ ComputeStyle(epicell/cell,ComputeEpiCellCell);
 
 #include "compute.h"
 
-#include "styles/cell_sums.h"
+#include "cells/cell_sums.h"
 
 #include <array>
 #include <string>
@@ -63,8 +63,25 @@ class ComputeEpiCellCell : public Compute {
   double memory_usage() override;
 
   enum {
-    ID, TYPE, ALIVE, AREA, PERIMETER, PRESSURE, XU, YU, X, Y, ANGLE, ASPECT, STRAIN,
-    CONTACTS, FTOTAL, FMEAN, MOTHER, GENERATION, NCOLUMNS
+    ID,
+    TYPE,
+    ALIVE,
+    AREA,
+    PERIMETER,
+    PRESSURE,
+    XU,
+    YU,
+    X,
+    Y,
+    ANGLE,
+    ASPECT,
+    STRAIN,
+    CONTACTS,
+    FTOTAL,
+    FMEAN,
+    MOTHER,
+    GENERATION,
+    NCOLUMNS
   };
   using Row = std::array<double, NCOLUMNS>;
 

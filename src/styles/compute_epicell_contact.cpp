@@ -2,10 +2,10 @@
 
 #include "compat/epicell_compat.h"
 
-#include "styles/cell_contacts.h"
-#include "styles/cell_sums.h"
+#include "cells/cell_contacts.h"
+#include "cells/cell_sums.h"
+#include "cells/ring_topology.h"
 #include "styles/pair_epicell_contact.h"
-#include "styles/ring_topology.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -51,9 +51,13 @@ void ComputeEpiCellContact::init()
 {
   pair = EpiCell::find_contact_pair(lmp);
   if (!pair)
-    error->all(FLERR, "{}: needs pair_style epicell/contact (alone or in pair_style hybrid), "
-               "whose force evaluation tallies the contact forces", cmd);
-  pair->add_contact_tally(this, [this](bigint step) { return matchstep(step) != 0; });
+    error->all(FLERR,
+               "{}: needs pair_style epicell/contact (alone or in pair_style hybrid), "
+               "whose force evaluation tallies the contact forces",
+               cmd);
+  pair->add_contact_tally(this, [this](bigint step) {
+    return matchstep(step) != 0;
+  });
 
   // occasional full list: each owned bead sees every bead near it, so the beads in
   // contact with a cell are found (and counted once) on the bead's owner
@@ -109,7 +113,8 @@ void ComputeEpiCellContact::compute_local()
 {
   invoked_local = update->ntimestep;
   EpiCell::require_whole_cells(lmp, *ring, igroup, cmd);
-  const auto contacts = EpiCell::cell_contacts(lmp, *pair, update->ntimestep, cmd, contact_membrane(), 1);
+  const auto contacts =
+      EpiCell::cell_contacts(lmp, *pair, update->ntimestep, cmd, contact_membrane(), 1);
 
   // the reporting rank holds beads of both cells, as owned atoms or ghosts
   std::unordered_map<tagint, bool> member;

@@ -27,7 +27,7 @@ ComputeStyle(epicell/contact,ComputeEpiCellContact);
 
 #include "compute.h"
 
-#include "styles/cell_reduce.h"
+#include "cells/cell_reduce.h"
 
 #include <vector>
 
@@ -38,7 +38,6 @@ class RingTopology;
 namespace LAMMPS_NS {
 class PairEpiCellContact;
 }
-
 
 namespace LAMMPS_NS {
 

@@ -1,8 +1,8 @@
 #include "styles/compute_epicell_strain.h"
 
+#include "cells/cell_sums.h"
+#include "cells/ring_topology.h"
 #include "geometry/ring_geometry.h"
-#include "styles/cell_sums.h"
-#include "styles/ring_topology.h"
 
 #include "atom.h"
 #include "error.h"
@@ -43,8 +43,10 @@ ComputeEpiCellStrain::~ComputeEpiCellStrain()
 void ComputeEpiCellStrain::init()
 {
   if (!force->bond)
-    error->all(FLERR, "{}: needs the membrane bonds' rest lengths: define bond_style "
-               "epicell/membrane first", cmd);
+    error->all(FLERR,
+               "{}: needs the membrane bonds' rest lengths: define bond_style "
+               "epicell/membrane first",
+               cmd);
 }
 
 double ComputeEpiCellStrain::strain(int i, int j) const

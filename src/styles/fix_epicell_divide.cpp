@@ -1,15 +1,15 @@
 #include "styles/fix_epicell_divide.h"
 
+#include "cells/cell_contacts.h"
+#include "cells/cell_convention.h"
+#include "cells/cell_sums.h"
+#include "cells/epicell_params.h"
+#include "cells/ring_topology.h"
 #include "compat/epicell_compat.h"
 #include "geometry/cell_random.h"
 #include "geometry/ring_geometry.h"
-#include "styles/cell_contacts.h"
-#include "styles/cell_convention.h"
-#include "styles/cell_sums.h"
-#include "styles/epicell_params.h"
 #include "styles/fix_epicell_pressure.h"
 #include "styles/pair_epicell_contact.h"
-#include "styles/ring_topology.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -36,7 +36,7 @@ static const char cmd[] = "fix epicell/divide";
 // A bead of a dividing cell, sent to the rank that computes the division.
 struct FixEpiCellDivide::MotherBead {
   tagint tag, cell;
-  double x[3], v[3];    // x unwrapped
+  double x[3], v[3];           // x unwrapped
   double pressure_state[2];    // fix epicell/pressure: pressure, growing
   double lineage[FixEpiCellDivide::NLINEAGE];
   int type, bondtype, mask, levels;
@@ -46,7 +46,7 @@ struct FixEpiCellDivide::MotherBead {
 // A mother whose ring admits no valid cut comes back unchanged the same way.
 struct FixEpiCellDivide::DaughterBead {
   tagint tag, cell;
-  tagint ring[6];    // prev, next, then second and third neighbours
+  tagint ring[6];       // prev, next, then second and third neighbours
   double x[3], v[3];    // x wrapped into the box
   double pressure_state[2];
   double lineage[FixEpiCellDivide::NLINEAGE];
@@ -75,8 +75,8 @@ struct DivisionJob {
   int failed;
 };
 
-double cut_angle(const FixEpiCellDivide::Settings &s, const std::vector<Vec2> &ring,
-                 tagint cell, bigint step, int attempt)
+double cut_angle(const FixEpiCellDivide::Settings &s, const std::vector<Vec2> &ring, tagint cell,
+                 bigint step, int attempt)
 {
   switch (s.plane) {
     case FixEpiCellDivide::LONG:
@@ -94,22 +94,23 @@ double cut_angle(const FixEpiCellDivide::Settings &s, const std::vector<Vec2> &r
 // from the cell's first tag).
 std::vector<Vec2> mother_ring(Mother &mother)
 {
-  std::sort(mother.begin(), mother.end(),
-            [](const MotherBead *a, const MotherBead *b) { return a->tag < b->tag; });
+  std::sort(mother.begin(), mother.end(), [](const MotherBead *a, const MotherBead *b) {
+    return a->tag < b->tag;
+  });
   std::vector<Vec2> ring(mother.size());
   for (std::size_t k = 0; k < mother.size(); k++) ring[k] = {mother[k]->x[0], mother[k]->x[1]};
   return ring;
 }
 
 // The cut through the area centroid, trying up to four line directions.
-EpiCell::Ring::Division cut_ring(const DivisionJob &job, const std::vector<Vec2> &ring,
-                                 tagint cell)
+EpiCell::Ring::Division cut_ring(const DivisionJob &job, const std::vector<Vec2> &ring, tagint cell)
 {
   const Vec2 centroid = EpiCell::Ring::area_centroid(ring);
   const int nb = static_cast<int>(ring.size());
   EpiCell::Ring::Division cut{{}, {}, false};
   for (int attempt = 0; attempt < 4 && !cut.ok; attempt++)
-    cut = EpiCell::Ring::divide(ring, centroid, cut_angle(job.settings, ring, cell, job.step, attempt),
+    cut = EpiCell::Ring::divide(ring, centroid,
+                                cut_angle(job.settings, ring, cell, job.step, attempt),
                                 job.settings.gap, nb, job.settings.gap);
   return cut;
 }
@@ -168,8 +169,8 @@ const MotherBead *nearest_bead(const Mother &mother, Vec2 p)
 
 // A daughter's beads: on the cut's outline, with the velocity of the mother's nearest
 // bead, the pressure the growth law gives a newborn, and a new lineage.
-void add_daughter(const std::vector<Vec2> &outline, tagint first, tagint cell,
-                  const Mother &mother, const DivisionJob &job, std::vector<DaughterBead> &out)
+void add_daughter(const std::vector<Vec2> &outline, tagint first, tagint cell, const Mother &mother,
+                  const DivisionJob &job, std::vector<DaughterBead> &out)
 {
   const int nb = static_cast<int>(outline.size());
   const MotherBead *m0 = mother.front();
@@ -231,8 +232,8 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
       continue;
     }
     // daughter A keeps the mother's tags and ID; B's come from the step's numbering
-    const auto index = std::lower_bound(job->order->begin(), job->order->end(), entry.first) -
-        job->order->begin();
+    const auto index =
+        std::lower_bound(job->order->begin(), job->order->end(), entry.first) - job->order->begin();
     add_daughter(cut.a, mother.front()->tag, entry.first, mother, *job, out);
     add_daughter(cut.b, (*job->first_tag)[index], job->cell_base + index, mother, *job, out);
   }
@@ -254,8 +255,8 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
      remove yes|no                       delete dead cells (default no) */
 FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
     FixEpiCellState(lmp, narg, arg, NLINEAGE), remove_dead(0), pressure_id(nullptr),
-    pressure(nullptr), contact_pair(nullptr), ring(nullptr), ndivisions(0), ndeaths(0),
-    nfailed(0), vector_step(-1)
+    pressure(nullptr), contact_pair(nullptr), ring(nullptr), ndivisions(0), ndeaths(0), nfailed(0),
+    vector_step(-1)
 {
   if (narg < 4)
     error->all(FLERR, "{}: expected 'fix ID group epicell/divide N pressure PFIX ...'", cmd);
@@ -275,9 +276,11 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
 
   parse_keywords(narg, arg);
   if (!pressure_id)
-    error->all(FLERR, "{}: name the cells' fix epicell/pressure with 'pressure <fix-ID>' "
+    error->all(FLERR,
+               "{}: name the cells' fix epicell/pressure with 'pressure <fix-ID>' "
                "(daughters start at the pressure its growth law gives them; dead cells lose "
-               "their pressure)", cmd);
+               "their pressure)",
+               cmd);
 
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -301,7 +304,8 @@ void FixEpiCellDivide::parse_keywords(int narg, char **arg)
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "pressure") {
-      if (iarg + 2 > narg) error->all(FLERR, "{}: 'pressure' needs the ID of fix epicell/pressure", cmd);
+      if (iarg + 2 > narg)
+        error->all(FLERR, "{}: 'pressure' needs the ID of fix epicell/pressure", cmd);
       delete[] pressure_id;
       pressure_id = utils::strdup(arg[iarg + 1]);
       iarg += 2;
@@ -343,7 +347,8 @@ void FixEpiCellDivide::parse_keywords(int narg, char **arg)
     } else if (key == "remove") {
       if (iarg + 2 > narg) error->all(FLERR, "{}: 'remove' needs yes or no", cmd);
       const std::string v = arg[iarg + 1];
-      if (v != "yes" && v != "no") error->all(FLERR, "{}: 'remove' takes yes or no, not '{}'", cmd, v);
+      if (v != "yes" && v != "no")
+        error->all(FLERR, "{}: 'remove' takes yes or no, not '{}'", cmd, v);
       remove_dead = v == "yes";
       iarg += 2;
     } else {
@@ -357,9 +362,12 @@ int FixEpiCellDivide::parse_plane(int narg, char **arg, int iarg)
 {
   if (iarg + 1 > narg) error->all(FLERR, "{}: 'plane' needs random, long, short or angle", cmd);
   const std::string p = arg[iarg++];
-  if (p == "random") settings.plane = RANDOM;
-  else if (p == "long") settings.plane = LONG;
-  else if (p == "short") settings.plane = SHORT;
+  if (p == "random")
+    settings.plane = RANDOM;
+  else if (p == "long")
+    settings.plane = LONG;
+  else if (p == "short")
+    settings.plane = SHORT;
   else if (p == "angle") {
     if (iarg + 1 > narg) error->all(FLERR, "{}: 'plane angle' needs an angle in degrees", cmd);
     settings.plane = FIXED;
@@ -379,8 +387,7 @@ FixEpiCellDivide::~FixEpiCellDivide()
 void FixEpiCellDivide::parse_type(int ilo, int ihi, double a_div, double a_death, double p_death,
                                   double t_dwell)
 {
-  if (!(a_div > 0.0))
-    error->all(FLERR, "{}: division area Adiv must be > 0 (got {})", cmd, a_div);
+  if (!(a_div > 0.0)) error->all(FLERR, "{}: division area Adiv must be > 0 (got {})", cmd, a_div);
   if (a_death < 0.0 || a_death >= a_div)
     error->all(FLERR, "{}: Adeath must be >= 0 (0 = off) and below Adiv (got {})", cmd, a_death);
   if (p_death < 0.0 || t_dwell < 0.0)
@@ -397,14 +404,18 @@ void FixEpiCellDivide::parse_type(int ilo, int ihi, double a_div, double a_death
 void FixEpiCellDivide::parse_aspect(int ilo, int ihi, double x_death)
 {
   if (x_death != 0.0 && !(x_death > 1.0))
-    error->all(FLERR, "{}: aspect: the death aspect ratio must be > 1 (or 0 = off; got {}); "
-               "a circle has aspect ratio 1", cmd, x_death);
+    error->all(FLERR,
+               "{}: aspect: the death aspect ratio must be > 1 (or 0 = off; got {}); "
+               "a circle has aspect ratio 1",
+               cmd, x_death);
   for (int t = ilo; t <= ihi; t++) xdeath[t] = x_death;
 }
 
 bool FixEpiCellDivide::any_pressure_death() const
 {
-  return std::any_of(pdeath.begin(), pdeath.end(), [](double p) { return p > 0.0; });
+  return std::any_of(pdeath.begin(), pdeath.end(), [](double p) {
+    return p > 0.0;
+  });
 }
 
 int FixEpiCellDivide::setmask()
@@ -421,16 +432,22 @@ void FixEpiCellDivide::init()
     error->all(FLERR, "{}: 'pressure {}' is not a fix epicell/pressure", cmd, pressure_id);
 
   if (const int any = EpiCell::first_unset_type(lmp, groupbit, typeset))
-    error->all(FLERR, "{}: atom type {} is in the group but has no division area; add 'type {} "
-               "Adiv Adeath Pdeath dwell' or name it in 'file'", cmd, any, any);
+    error->all(FLERR,
+               "{}: atom type {} is in the group but has no division area; add 'type {} "
+               "Adiv Adeath Pdeath dwell' or name it in 'file'",
+               cmd, any, any);
 
   contact_pair = EpiCell::find_contact_pair(lmp);
   if (any_pressure_death()) {
     if (!contact_pair)
-      error->all(FLERR, "{}: death by contact pressure (Pdeath > 0) needs pair_style "
-                 "epicell/contact", cmd);
+      error->all(FLERR,
+                 "{}: death by contact pressure (Pdeath > 0) needs pair_style "
+                 "epicell/contact",
+                 cmd);
     // check_cells (pre_exchange of a multiple of N) reads the evaluation of the step before
-    contact_pair->add_contact_tally(this, [this](bigint step) { return (step + 1) % nevery == 0; });
+    contact_pair->add_contact_tally(this, [this](bigint step) {
+      return (step + 1) % nevery == 0;
+    });
   }
 }
 
@@ -529,7 +546,9 @@ void FixEpiCellDivide::remove_cells(const std::vector<tagint> &cells)
 {
   std::unordered_map<tagint, int> set;
   for (tagint c : cells) set[c] = 1;
-  delete_local_if([&](int i) { return set.count(atom->molecule[i]) > 0; });
+  delete_local_if([&](int i) {
+    return set.count(atom->molecule[i]) > 0;
+  });
   recount();
 }
 
@@ -603,24 +622,27 @@ int FixEpiCellDivide::number_divisions(const std::unordered_map<tagint, int> &be
 void FixEpiCellDivide::take_out_mothers(const std::unordered_map<tagint, int> &beads,
                                         std::vector<MotherBead> &out, std::vector<int> &procs)
 {
-  delete_local_if([&](int i) { return beads.count(atom->molecule[i]) > 0; },
-                  [&](int i) {
-                    MotherBead b;
-                    b.tag = atom->tag[i];
-                    b.cell = atom->molecule[i];
-                    domain->unmap(atom->x[i], atom->image[i], b.x);
-                    std::copy(atom->v[i], atom->v[i] + 3, b.v);
-                    b.pressure_state[0] = pressure->pressure(i);
-                    b.pressure_state[1] = pressure->growing(i) ? 1.0 : 0.0;
-                    std::copy(state[i], state[i] + NLINEAGE, b.lineage);
-                    b.type = atom->type[i];
-                    b.bondtype = atom->num_bond[i] > 0 ? atom->bond_type[i][0] : atom->type[i];
-                    b.mask = atom->mask[i];
-                    b.levels = (atom->nspecial[i][1] > atom->nspecial[i][0]) +
-                        (atom->nspecial[i][2] > atom->nspecial[i][1]);
-                    out.push_back(b);
-                    procs.push_back(static_cast<int>(b.cell % comm->nprocs));
-                  });
+  delete_local_if(
+      [&](int i) {
+        return beads.count(atom->molecule[i]) > 0;
+      },
+      [&](int i) {
+        MotherBead b;
+        b.tag = atom->tag[i];
+        b.cell = atom->molecule[i];
+        domain->unmap(atom->x[i], atom->image[i], b.x);
+        std::copy(atom->v[i], atom->v[i] + 3, b.v);
+        b.pressure_state[0] = pressure->pressure(i);
+        b.pressure_state[1] = pressure->growing(i) ? 1.0 : 0.0;
+        std::copy(state[i], state[i] + NLINEAGE, b.lineage);
+        b.type = atom->type[i];
+        b.bondtype = atom->num_bond[i] > 0 ? atom->bond_type[i][0] : atom->type[i];
+        b.mask = atom->mask[i];
+        b.levels = (atom->nspecial[i][1] > atom->nspecial[i][0]) +
+            (atom->nspecial[i][2] > atom->nspecial[i][1]);
+        out.push_back(b);
+        procs.push_back(static_cast<int>(b.cell % comm->nprocs));
+      });
 }
 
 // A daughter's (or a kept mother's) bead becomes an owned atom here, with its ring bond
@@ -665,13 +687,12 @@ void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
   std::vector<MotherBead> mothers;
   std::vector<int> procs;
   take_out_mothers(beads, mothers, procs);
-  DivisionJob job{settings, &order,  &first_tag, cell_base, update->ntimestep,
-                  pressure, domain, comm,        memory,    0};
+  DivisionJob job{settings, &order, &first_tag, cell_base, update->ntimestep,
+                  pressure, domain, comm,       memory,    0};
   char *received = nullptr;
-  const int nnew = comm->rendezvous(0, static_cast<int>(mothers.size()),
-                                    reinterpret_cast<char *>(mothers.data()), sizeof(MotherBead),
-                                    0, procs.data(), divide_cells, 0, received,
-                                    sizeof(DaughterBead), &job);
+  const int nnew = comm->rendezvous(
+      0, static_cast<int>(mothers.size()), reinterpret_cast<char *>(mothers.data()),
+      sizeof(MotherBead), 0, procs.data(), divide_cells, 0, received, sizeof(DaughterBead), &job);
   for (int k = 0; k < nnew; k++) {
     DaughterBead b;
     memcpy(&b, received + k * sizeof(DaughterBead), sizeof(DaughterBead));
@@ -682,9 +703,10 @@ void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
   int failed;
   MPI_Allreduce(&job.failed, &failed, 1, MPI_INT, MPI_SUM, world);
   if (failed && comm->me == 0)
-    error->warning(FLERR, "{}: {} of {} divisions at step {} found no valid cut (cell too "
-                   "crumpled); those cells are left out of this step", cmd, failed, ntotal,
-                   update->ntimestep);
+    error->warning(FLERR,
+                   "{}: {} of {} divisions at step {} found no valid cut (cell too "
+                   "crumpled); those cells are left out of this step",
+                   cmd, failed, ntotal, update->ntimestep);
   ndivisions += ntotal - failed;
   nfailed += failed;
   recount();

@@ -19,7 +19,7 @@ FixStyle(epicell/divide,FixEpiCellDivide);
 #ifndef EPICELL_FIX_DIVIDE_H
 #define EPICELL_FIX_DIVIDE_H
 
-#include "styles/fix_cell_state.h"
+#include "cells/fix_epicell_state.h"
 
 #include <functional>
 #include <unordered_map>
@@ -41,7 +41,6 @@ class FixEpiCellDivide : public FixEpiCellState {
   void setup(int) override;
   void pre_exchange() override;
   double compute_vector(int) override;
-
 
   // per-atom columns (each bead carries its cell's values)
   enum { MOTHER, GENERATION, BIRTH, DWELL, ALIVE, NLINEAGE };

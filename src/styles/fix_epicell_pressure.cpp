@@ -1,9 +1,9 @@
 #include "styles/fix_epicell_pressure.h"
 
-#include "styles/cell_convention.h"
-#include "styles/epicell_error.h"
-#include "styles/epicell_params.h"
-#include "styles/ring_topology.h"
+#include "cells/cell_convention.h"
+#include "cells/epicell_error.h"
+#include "cells/epicell_params.h"
+#include "cells/ring_topology.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -53,10 +53,14 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[k], "law") != 0) continue;
     if (k + 1 >= narg) error->all(FLERR, "{}: 'law' needs constant, ramp, inherit or tissue", cmd);
     const std::string name = arg[k + 1];
-    if (name == "constant") law = CONSTANT;
-    else if (name == "ramp") law = RAMP;
-    else if (name == "inherit") law = INHERIT;
-    else if (name == "tissue") law = TISSUE;
+    if (name == "constant")
+      law = CONSTANT;
+    else if (name == "ramp")
+      law = RAMP;
+    else if (name == "inherit")
+      law = INHERIT;
+    else if (name == "tissue")
+      law = TISSUE;
     else
       error->all(FLERR, "{}: unknown growth law '{}' (constant, ramp, inherit or tissue)", cmd,
                  name);
@@ -93,9 +97,11 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
       if (constant) {
         // 'type T P0 Pmax rate' under the default law: refuse rather than guess
         if (iarg + 3 < narg && utils::is_double(arg[iarg + 3]))
-          error->all(FLERR, "{}: under law constant 'type' takes one pressure ('type T P'), but "
+          error->all(FLERR,
+                     "{}: under law constant 'type' takes one pressure ('type T P'), but "
                      "more numbers follow '{}'; for a per-cell ramp write 'law ramp type T P0 Pmax "
-                     "rate'", cmd, arg[iarg + 2]);
+                     "rate'",
+                     cmd, arg[iarg + 2]);
         v[1] = v[0];
         v[2] = 0.0;
       }
@@ -141,8 +147,8 @@ void FixEpiCellPressure::parse_type(int ilo, int ihi, double p0_one, double pmax
     error->all(FLERR, "{}: pressure must be >= 0 (got {}); a cell under suction would collapse",
                cmd, p0_one);
   if (rate_one < 0.0)
-    error->all(FLERR, "{}: growth rate must be >= 0 (got {}); a constant pressure has rate 0",
-               cmd, rate_one);
+    error->all(FLERR, "{}: growth rate must be >= 0 (got {}); a constant pressure has rate 0", cmd,
+               rate_one);
   if (pmax_one < p0_one)
     error->all(FLERR, "{}: Pmax ({}) must be >= P0 ({})", cmd, pmax_one, p0_one);
   for (int t = ilo; t <= ihi; t++) {
@@ -190,9 +196,10 @@ void FixEpiCellPressure::init()
 {
   choose_data_section();
   if (const int any = EpiCell::first_unset_type(lmp, groupbit, typeset))
-    error->all(FLERR, "{}: atom type {} is in group {} but has no growth law; add 'type {} {}' "
-               "or name it in 'file'", cmd, any, group->names[igroup], any,
-               law == CONSTANT ? "P" : "P0 Pmax rate");
+    error->all(FLERR,
+               "{}: atom type {} is in group {} but has no growth law; add 'type {} {}' "
+               "or name it in 'file'",
+               cmd, any, group->names[igroup], any, law == CONSTANT ? "P" : "P0 Pmax rate");
 }
 
 void FixEpiCellPressure::setup(int vflag)
@@ -229,8 +236,9 @@ void FixEpiCellPressure::non_finite(int i)
   EpiCell::stop_one(lmp, FLERR,
                     fmt::format("{}: atom {} (cell {}) has a non-finite position at step {}: the "
                                 "simulation blew up (reduce the timestep, now {} us, or the "
-                                "pressure)", cmd, atom->tag[i], atom->molecule[i],
-                                update->ntimestep, update->dt));
+                                "pressure)",
+                                cmd, atom->tag[i], atom->molecule[i], update->ntimestep,
+                                update->dt));
 }
 
 void FixEpiCellPressure::apply_forces(int vflag)
@@ -290,9 +298,10 @@ void FixEpiCellPressure::set_global_state(const std::vector<double> &values)
 {
   const int saved = static_cast<int>(values[0]);
   if (saved != law)
-    error->all(FLERR, "{}: fix {} was saved with law {}, but is defined with law {}; give the same "
-               "law to continue the run", cmd, id, saved >= 0 && saved < 4 ? law_names[saved] : "?",
-               law_name());
+    error->all(FLERR,
+               "{}: fix {} was saved with law {}, but is defined with law {}; give the same "
+               "law to continue the run",
+               cmd, id, saved >= 0 && saved < 4 ? law_names[saved] : "?", law_name());
   tissue_time = values[1];
 }
 

@@ -12,8 +12,8 @@ FixStyle(epicell/pressure,FixEpiCellPressure);
 #ifndef EPICELL_FIX_PRESSURE_H
 #define EPICELL_FIX_PRESSURE_H
 
+#include "cells/fix_epicell_state.h"
 #include "geometry/ring_geometry.h"
-#include "styles/fix_cell_state.h"
 
 #include <vector>
 
@@ -37,7 +37,6 @@ class FixEpiCellPressure : public FixEpiCellState {
   double compute_scalar() override;
   double compute_vector(int) override;
 
-
   // For fix epicell/divide: the state of local bead i (its cell's pressure and
   // whether that pressure still grows). Set every bead of a cell alike.
   double pressure(int i) const { return state[i][0]; }
@@ -45,7 +44,6 @@ class FixEpiCellPressure : public FixEpiCellState {
   void set_state(int i, double pressure, bool growing);
   // The pressure a daughter of a cell of `type` whose mother had `mother` starts with.
   double newborn_pressure(int type, double mother) const;
-
 
   enum Law { CONSTANT, RAMP, INHERIT, TISSUE };
 

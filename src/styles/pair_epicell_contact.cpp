@@ -1,8 +1,8 @@
 #include "styles/pair_epicell_contact.h"
 
+#include "cells/epicell_params.h"
+#include "cells/ring_topology.h"
 #include "compat/epicell_compat.h"
-#include "styles/epicell_params.h"
-#include "styles/ring_topology.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -25,8 +25,7 @@ static const char coeff_cmd[] = "pair_coeff for pair style epicell/contact";
 PairEpiCellContact::PairEpiCellContact(LAMMPS *lmp) :
     Pair(lmp), kR(nullptr), rR(nullptr), kA(nullptr), rA(nullptr), mu(nullptr), cut(nullptr),
     well(nullptr), rmid(nullptr), self_repulsion(0), any_friction(false), tallied_at(-1),
-    nmax_tangent(0),
-    tangent(nullptr), ring(nullptr)
+    nmax_tangent(0), tangent(nullptr), ring(nullptr)
 {
   writedata = 1;
   restartinfo = 1;
@@ -59,12 +58,14 @@ std::uint64_t PairEpiCellContact::contact_key(tagint a, tagint b)
 }
 
 const PairEpiCellContact::ContactMap &PairEpiCellContact::contact_tally(bigint step,
-                                                                       const char *who) const
+                                                                        const char *who) const
 {
   if (tallied_at != step)
-    error->all(FLERR, "{}: the contact forces of step {} were not tallied ({} tallies them only "
+    error->all(FLERR,
+               "{}: the contact forces of step {} were not tallied ({} tallies them only "
                "on the steps a dump, thermo or fix ave/* scheduled for this style); invoke it "
-               "from one of those, or 'run 0' first to use it between runs", who, step, cmd);
+               "from one of those, or 'run 0' first to use it between runs",
+               who, step, cmd);
   return contacts;
 }
 
@@ -176,8 +177,8 @@ void PairEpiCellContact::eval(int from, int to, double **f, ContactMap *tally, v
       double ffx = 0.0, ffy = 0.0;
       const double mu_ij = mu[itype][jtype];
       if (!same_cell && mu_ij > 0.0 && r < rA[itype][jtype]) {
-        const double sign = tangent[i][0] * tangent[j][0] + tangent[i][1] * tangent[j][1] > 0.0
-            ? 1.0 : -1.0;
+        const double sign =
+            tangent[i][0] * tangent[j][0] + tangent[i][1] * tangent[j][1] > 0.0 ? 1.0 : -1.0;
         const double tx = tangent[i][0] + sign * tangent[j][0];
         const double ty = tangent[i][1] + sign * tangent[j][1];
         const double lensq = tx * tx + ty * ty;
@@ -260,17 +261,21 @@ void PairEpiCellContact::set_pair(int i, int j, double kr, double rr, double ka,
 {
   for (double v : {kr, rr, ka, ra, mu_one})
     if (!std::isfinite(v))
-      error->all(FLERR, "{}: coefficients must be finite numbers (got kR={} rR={} kA={} rA={} "
-                 "mu={}) for types {} {}", coeff_cmd, kr, rr, ka, ra, mu_one, i, j);
+      error->all(FLERR,
+                 "{}: coefficients must be finite numbers (got kR={} rR={} kA={} rA={} "
+                 "mu={}) for types {} {}",
+                 coeff_cmd, kr, rr, ka, ra, mu_one, i, j);
   if (!(rr > 0.0) || !(kr >= 0.0))
-    error->all(FLERR, "{}: need kR >= 0 and rR > 0 (got kR={} rR={}) for types {} {}",
-               coeff_cmd, kr, rr, i, j);
+    error->all(FLERR, "{}: need kR >= 0 and rR > 0 (got kR={} rR={}) for types {} {}", coeff_cmd,
+               kr, rr, i, j);
   if (!(ka >= 0.0) || (ka > 0.0 && !(ra > rr)))
-    error->all(FLERR, "{}: need kA >= 0 and rA > rR when kA > 0 (got kA={} rA={} rR={}) for "
-               "types {} {}", coeff_cmd, ka, ra, rr, i, j);
+    error->all(FLERR,
+               "{}: need kA >= 0 and rA > rR when kA > 0 (got kA={} rA={} rR={}) for "
+               "types {} {}",
+               coeff_cmd, ka, ra, rr, i, j);
   if (!(mu_one >= 0.0))
-    error->all(FLERR, "{}: friction mu must be >= 0 (got {}) for types {} {}", coeff_cmd, mu_one,
-               i, j);
+    error->all(FLERR, "{}: friction mu must be >= 0 (got {}) for types {} {}", coeff_cmd, mu_one, i,
+               j);
   kR[i][j] = kr;
   rR[i][j] = rr;
   kA[i][j] = ka;
@@ -296,12 +301,14 @@ void PairEpiCellContact::set_masses_from_file(const EpiCell::ParamFile &params,
       error->all(FLERR, "{}: {} (the bead mass is the cell's mass / beads)", coeff_cmd, e.what());
     }
     if (!(cell_mass > 0.0) || !(beads >= 3.0))
-      error->all(FLERR, "{}: cell '{}' needs mass > 0 and beads >= 3 for the bead mass (got {} "
-                 "and {})", coeff_cmd, names[i], cell_mass, beads);
+      error->all(FLERR,
+                 "{}: cell '{}' needs mass > 0 and beads >= 3 for the bead mass (got {} "
+                 "and {})",
+                 coeff_cmd, names[i], cell_mass, beads);
     atom->set_mass(FLERR, i, cell_mass / beads);
     if (comm->me == 0)
-      utils::logmesg(lmp, "{}: atom type {} ({}): bead mass {} / {} = {:.10g} pg\n", coeff_cmd,
-                     i, names[i], cell_mass, beads, cell_mass / beads);
+      utils::logmesg(lmp, "{}: atom type {} ({}): bead mass {} / {} = {:.10g} pg\n", coeff_cmd, i,
+                     names[i], cell_mass, beads, cell_mass / beads);
   }
 }
 
@@ -320,14 +327,16 @@ void PairEpiCellContact::coeff(int narg, char **arg)
     // one cell-type name per atom type, then optional 'key value' overrides for every pair
     // (e.g. 'mu 200': a scene's friction without a second copy of the other values)
     const int nnames = std::min(narg - 4, atom->ntypes);
-    const auto names = EpiCell::map_type_names(lmp, params, atom->ntypes, nnames, &arg[4],
-                                               coeff_cmd, "atom");
+    const auto names =
+        EpiCell::map_type_names(lmp, params, atom->ntypes, nnames, &arg[4], coeff_cmd, "atom");
     std::map<std::string, double> overrides;
     for (int k = 4 + nnames; k < narg; k += 2) {
       const std::string key = arg[k];
       if (key != "kR" && key != "rR" && key != "kA" && key != "rA" && key != "mu")
-        error->all(FLERR, "{}: '{}' after the cell-type names is no coefficient (override with "
-                   "kR, rR, kA, rA or mu and a value)", coeff_cmd, key);
+        error->all(FLERR,
+                   "{}: '{}' after the cell-type names is no coefficient (override with "
+                   "kR, rR, kA, rA or mu and a value)",
+                   coeff_cmd, key);
       if (k + 1 >= narg) error->all(FLERR, "{}: override '{}' needs a value", coeff_cmd, key);
       overrides[key] = utils::numeric(FLERR, arg[k + 1], false, lmp);
     }
@@ -344,8 +353,10 @@ void PairEpiCellContact::coeff(int narg, char **arg)
           const auto &a = names[i], &b = names[j];
           if (value(a, b, "kA", 0.0, false) > 0.0 && !overrides.count("rA") &&
               !params.pair_has(a, b, "rA"))
-            error->all(FLERR, "{}: {}: pair {} {} gives adhesion kA but no range rA; add 'pair "
-                       "{} {} rA <um>'", coeff_cmd, arg[3], a, b, a, b);
+            error->all(FLERR,
+                       "{}: {}: pair {} {} gives adhesion kA but no range rA; add 'pair "
+                       "{} {} rA <um>'",
+                       coeff_cmd, arg[3], a, b, a, b);
           set_pair(i, j, value(a, b, "kR", 0.0, true), value(a, b, "rR", 0.0, true),
                    value(a, b, "kA", 0.0, false), value(a, b, "rA", 0.0, false),
                    value(a, b, "mu", 0.0, false));
@@ -357,7 +368,8 @@ void PairEpiCellContact::coeff(int narg, char **arg)
     return;
   }
 
-  if (narg != 7) error->all(FLERR, "{}: expected 'I J kR rR kA rA mu' or '* * file F names'", coeff_cmd);
+  if (narg != 7)
+    error->all(FLERR, "{}: expected 'I J kR rR kA rA mu' or '* * file F names'", coeff_cmd);
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
@@ -369,7 +381,8 @@ void PairEpiCellContact::coeff(int narg, char **arg)
       set_pair(i, j, values[0], values[1], values[2], values[3], values[4]);
       count++;
     }
-  if (count == 0) error->all(FLERR, "{}: the type ranges '{} {}' select no pair", coeff_cmd, arg[0], arg[1]);
+  if (count == 0)
+    error->all(FLERR, "{}: the type ranges '{} {}' select no pair", coeff_cmd, arg[0], arg[1]);
 }
 
 void PairEpiCellContact::init_style()
@@ -382,8 +395,10 @@ void PairEpiCellContact::init_style()
       if (setflag[i][j] && mu[i][j] > 0.0) any_friction = true;
   if (any_friction) {
     if (!comm->ghost_velocity)
-      error->all(FLERR, "{}: friction (mu > 0) needs the velocities of ghost atoms: add "
-                 "'comm_modify vel yes' to the input", cmd);
+      error->all(FLERR,
+                 "{}: friction (mu > 0) needs the velocities of ghost atoms: add "
+                 "'comm_modify vel yes' to the input",
+                 cmd);
     if (!atom->molecular)
       error->all(FLERR, "{}: friction needs ring topology (atom_style bond)", cmd);
   }
@@ -391,13 +406,17 @@ void PairEpiCellContact::init_style()
   if (self_repulsion) {
     const double *slj = force->special_lj;
     if (slj[1] != 0.0)
-      error->all(FLERR, "{}: with 'self yes' the ring neighbours must be excluded, but "
+      error->all(FLERR,
+                 "{}: with 'self yes' the ring neighbours must be excluded, but "
                  "special_bonds gives 1-2 pairs lj {}: use 'special_bonds lj 0.0 1.0 1.0' (else "
-                 "every membrane bond also repels and inflates the cell)", cmd, slj[1]);
+                 "every membrane bond also repels and inflates the cell)",
+                 cmd, slj[1]);
     for (int k = 2; k <= 3; k++)
       if (slj[k] != 0.0 && slj[k] != 1.0)
-        error->all(FLERR, "{}: with 'self yes' the special_bonds lj factor of 1-{} pairs must be 0 "
-                   "(excluded) or 1 (repel), not {}", cmd, k + 1, slj[k]);
+        error->all(FLERR,
+                   "{}: with 'self yes' the special_bonds lj factor of 1-{} pairs must be 0 "
+                   "(excluded) or 1 (repel), not {}",
+                   cmd, k + 1, slj[k]);
   }
   comm_forward = any_friction ? 2 : 0;
   Pair::init_style();
@@ -406,8 +425,10 @@ void PairEpiCellContact::init_style()
 double PairEpiCellContact::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
-    error->all(FLERR, "{}: no coefficients for atom types {} {}; pair_coeff sets each pair "
-               "explicitly (there is no mixing rule)", coeff_cmd, i, j);
+    error->all(FLERR,
+               "{}: no coefficients for atom types {} {}; pair_coeff sets each pair "
+               "explicitly (there is no mixing rule)",
+               coeff_cmd, i, j);
   const bool reach = kA[i][j] > 0.0 || mu[i][j] > 0.0;
   cut[i][j] = reach ? rA[i][j] : rR[i][j];
   well[i][j] = well[j][i] = 0.25 * kA[i][j] * (rA[i][j] - rR[i][j]) * (rA[i][j] - rR[i][j]);
@@ -483,8 +504,8 @@ void PairEpiCellContact::write_data_all(FILE *fp)
 }
 
 // Conservative part only: friction depends on velocities and tangents, not on r.
-double PairEpiCellContact::single(int i, int j, int itype, int jtype, double rsq, double,
-                                  double, double &fforce)
+double PairEpiCellContact::single(int i, int j, int itype, int jtype, double rsq, double, double,
+                                  double &fforce)
 {
   const double r = sqrt(rsq);
   double energy = 0.0;

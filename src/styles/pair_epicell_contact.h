@@ -27,7 +27,7 @@ PairStyle(epicell/contact,PairEpiCellContact);
 namespace EpiCell {
 class ParamFile;
 class RingTopology;
-}
+}    // namespace EpiCell
 
 namespace LAMMPS_NS {
 
@@ -121,7 +121,8 @@ class PairEpiCellContact : public Pair {
 
   void allocate();
   void set_pair(int i, int j, double kr, double rr, double ka, double ra, double mu_one);
-  void set_masses_from_file(const EpiCell::ParamFile &params, const std::vector<std::string> &names);
+  void set_masses_from_file(const EpiCell::ParamFile &params,
+                            const std::vector<std::string> &names);
   void compute_tangents();
   bool prepare_step();
   void eval(int from, int to, double **f, ContactMap *tally, void *ctx);

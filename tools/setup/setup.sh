@@ -29,7 +29,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 log() { echo "[setup] $*" >&2; }
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
-packages=(build-essential cmake dpkg-dev libopenmpi-dev openmpi-bin libeigen3-dev
+packages=(build-essential cmake dpkg-dev libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libpng-dev libjpeg-dev zlib1g-dev libfftw3-dev
   python3-numpy python3-scipy python3-matplotlib python3-pytest ffmpeg xz-utils
   python3-pip python3-setuptools python3-wheel python3-venv)

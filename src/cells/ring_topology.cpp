@@ -1,6 +1,6 @@
-#include "styles/ring_topology.h"
+#include "cells/ring_topology.h"
 
-#include "styles/epicell_error.h"
+#include "cells/epicell_error.h"
 
 #include "atom.h"
 #include "domain.h"

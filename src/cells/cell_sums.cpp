@@ -1,8 +1,8 @@
-#include "styles/cell_sums.h"
+#include "cells/cell_sums.h"
 
-#include "styles/cell_reduce.h"
-#include "styles/epicell_error.h"
-#include "styles/ring_topology.h"
+#include "cells/cell_reduce.h"
+#include "cells/epicell_error.h"
+#include "cells/ring_topology.h"
 
 #include "atom.h"
 #include "bond.h"
@@ -19,7 +19,7 @@ using namespace LAMMPS_NS;
 namespace EpiCell {
 
 namespace {
-enum { AREA, PERIMETER, SX, SY, SXX, SYY, SXY, BEADS, PRESSURE, STRAIN, TYPE, NFIXED };
+  enum { AREA, PERIMETER, SX, SY, SXX, SYY, SXY, BEADS, PRESSURE, STRAIN, TYPE, NFIXED };
 }
 
 double ring_bond_rest_length(LAMMPS *lmp, int i, tagint next_tag)
@@ -31,7 +31,8 @@ double ring_bond_rest_length(LAMMPS *lmp, int i, tagint next_tag)
   const double *l0 = static_cast<const double *>(lmp->force->bond->extract("l0", dim));
   if (!l0) l0 = static_cast<const double *>(lmp->force->bond->extract("r0", dim));
   if (!l0)
-    lmp->error->all(FLERR, "EpiCell2D cell values need the bond rest length: use bond_style "
+    lmp->error->all(FLERR,
+                    "EpiCell2D cell values need the bond rest length: use bond_style "
                     "epicell/membrane (or a style that extracts r0)");
   int btype = atom->type[i];
   for (int k = 0; k < atom->num_bond[i]; k++)

@@ -49,8 +49,7 @@ CellMap cell_sums(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int groupbit,
 // Stops with an error naming `style` when group `igroup` holds part of a cell: cell
 // values are integrals over whole rings, and membership decides which cells are reported.
 // Collective.
-void require_whole_cells(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int igroup,
-                         const char *style);
+void require_whole_cells(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int igroup, const char *style);
 
 // Rest length of the ring bond from owned bead i to the bead with tag `next_tag`
 // (the bond style's l0 for that bond's type; the bead's type if the bond is stored on

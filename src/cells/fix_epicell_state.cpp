@@ -1,4 +1,4 @@
-#include "styles/fix_cell_state.h"
+#include "cells/fix_epicell_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -155,16 +155,19 @@ void FixEpiCellState::require_restart_id()
     std::string others;
     for (int k = 0; k < n; k++) {
       if (strcmp(styles[k], style) != 0) continue;
-      if (strcmp(ids[k], id) == 0) mine = true;
+      if (strcmp(ids[k], id) == 0)
+        mine = true;
       else {
         other = true;
         others += std::string(others.empty() ? "" : ", ") + ids[k];
       }
     }
     if (other && !mine)
-      error->all(FLERR, "fix {}: the restart file holds the {} state of fix {} with ID {}, not {}; "
+      error->all(FLERR,
+                 "fix {}: the restart file holds the {} state of fix {} with ID {}, not {}; "
                  "define the fix with that ID to continue the run (or 'unfix' it first to start "
-                 "afresh)", style, what, style, others, id);
+                 "afresh)",
+                 style, what, style, others, id);
   };
   Modify &m = *modify;
   check(m.*RestartLists::n_peratom(), m.*RestartLists::ids_peratom(),
@@ -172,7 +175,6 @@ void FixEpiCellState::require_restart_id()
   check(m.*RestartLists::n_global(), m.*RestartLists::ids_global(),
         m.*RestartLists::styles_global(), "global");
 }
-
 
 void FixEpiCellState::write_restart(FILE *fp)
 {
@@ -267,10 +269,11 @@ void FixEpiCellState::read_data_section(char *keyword, int n, char *buf, tagint 
     try {
       ValueTokenizer values(buf);
       if (static_cast<int>(values.count()) != cols + 1)
-        error->all(FLERR, "fix {} {}: section {} of the data file has {} values per line, but "
+        error->all(FLERR,
+                   "fix {} {}: section {} of the data file has {} values per line, but "
                    "this input defines atom-ID and {}: define the same EpiCell2D fixes in the "
-                   "same order as the run that wrote it (line '{}')", style, id, keyword,
-                   values.count(), layout(fixes), utils::trim(buf));
+                   "same order as the run that wrote it (line '{}')",
+                   style, id, keyword, values.count(), layout(fixes), utils::trim(buf));
       const tagint tag = values.next_tagint() + id_offset;
       const int m = atom->map(tag);
       if (m >= 0 && m < atom->nlocal) {

@@ -1,4 +1,4 @@
-#include "styles/cell_contacts.h"
+#include "cells/cell_contacts.h"
 
 #include "styles/pair_epicell_contact.h"
 
@@ -12,9 +12,8 @@ using namespace LAMMPS_NS;
 
 namespace EpiCell {
 
-std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pair,
-                                       bigint step, const char *who, const PartialSums &extra,
-                                       int nextra)
+std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pair, bigint step,
+                                       const char *who, const PartialSums &extra, int nextra)
 {
   enum { FCX, FCY, FFX, FFY, NCONTACT, RANK, NFIXED };
   const int width = NFIXED + nextra;
@@ -76,9 +75,10 @@ PairEpiCellContact *find_contact_pair(LAMMPS *lmp)
   return dynamic_cast<PairEpiCellContact *>(lmp->force->pair_match("^epicell/contact", 0));
 }
 
-std::unordered_map<tagint, std::array<double, 2>>
-cell_contact_sums(LAMMPS *lmp, const PairEpiCellContact &pair, const CellMap &cells,
-                  bigint step, const char *who)
+std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
+                                                                    const PairEpiCellContact &pair,
+                                                                    const CellMap &cells,
+                                                                    bigint step, const char *who)
 {
   // every rank with a bead of a cell asks for its totals, so that every bead gets them
   PartialSums partials;

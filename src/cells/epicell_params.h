@@ -18,9 +18,9 @@ ParamFile load_param_file(LAMMPS_NS::LAMMPS *lmp, const std::string &path,
 
 // Maps LAMMPS types 1..ntypes to the cell-type names given after the file name (one per
 // type, "NULL" for a type the command leaves alone). Errors name `command`.
-std::vector<std::string> map_type_names(LAMMPS_NS::LAMMPS *lmp, const ParamFile &params,
-                                        int ntypes, int narg, char **arg,
-                                        const std::string &command, const char *what);
+std::vector<std::string> map_type_names(LAMMPS_NS::LAMMPS *lmp, const ParamFile &params, int ntypes,
+                                        int narg, char **arg, const std::string &command,
+                                        const char *what);
 
 // The `file <params> <name per atom type>` keyword of the fixes, at arg[iarg]: calls
 // set(type, params, name) for every type given a name (not NULL), turning a missing value

@@ -1,6 +1,6 @@
-#include "styles/epicell_params.h"
+#include "cells/epicell_params.h"
 
-#include "styles/epicell_error.h"
+#include "cells/epicell_error.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -35,9 +35,10 @@ ParamFile load_param_file(LAMMPS *lmp, const std::string &path, const std::strin
   // every rank stops together: an error on rank 0 alone would leave only MPI's abort
   // banner when the output is redirected
   if (len < 0)
-    stop_all(lmp, FLERR, fmt::format("{}: cannot open parameter file {}: {} (give a path, or "
-                                     "put it in the LAMMPS_POTENTIALS folder)", command, path,
-                                     why));
+    stop_all(lmp, FLERR,
+             fmt::format("{}: cannot open parameter file {}: {} (give a path, or "
+                         "put it in the LAMMPS_POTENTIALS folder)",
+                         command, path, why));
   text.resize(len);
   MPI_Bcast(&text[0], len, MPI_CHAR, 0, lmp->world);
   try {
@@ -48,20 +49,20 @@ ParamFile load_param_file(LAMMPS *lmp, const std::string &path, const std::strin
   return ParamFile("", path);
 }
 
-std::vector<std::string> map_type_names(LAMMPS *lmp, const ParamFile &params, int ntypes,
-                                        int narg, char **arg, const std::string &command,
-                                        const char *what)
+std::vector<std::string> map_type_names(LAMMPS *lmp, const ParamFile &params, int ntypes, int narg,
+                                        char **arg, const std::string &command, const char *what)
 {
   if (narg != ntypes)
-    lmp->error->all(FLERR, "{}: the parameter file needs one cell-type name per {} type "
+    lmp->error->all(FLERR,
+                    "{}: the parameter file needs one cell-type name per {} type "
                     "({} expected, {} given); use NULL for a type it does not set",
                     command, what, ntypes, narg);
   std::vector<std::string> names(ntypes + 1);
   for (int t = 1; t <= ntypes; t++) {
     names[t] = arg[t - 1];
     if (names[t] != "NULL" && !params.has_cell(names[t]))
-      lmp->error->all(FLERR, "{}: cell type '{}' (for {} type {}) is not in {}", command,
-                      names[t], what, t, params.source());
+      lmp->error->all(FLERR, "{}: cell type '{}' (for {} type {}) is not in {}", command, names[t],
+                      what, t, params.source());
   }
   return names;
 }

@@ -5,8 +5,8 @@
 #ifndef EPICELL_CELL_CONTACTS_H
 #define EPICELL_CELL_CONTACTS_H
 
-#include "styles/cell_reduce.h"
-#include "styles/cell_sums.h"
+#include "cells/cell_reduce.h"
+#include "cells/cell_sums.h"
 
 #include "lmptype.h"
 #include "pointers.h"

@@ -2,8 +2,8 @@
 // per-atom array of `ncols` doubles that migrates with its atom, is saved in restart
 // files and is the fix's per-atom output. Derived fixes set new atoms' values in
 // initial_state().
-#ifndef EPICELL_FIX_CELL_STATE_H
-#define EPICELL_FIX_CELL_STATE_H
+#ifndef EPICELL_FIX_EPICELL_STATE_H
+#define EPICELL_FIX_EPICELL_STATE_H
 
 #include "fix.h"
 
