@@ -10,10 +10,12 @@
 #include "styles/compute_epicell_contact.h"
 #include "styles/compute_epicell_strain.h"
 #include "styles/fix_epicell_divide.h"
+#include "styles/fix_epicell_medium.h"
 #include "styles/fix_epicell_pressure.h"
 #include "styles/pair_epicell_contact.h"
 #ifdef EPICELL_HAVE_OMP
 #include "omp/bond_epicell_membrane_omp.h"
+#include "omp/fix_epicell_medium_omp.h"
 #include "omp/fix_epicell_pressure_omp.h"
 #include "omp/pair_epicell_contact_omp.h"
 #endif
@@ -83,6 +85,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
        factory2<ComputeEpiCellStrain>()},
       {"fix", "epicell/pressure", "EpiCell2D internal growth pressure of ring cells", nullptr,
        factory2<FixEpiCellPressure>()},
+      {"fix", "epicell/medium",
+       "EpiCell2D medium friction on every bead (fix viscous, per cell type)", nullptr,
+       factory2<FixEpiCellMedium>()},
       {"fix", "epicell/divide", "EpiCell2D division, death and topology insertion of ring cells",
        nullptr, factory2<FixEpiCellDivide>()},
 #ifdef EPICELL_HAVE_OMP
@@ -92,6 +97,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
        factory1<PairEpiCellContactOMP>(), nullptr},
       {"fix", "epicell/pressure/omp", "EpiCell2D growth pressure, OpenMP threads", nullptr,
        factory2<FixEpiCellPressureOMP>()},
+      {"fix", "epicell/medium/omp", "EpiCell2D medium friction, OpenMP threads", nullptr,
+       factory2<FixEpiCellMediumOMP>()},
 #endif
   };
 

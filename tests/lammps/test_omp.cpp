@@ -1,5 +1,5 @@
 // The /omp styles (bond epicell/membrane/omp, pair epicell/contact/omp, fix
-// epicell/pressure/omp) on 2 threads against the serial styles: forces, energy, virial and
+// epicell/pressure/omp, fix epicell/medium/omp) on 2 threads against the serial styles: forces, energy, virial and
 // contact tallies to round-off, and the same divisions and trajectory over a growing run.
 #include "cell_scene.h"
 
@@ -121,7 +121,10 @@ TEST(Omp, AGrowingRunMakesTheSameDivisionsOnThreads)
     LammpsSession s;
     cluster(s, omp);
     s.cmd("fix div all epicell/divide 100 pressure p file " + params + " stiff soft");
-    s.cmds({"fix nve all nve", "fix medium all viscous 100.0"});
+    s.cmds({"fix nve all nve", "fix medium all epicell/medium file " + params + " stiff soft"});
+    if (omp)
+      EXPECT_STREQ(s.lmp()->modify->fix[s.lmp()->modify->find_fix("medium")]->style,
+                   "epicell/medium/omp");
     s.cmd("run 3000 post no");
     divisions[omp] = s.fix_value("div", 3);
     end[omp] = by_tag(s);

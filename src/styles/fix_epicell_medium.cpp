@@ -1,0 +1,83 @@
+#include "styles/fix_epicell_medium.h"
+
+#include "cells/epicell_params.h"
+#include "params/param_file.h"
+
+#include "atom.h"
+#include "error.h"
+#include "utils.h"
+
+#include <string>
+
+using namespace LAMMPS_NS;
+
+static const char cmd[] = "fix epicell/medium";
+
+namespace {
+// fix viscous's own arguments for a drag of 0 on every type: the values come after
+char zero[] = "0.0";
+char **viscous_args(char **arg)
+{
+  static char *args[4];
+  args[0] = arg[0];
+  args[1] = arg[1];
+  args[2] = arg[2];
+  args[3] = zero;
+  return args;
+}
+}    // namespace
+
+/* fix ID group epicell/medium keyword values ...
+     type T gamma                    per type (or range of types): drag per bead, ug/s
+     file PARAMS name1 ... nameNt    the same from a parameter file (key gamma_m)
+   Units: gamma mass/time (ug/s in units micro); the force on a bead is -gamma v. */
+FixEpiCellMedium::FixEpiCellMedium(LAMMPS *lmp, int narg, char **arg) :
+    FixViscous(lmp, 4, viscous_args(arg))
+{
+  if (narg < 5)
+    error->all(FLERR,
+               "{}: expected 'fix ID group epicell/medium type T gamma ...' or "
+               "'... file PARAMS name1 ... nameN'",
+               cmd);
+  const int ntypes = atom->ntypes;
+  typeset.assign(ntypes + 1, 0);
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "type") {
+      if (iarg + 3 > narg) error->all(FLERR, "{}: expected 'type T gamma'", cmd);
+      int ilo, ihi;
+      utils::bounds(FLERR, arg[iarg + 1], 1, ntypes, ilo, ihi, error);
+      set_type(ilo, ihi, utils::numeric(FLERR, arg[iarg + 2], false, lmp));
+      iarg += 3;
+    } else if (key == "file") {
+      iarg += EpiCell::parse_file_keyword(
+          lmp, narg, arg, iarg, cmd,
+          [this](int t, const EpiCell::ParamFile &params, const std::string &name) {
+            set_type(t, t, params.cell(name, "gamma_m"));
+          });
+    } else {
+      error->all(FLERR, "{}: unknown keyword '{}' (type or file)", cmd, key);
+    }
+  }
+}
+
+void FixEpiCellMedium::set_type(int ilo, int ihi, double value)
+{
+  if (!(value >= 0.0))
+    error->all(FLERR, "{}: the medium drag gamma must be >= 0 (got {})", cmd, value);
+  for (int t = ilo; t <= ihi; t++) {
+    gamma[t] = value;
+    typeset[t] = 1;
+  }
+}
+
+void FixEpiCellMedium::init()
+{
+  FixViscous::init();
+  if (const int any = EpiCell::first_unset_type(lmp, groupbit, typeset))
+    error->all(FLERR,
+               "{}: atom type {} is in the group but has no drag; add 'type {} gamma' "
+               "or name it in 'file'",
+               cmd, any, any);
+}
