@@ -115,7 +115,8 @@ case "$scene" in
     for pair in stiff-stiff stiff-soft; do
       types="1 1"; [ "$pair" = stiff-soft ] && types="1 2"
       cells data --layout pair --separation 8.6 --types $types --box -10 10 -15 15 -o "$pair.data"
-      lammps "$here/two-cells/in.two-cells" -var pair "$pair" -log "$pair.log"
+      lammps "$here/two-cells/in.two-cells" -var pair "$pair" \
+        -var scene_params "$root/potentials/two-cells.params" -log "$pair.log"
       analyse snapshot "$pair.dump" -o "$pair.png" > /dev/null
     done
     ;;
