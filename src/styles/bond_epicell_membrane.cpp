@@ -244,7 +244,7 @@ void BondEpiCellMembrane::read_restart(FILE *fp)
 
 void BondEpiCellMembrane::write_data(FILE *fp)
 {
-  for (int i = 1; i <= atom->nbondtypes; i++) fprintf(fp, "%d %.15g %.15g\n", i, k[i], l0[i]);
+  for (int i = 1; i <= atom->nbondtypes; i++) fprintf(fp, "%d %.17g %.17g\n", i, k[i], l0[i]);
 }
 
 double BondEpiCellMembrane::single(int type, double rsq, int, int, double &fforce)

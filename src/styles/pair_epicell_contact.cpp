@@ -491,7 +491,7 @@ void PairEpiCellContact::read_restart_settings(FILE *fp)
 void PairEpiCellContact::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
-    fprintf(fp, "%d %.15g %.15g %.15g %.15g %.15g\n", i, kR[i][i], rR[i][i], kA[i][i], rA[i][i],
+    fprintf(fp, "%d %.17g %.17g %.17g %.17g %.17g\n", i, kR[i][i], rR[i][i], kA[i][i], rA[i][i],
             mu[i][i]);
 }
 
@@ -499,7 +499,7 @@ void PairEpiCellContact::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      fprintf(fp, "%d %d %.15g %.15g %.15g %.15g %.15g\n", i, j, kR[i][j], rR[i][j], kA[i][j],
+      fprintf(fp, "%d %d %.17g %.17g %.17g %.17g %.17g\n", i, j, kR[i][j], rR[i][j], kA[i][j],
               rA[i][j], mu[i][j]);
 }
 
