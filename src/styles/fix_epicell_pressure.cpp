@@ -48,7 +48,28 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
   rate.assign(ntypes + 1, 0.0);
   typeset.assign(ntypes + 1, 0);
 
-  // the law decides how many values 'type' takes, so it is read first
+  read_law(narg, arg);
+  parse_keywords(narg, arg);
+
+  scalar_flag = 1;
+  extscalar = 1;
+  energy_global_flag = 1;
+  virial_global_flag = 1;
+  thermo_energy = 1;
+  thermo_virial = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  extvector = 0;
+  restart_global = 1;
+  ring = new EpiCell::RingTopology(lmp, cmd);
+  require_restart_id();
+  init_state();
+}
+
+// 'law NAME' anywhere among the keywords: the law decides how many values 'type' takes, so
+// it is read before the others.
+void FixEpiCellPressure::read_law(int narg, char **arg)
+{
   for (int k = 3; k < narg; k++) {
     if (strcmp(arg[k], "law") != 0) continue;
     if (k + 1 >= narg) error->all(FLERR, "{}: 'law' needs constant, ramp, inherit or tissue", cmd);
@@ -65,6 +86,12 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "{}: unknown growth law '{}' (constant, ramp, inherit or tissue)", cmd,
                  name);
   }
+}
+
+// The keywords after 'fix ID group epicell/pressure': law (read already), file, type.
+void FixEpiCellPressure::parse_keywords(int narg, char **arg)
+{
+  const int ntypes = atom->ntypes;
   const bool constant = law == CONSTANT;
   const char *usage = constant ? "type T P" : "type T P0 Pmax rate";
 
@@ -116,20 +143,6 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
   if (!any)
     error->all(FLERR, "{}: give the pressures with 'file <params> <names>' or '{}' (law {})", cmd,
                usage, law_name());
-
-  scalar_flag = 1;
-  extscalar = 1;
-  energy_global_flag = 1;
-  virial_global_flag = 1;
-  thermo_energy = 1;
-  thermo_virial = 1;
-  vector_flag = 1;
-  size_vector = 4;
-  extvector = 0;
-  restart_global = 1;
-  ring = new EpiCell::RingTopology(lmp, cmd);
-  require_restart_id();
-  init_state();
 }
 
 FixEpiCellPressure::~FixEpiCellPressure()

@@ -71,6 +71,8 @@ class FixEpiCellPressure : public FixEpiCellState {
   std::vector<int> typeset;
   double vector_values[4];
 
+  void read_law(int narg, char **arg);
+  void parse_keywords(int narg, char **arg);
   void parse_type(int ilo, int ihi, double p0_one, double pmax_one, double rate_one);
   void local_area_energy(double &area, double &energy);
   void reduce_vector();
