@@ -107,7 +107,8 @@ case "$scene" in
     for kind in stiff soft; do
       type=1; [ "$kind" = soft ] && type=2
       cells molecule --type $type -o "$kind.mol"
-      lammps "$here/single-cell/in.single-cell" -var kind "$kind" -log "$kind.log"
+      lammps "$here/single-cell/in.single-cell" -var kind "$kind" \
+        -var scene_params "$root/potentials/single-cell.params" -log "$kind.log"
     done
     "$py" "$root/tools/plot/laplace_chart.py" stiff=stiff.log soft=soft.log -o laplace.png
     ;;

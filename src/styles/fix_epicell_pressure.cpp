@@ -58,7 +58,7 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
   thermo_energy = 1;
   thermo_virial = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   extvector = 0;
   restart_global = 1;
   ring = new EpiCell::RingTopology(lmp, cmd);
@@ -104,12 +104,19 @@ void FixEpiCellPressure::parse_keywords(int narg, char **arg)
       iarg += EpiCell::parse_file_keyword(
           lmp, narg, arg, iarg, cmd,
           [this, constant](int t, const EpiCell::ParamFile &params, const std::string &name) {
+            // a key the file lacks keeps the value an earlier 'file' or 'type' gave the
+            // type (layered files: the model's, then a scene's own); with none, it is an
+            // error that names the key
+            const auto value = [&](const char *key, double earlier) {
+              return params.cell_has(name, key) || !typeset[t] ? params.cell(name, key) : earlier;
+            };
             if (constant) {
-              const double p = params.cell(name, params.cell_has(name, "P") ? "P" : "Pmax");
+              const double p = params.cell_has(name, "P") ? params.cell(name, "P")
+                                                          : value("Pmax", pmax[t]);
               parse_type(t, t, p, p, 0.0);
             } else {
-              parse_type(t, t, params.cell(name, "P0"), params.cell(name, "Pmax"),
-                         params.cell(name, "rate"));
+              parse_type(t, t, value("P0", p0[t]), value("Pmax", pmax[t]),
+                         value("rate", rate[t]));
             }
           });
       any = true;
@@ -357,26 +364,30 @@ double FixEpiCellPressure::compute_scalar()
 void FixEpiCellPressure::reduce_vector()
 {
   if (vector_step == update->ntimestep) return;
-  double local[4] = {0.0, 0.0, 0.0, 0.0};
+  double local[3] = {0.0, 0.0, 0.0}, largest = 0.0;    // cells, sum of P, cells at Pmax
   double area_local, energy_local;
   local_area_energy(area_local, energy_local);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit) || !ring->is_anchor(i)) continue;
     local[0] += 1.0;
     local[1] += state[i][PRESSURE];
-    local[2] = std::max(local[2], state[i][PRESSURE]);
+    largest = std::max(largest, state[i][PRESSURE]);
+    if (state[i][GROWING] != 0.0 && state[i][PRESSURE] >= pmax[atom->type[i]]) local[2] += 1.0;
   }
-  double sums[2];
-  MPI_Allreduce(local, sums, 2, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&local[2], &vector_values[2], 1, MPI_DOUBLE, MPI_MAX, world);
+  double sums[3];
+  MPI_Allreduce(local, sums, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&largest, &vector_values[2], 1, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&area_local, &vector_values[3], 1, MPI_DOUBLE, MPI_SUM, world);
   vector_values[0] = sums[0];
   vector_values[1] = sums[0] > 0.0 ? sums[1] / sums[0] : 0.0;
+  vector_values[4] = sums[2];
   vector_step = update->ntimestep;
 }
 
 /* 1: number of cells in the group, 2: mean cell pressure, 3: largest cell pressure,
-   4: total cell area (at the pressures and positions of the last force evaluation) */
+   4: total cell area (at the pressures and positions of the last force evaluation),
+   5: cells whose pressure has reached their type's Pmax (law constant: every living cell;
+      a dead cell is never counted) */
 double FixEpiCellPressure::compute_vector(int n)
 {
   reduce_vector();

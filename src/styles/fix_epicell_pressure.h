@@ -69,7 +69,7 @@ class FixEpiCellPressure : public FixEpiCellState {
   double tissue_pressure(int type) const;
   std::vector<double> p0, pmax, rate;
   std::vector<int> typeset;
-  double vector_values[4];
+  double vector_values[5];
 
   void read_law(int narg, char **arg);
   void parse_keywords(int narg, char **arg);

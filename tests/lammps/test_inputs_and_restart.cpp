@@ -145,6 +145,36 @@ TEST(Inputs, AValueChangedInACopyOfTheParameterFileReachesTheRun)
   }
 }
 
+// Layered parameter files: a scene's own file after the model's sets only the keys it has
+// (here the soft cell's Pmax); the ramp stops there, and f_p[5] counts the cells at their
+// Pmax. A file lacking a key no earlier keyword gave is an error that names the key.
+TEST(Inputs, ALaterFileWithoutAKeyKeepsTheEarlierValue)
+{
+  const std::string scene = ::testing::TempDir() + "scene.params";
+  {
+    std::ofstream f(scene);
+    f << "# DATE: 2026-12-15 UNITS: micro\ncell soft Pmax 30.0\n";
+  }
+  LammpsSession s;
+  s.cmds(box_commands(40.0, 2, false));
+  add_cell(s, 1, -12.0, 0.0);
+  add_cell(s, 2, 12.0, 0.0);
+  s.cmd("bond_coeff * file " + params + " stiff soft");
+  s.cmd("pair_style epicell/contact");
+  s.cmd("pair_coeff * * file " + params + " stiff soft");
+  expect_error(s, "fix p all epicell/pressure law ramp file " + scene + " NULL soft",
+               {"cell type 'soft' has no", "value"});
+  // the model's rate is 0.025 nN/um/us: the stiff cell reaches Pmax 100 at 4000 us, the
+  // soft one its Pmax 30 at 1200 us
+  s.cmd("fix p all epicell/pressure law ramp file " + params + " stiff soft file " + scene +
+        " NULL soft");
+  s.cmds({"fix nve all nve", "fix medium all epicell/medium file " + params + " stiff soft",
+          "fix 2d all enforce2d", "timestep 0.01"});
+  s.cmd("run 130000 post no");    // 1300 us
+  EXPECT_NEAR(s.fix_value("p", 3), 1300 * 0.025, 1e-9) << "the stiff cell ramps on";
+  EXPECT_DOUBLE_EQ(s.fix_value("p", 5), 1.0) << "the soft cell at its Pmax, the stiff not";
+}
+
 TEST(Inputs, MembraneModulusIsKTimesRestLength)
 {
   LammpsSession s;
