@@ -22,9 +22,8 @@ namespace {
   enum { AREA, PERIMETER, SX, SY, SXX, SYY, SXY, BEADS, PRESSURE, STRAIN, TYPE, NFIXED };
 }
 
-double ring_bond_rest_length(LAMMPS *lmp, int i, tagint next_tag)
+const double *bond_rest_lengths(LAMMPS *lmp)
 {
-  Atom *atom = lmp->atom;
   if (!lmp->force->bond)
     lmp->error->all(FLERR, "EpiCell2D cell values need a bond style (bond_style epicell/membrane)");
   int dim;
@@ -34,6 +33,12 @@ double ring_bond_rest_length(LAMMPS *lmp, int i, tagint next_tag)
     lmp->error->all(FLERR,
                     "EpiCell2D cell values need the bond rest length: use bond_style "
                     "epicell/membrane (or a style that extracts r0)");
+  return l0;
+}
+
+double ring_bond_rest_length(LAMMPS *lmp, const double *l0, int i, tagint next_tag)
+{
+  Atom *atom = lmp->atom;
   int btype = atom->type[i];
   for (int k = 0; k < atom->num_bond[i]; k++)
     if (atom->bond_atom[i][k] == next_tag) btype = atom->bond_type[i][k];
@@ -75,16 +80,28 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
   std::unordered_map<tagint, std::vector<double>> local;
   std::unordered_map<tagint, bool> split;
   std::vector<double> more(nextra);
+  const double *l0s = bond_rest_lengths(lmp);
+  // beads of one cell often follow each other in memory: look the cell up once per run
+  tagint last_cell = -1;
+  std::vector<double> *last = nullptr;
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const int in = ring.next(i), ip = ring.prev(i);
     const tagint cell = atom->molecule[i];
-    auto &v = local[cell];
-    if (v.empty()) v.assign(width, 0.0);
+    if (cell != last_cell) {
+      last = &local[cell];
+      last_cell = cell;
+      if (last->empty()) last->assign(width, 0.0);
+    }
+    auto &v = *last;
     // a neighbour owned elsewhere (map() prefers the owned copy) puts the cell on
-    // several ranks
-    const int on = atom->map(atom->tag[in]), op = atom->map(atom->tag[ip]);
-    if (on < 0 || on >= nlocal || op < 0 || op >= nlocal) split[cell] = true;
+    // several ranks; an owned neighbour is never elsewhere
+    const auto elsewhere = [&](int j) {
+      if (j < nlocal) return false;
+      const int o = atom->map(atom->tag[j]);
+      return o < 0 || o >= nlocal;
+    };
+    if (elsewhere(in) || elsewhere(ip)) split[cell] = true;
 
     double xu[3];
     lmp->domain->unmap(x[i], atom->image[i], xu);
@@ -101,7 +118,7 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
     v[SXY] += edge.sxy;
     v[BEADS] += 1.0;
     if (pressure) v[PRESSURE] += pressure(i);
-    const double l0 = ring_bond_rest_length(lmp, i, atom->tag[in]);
+    const double l0 = ring_bond_rest_length(lmp, l0s, i, atom->tag[in]);
     v[STRAIN] += Ring::bond_strain(r, l0);
     v[TYPE] += atom->type[i];    // all beads of a cell share its type
     if (nextra) {

@@ -51,10 +51,13 @@ CellMap cell_sums(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int groupbit,
 // Collective.
 void require_whole_cells(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int igroup, const char *style);
 
-// Rest length of the ring bond from owned bead i to the bead with tag `next_tag`
-// (the bond style's l0 for that bond's type; the bead's type if the bond is stored on
-// the partner).
-double ring_bond_rest_length(LAMMPS_NS::LAMMPS *lmp, int i, LAMMPS_NS::tagint next_tag);
+// The bond style's rest length per bond type (l0 of bond_style epicell/membrane, or r0 of
+// a style that extracts it); an error naming the remedy when there is none.
+const double *bond_rest_lengths(LAMMPS_NS::LAMMPS *lmp);
+// Rest length of the ring bond from owned bead i to the bead with tag `next_tag` (l0 for
+// that bond's type; the bead's type if the bond is stored on the partner).
+double ring_bond_rest_length(LAMMPS_NS::LAMMPS *lmp, const double *l0, int i,
+                             LAMMPS_NS::tagint next_tag);
 
 }    // namespace EpiCell
 

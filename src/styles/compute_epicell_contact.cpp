@@ -97,9 +97,9 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
     }
     if (touched.empty()) continue;
     const int in = ring->next(i), ip = ring->prev(i);
-    const double share = 0.5 *
-        (std::hypot(x[in][0] - x[i][0], x[in][1] - x[i][1]) +
-         std::hypot(x[i][0] - x[ip][0], x[i][1] - x[ip][1]));
+    const double ax = x[in][0] - x[i][0], ay = x[in][1] - x[i][1];
+    const double bx = x[i][0] - x[ip][0], by = x[i][1] - x[ip][1];
+    const double share = 0.5 * (sqrt(ax * ax + ay * ay) + sqrt(bx * bx + by * by));
     for (const tagint other : touched) {
       auto &v = membrane[PairEpiCellContact::contact_key(molecule[i], other)];
       if (v.empty()) v.assign(1, 0.0);
@@ -118,8 +118,12 @@ void ComputeEpiCellContact::compute_local()
 
   // the reporting rank holds beads of both cells, as owned atoms or ghosts
   std::unordered_map<tagint, bool> member;
+  tagint last_cell = -1;    // a cell's beads often follow each other: one lookup per run
   for (int i = 0; i < atom->nlocal + atom->nghost; i++)
-    member.emplace(atom->molecule[i], (atom->mask[i] & groupbit) != 0);
+    if (atom->molecule[i] != last_cell) {
+      last_cell = atom->molecule[i];
+      member.emplace(last_cell, (atom->mask[i] & groupbit) != 0);
+    }
 
   int rows = 0;
   for (const auto &c : contacts)

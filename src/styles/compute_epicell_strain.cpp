@@ -53,7 +53,8 @@ double ComputeEpiCellStrain::strain(int i, int j) const
 {
   double **x = atom->x;
   const double r = std::hypot(x[j][0] - x[i][0], x[j][1] - x[i][1]);
-  return EpiCell::Ring::bond_strain(r, EpiCell::ring_bond_rest_length(lmp, i, atom->tag[j]));
+  return EpiCell::Ring::bond_strain(
+      r, EpiCell::ring_bond_rest_length(lmp, EpiCell::bond_rest_lengths(lmp), i, atom->tag[j]));
 }
 
 void ComputeEpiCellStrain::compute_peratom()

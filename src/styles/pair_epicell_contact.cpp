@@ -138,6 +138,9 @@ void PairEpiCellContact::eval(int from, int to, double **f, ContactMap *tally, v
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  // the tally's last cell pair: a bead's contacts with one neighbour cell come in runs
+  std::uint64_t last_key = ~std::uint64_t(0);
+  ContactSum *last = nullptr;
 
   for (int ii = from; ii < to; ii++) {
     const int i = ilist[ii];
@@ -201,7 +204,12 @@ void PairEpiCellContact::eval(int from, int to, double **f, ContactMap *tally, v
       if (tally && !same_cell && (j < nlocal || newton_pair || tag[i] < tag[j])) {
         // the force on the lower-ID cell
         const double s = moli < molecule[j] ? 1.0 : -1.0;
-        auto &c = (*tally)[contact_key(moli, molecule[j])];
+        const std::uint64_t key = contact_key(moli, molecule[j]);
+        if (key != last_key) {
+          last = &(*tally)[key];    // references to map elements survive rehashing
+          last_key = key;
+        }
+        ContactSum &c = *last;
         c.fc[0] += s * fx;
         c.fc[1] += s * fy;
         c.ff[0] += s * ffx;
