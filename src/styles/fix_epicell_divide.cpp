@@ -420,7 +420,7 @@ bool FixEpiCellDivide::any_pressure_death() const
 
 int FixEpiCellDivide::setmask()
 {
-  return PRE_EXCHANGE;
+  return POST_INTEGRATE | PRE_EXCHANGE;
 }
 
 void FixEpiCellDivide::init()
@@ -451,14 +451,11 @@ void FixEpiCellDivide::init()
   }
 }
 
-void FixEpiCellDivide::next_check()
-{
-  next_reneighbor = (update->ntimestep / nevery) * nevery + nevery;
-}
-
 void FixEpiCellDivide::setup_pre_exchange()
 {
-  next_check();
+  next_reneighbor = -1;
+  pending_removal.clear();
+  pending_division.clear();
 }
 
 // after the setup's neighbour build, when ghosts and ring neighbours are current
@@ -467,11 +464,24 @@ void FixEpiCellDivide::setup(int)
   EpiCell::check_cell_convention(lmp, *ring, igroup, cmd);
 }
 
+// The check, every N steps, after the step's first half-kick and drift (the positions
+// the topology change will see). Deaths apply at once (a state change); divisions and
+// removals wait for pre_exchange, which runs on this step only when one is pending: a
+// check step without them costs no neighbour-list rebuild.
+void FixEpiCellDivide::post_integrate()
+{
+  if (update->ntimestep % nevery) return;
+  check_cells();
+}
+
 void FixEpiCellDivide::pre_exchange()
 {
   if (update->ntimestep != next_reneighbor) return;
-  check_cells();
-  next_check();
+  if (remove_dead) remove_cells(pending_removal);    // collective: every rank
+  divide(pending_division);
+  pending_removal.clear();
+  pending_division.clear();
+  vector_step = -1;
 }
 
 void FixEpiCellDivide::check_cells()
@@ -519,10 +529,13 @@ void FixEpiCellDivide::check_cells()
   }
 
   kill(dying);
-  if (remove_dead) remove_cells(dying);
-  std::unordered_map<tagint, int> beads;
-  for (tagint c : dividing) beads[c] = static_cast<int>(std::lround(cells.at(c).beads));
-  divide(beads);
+  pending_removal = remove_dead ? dying : std::vector<tagint>();
+  pending_division.clear();
+  for (tagint c : dividing) pending_division[c] = static_cast<int>(std::lround(cells.at(c).beads));
+  // a topology change needs a neighbour-list rebuild on this step, the check alone none
+  int mine = !pending_removal.empty() || !pending_division.empty(), any;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) next_reneighbor = update->ntimestep;
   vector_step = -1;
 }
 

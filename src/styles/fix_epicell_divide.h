@@ -39,6 +39,7 @@ class FixEpiCellDivide : public FixEpiCellState {
   void init() override;
   void setup_pre_exchange() override;
   void setup(int) override;
+  void post_integrate() override;
   void pre_exchange() override;
   double compute_vector(int) override;
 
@@ -75,6 +76,10 @@ class FixEpiCellDivide : public FixEpiCellState {
   class PairEpiCellContact *contact_pair;
   EpiCell::RingTopology *ring;
 
+  // decided by the check (post_integrate), carried out in pre_exchange of the same step
+  std::vector<tagint> pending_removal;
+  std::unordered_map<tagint, int> pending_division;
+
   // running totals, identical on every rank
   bigint ndivisions, ndeaths, nfailed;
   bigint vector_step;
@@ -96,7 +101,6 @@ class FixEpiCellDivide : public FixEpiCellState {
   void delete_local_if(const std::function<bool(int)> &take,
                        const std::function<void(int)> &save = nullptr);
   void recount();
-  void next_check();
   bool any_pressure_death() const;
 };
 
