@@ -493,12 +493,15 @@ void FixEpiCellDivide::check_cells()
     contact = EpiCell::cell_contact_sums(lmp, *contact_pair, cells, update->ntimestep - 1, cmd);
 
   // every rank holding beads of a cell sees the same totals, so all make the same call
+  // (every bead of a cell carries its state; a cell's beads often follow each other)
   std::unordered_map<tagint, int> alive;
   std::unordered_map<tagint, double> cell_dwell;
+  tagint last_cell = -1;
   for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) {
-      alive[atom->molecule[i]] = state[i][ALIVE] != 0.0;
-      cell_dwell[atom->molecule[i]] = state[i][DWELL];
+    if ((atom->mask[i] & groupbit) && atom->molecule[i] != last_cell) {
+      last_cell = atom->molecule[i];
+      alive[last_cell] = state[i][ALIVE] != 0.0;
+      cell_dwell[last_cell] = state[i][DWELL];
     }
   const double interval = nevery * update->dt;
   std::vector<tagint> dividing, dying;
@@ -523,9 +526,15 @@ void FixEpiCellDivide::check_cells()
     else if (c.area >= adiv[t])
       dividing.push_back(cell);
   }
+  last_cell = -1;
+  const double *dwell_now = nullptr;
   for (int i = 0; i < atom->nlocal; i++) {
-    const auto it = new_dwell.find(atom->molecule[i]);
-    if (it != new_dwell.end()) state[i][DWELL] = it->second;
+    if (atom->molecule[i] != last_cell) {
+      last_cell = atom->molecule[i];
+      const auto it = new_dwell.find(last_cell);
+      dwell_now = it != new_dwell.end() ? &it->second : nullptr;
+    }
+    if (dwell_now) state[i][DWELL] = *dwell_now;
   }
 
   kill(dying);
