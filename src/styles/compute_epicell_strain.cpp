@@ -49,12 +49,11 @@ void ComputeEpiCellStrain::init()
                cmd);
 }
 
-double ComputeEpiCellStrain::strain(int i, int j) const
+double ComputeEpiCellStrain::strain(int i, int j, const double *l0) const
 {
   double **x = atom->x;
   const double r = std::hypot(x[j][0] - x[i][0], x[j][1] - x[i][1]);
-  return EpiCell::Ring::bond_strain(
-      r, EpiCell::ring_bond_rest_length(lmp, EpiCell::bond_rest_lengths(lmp), i, atom->tag[j]));
+  return EpiCell::Ring::bond_strain(r, EpiCell::ring_bond_rest_length(lmp, l0, i, atom->tag[j]));
 }
 
 void ComputeEpiCellStrain::compute_peratom()
@@ -66,9 +65,10 @@ void ComputeEpiCellStrain::compute_peratom()
     memory->create(vector_atom, nmax_atom, "epicell/strain:vector_atom");
   }
   ring->update();
+  const double *l0 = EpiCell::bond_rest_lengths(lmp);
   for (int i = 0; i < atom->nlocal; i++)
     vector_atom[i] = (atom->mask[i] & groupbit)
-        ? 0.5 * (strain(i, ring->next(i)) + strain(i, ring->prev(i)))
+        ? 0.5 * (strain(i, ring->next(i), l0) + strain(i, ring->prev(i), l0))
         : 0.0;
 }
 
@@ -86,13 +86,14 @@ void ComputeEpiCellStrain::compute_local()
     memory->create(array_local, nmax_local, NCOLUMNS, "epicell/strain:array_local");
   }
   size_local_rows = n;
+  const double *l0 = EpiCell::bond_rest_lengths(lmp);
   int k = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     const int j = ring->next(i);
     if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) continue;
     array_local[k][ATOM1] = atom->tag[i];
     array_local[k][ATOM2] = atom->tag[j];
-    array_local[k][STRAIN] = strain(i, j);
+    array_local[k][STRAIN] = strain(i, j, l0);
     k++;
   }
 }

@@ -42,8 +42,9 @@ class ComputeEpiCellStrain : public Compute {
   EpiCell::RingTopology *ring;
   int nmax_atom, nmax_local;
 
-  // strain of the ring bond from owned bead i to its ring neighbour j (a local index)
-  double strain(int i, int j) const;
+  // strain of the ring bond from owned bead i to its ring neighbour j (a local index);
+  // l0: the bond style's rest lengths (EpiCell::bond_rest_lengths)
+  double strain(int i, int j, const double *l0) const;
 };
 
 }    // namespace LAMMPS_NS
