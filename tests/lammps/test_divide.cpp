@@ -309,3 +309,43 @@ TEST(Divide, AnElongatedCellDiesByTheShapeRuleAfterTheDwellTime)
     }
   }
 }
+
+// Atom sorting reorders the beads (the check's per-cell sums and state reads
+// take the beads in memory order): a growing cluster with divisions, sorted
+// every 100 steps or never, makes the same divisions and deaths at the same
+// steps and ends at the same positions to round-off (the sums' order changes,
+// nothing else).
+TEST(Divide, AtomSortingDoesNotChangeTheDivisions) {
+  std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> end;
+  std::map<int, std::array<double, 3>> counts; // divisions, deaths, atoms
+  for (int sorted = 0; sorted < 2; sorted++) {
+    LammpsSession s;
+    tissue_box(s, 40.0, true);
+    s.cmd(sorted ? "atom_modify sort 100 2.0" : "atom_modify sort 0 0.0");
+    add_cell(s, 2, 0.0, 0.0);
+    for (int k = 0; k < 6; k++)
+      add_cell(s, 1 + k % 2, 8.3 * std::cos(k * M_PI / 3),
+               8.3 * std::sin(k * M_PI / 3));
+    s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
+    s.cmd("fix div all epicell/divide 100 pressure p file " + params +
+          " stiff soft");
+    s.cmds({"fix nve all nve",
+            "fix medium all epicell/medium file " + params + " stiff soft",
+            "fix 2d all enforce2d"});
+    s.cmd("run 3000 post no");
+    counts[sorted] = {s.fix_value("div", 3), s.fix_value("div", 4),
+                      double(s.lmp()->atom->natoms)};
+    auto *atom = s.lmp()->atom;
+    for (int i = 0; i < atom->nlocal; i++)
+      end[sorted][atom->tag[i]] = {atom->x[i][0], atom->x[i][1]};
+  }
+  EXPECT_GT(counts[0][0], 0.0) << "soft cells divided";
+  EXPECT_EQ(counts[1], counts[0]);
+  ASSERT_EQ(end[1].size(), end[0].size());
+  double worst = 0.0;
+  for (const auto &kv : end[0])
+    for (int d = 0; d < 2; d++)
+      worst = std::max(worst, std::fabs(kv.second[d] - end[1].at(kv.first)[d]));
+  EXPECT_LT(measured("sorted vs unsorted position difference (um)", worst),
+            1e-8);
+}
