@@ -468,9 +468,15 @@ void FixEpiCellDivide::setup(int)
 // the topology change will see). Deaths apply at once (a state change); divisions and
 // removals wait for pre_exchange, which runs on this step only when one is pending: a
 // check step without them costs no neighbour-list rebuild.
+// The ghosts still hold the previous step's positions here (the integrator communicates
+// them after post_integrate): a ring whose neighbour is a ghost (another rank's bead, a
+// periodic image) would be summed with two edges a step old, its area off by about
+// y v dt. So the check first brings the ghosts to this step; the integrator's own
+// communication that follows sends the same values again.
 void FixEpiCellDivide::post_integrate()
 {
   if (update->ntimestep % nevery) return;
+  comm->forward_comm();
   check_cells();
 }
 

@@ -349,3 +349,30 @@ TEST(Divide, AtomSortingDoesNotChangeTheDivisions) {
   EXPECT_LT(measured("sorted vs unsorted position difference (um)", worst),
             1e-8);
 }
+
+// The check sums each cell at the step's new positions, ghosts included: a ring bead
+// whose neighbour is a ghost (here the periodic image across the boundary; on several
+// ranks also a bead of another rank) must see that neighbour where it is now, not where
+// the previous step's communication left it. A rigid ring at rest shape (P = 0, every
+// bond at l0) translating across the periodic boundary keeps its area exactly; with
+// thresholds 0.1% either side of it, a check every step must neither divide nor kill it.
+// (Ghosts one step old shift the two edges that cross the boundary by v dt, which at
+// y = 20 um moves the area by about y v dt = 5 um^2, 10%.)
+TEST(Divide, TheCheckSeesGhostNeighboursAtTheStepsPositions)
+{
+  const double area = 0.5 * kBeads * kRadius * kRadius * std::sin(2.0 * M_PI / kBeads);
+  for (const double v : {50.0, -50.0}) {
+    LammpsSession s;
+    tissue_box(s);
+    add_cell(s, 1, v > 0 ? 36.0 : -36.0, 20.0);
+    s.cmd("fix p all epicell/pressure type * 0");
+    s.cmd("fix div all epicell/divide 1 pressure p type * " + std::to_string(1.001 * area) + " " +
+          std::to_string(0.999 * area) + " 0 0 seed 5");
+    s.cmds({"velocity all set " + std::to_string(v) + " 0.0 0.0", "fix nve all nve",
+            "fix 2d all enforce2d"});
+    s.cmd("run 100 post no");
+    EXPECT_NEAR(s.fix_value("p", 4), area, 1e-9 * area) << "the ring stays rigid";
+    EXPECT_DOUBLE_EQ(s.fix_value("div", 3), 0.0) << "divisions, v = " << v;
+    EXPECT_DOUBLE_EQ(s.fix_value("div", 4), 0.0) << "deaths, v = " << v;
+  }
+}
