@@ -7,8 +7,8 @@ if(NOT EPICELL_PYTHON)
   find_program(EPICELL_PYTHON NAMES python3 REQUIRED)
 endif()
 
-add_executable(test_unit unit/test_ring_geometry.cpp unit/test_param_file.cpp)
-target_link_libraries(test_unit PRIVATE epicell_core GTest::gtest GTest::gtest_main)
+add_executable(test_unit unit/test_ring_geometry.cpp unit/test_param_file.cpp unit/test_id_index.cpp)
+target_link_libraries(test_unit PRIVATE epicell_core lammps_headers GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_unit DISCOVERY_TIMEOUT 30)
 
 find_library(LAMMPS_LIBRARY NAMES lammps HINTS "${LAMMPS_PREFIX}/lib" "${LAMMPS_PREFIX}/lib64"

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <map>
 
 using namespace LAMMPS_NS;
 
@@ -27,7 +26,7 @@ namespace {
   {
     auto *ctx = static_cast<ReduceContext *>(ptr);
     const size_t datum = ctx->datum;
-    std::map<std::uint64_t, std::vector<double>> totals;
+    std::unordered_map<std::uint64_t, std::vector<double>> totals;
     for (int k = 0; k < n; k++) {
       const char *d = inbuf + k * datum;
       std::uint64_t key;
@@ -66,6 +65,8 @@ PartialSums reduce_by_key(LAMMPS *lmp, const PartialSums &partials, int width,
   if (!combine.empty() && static_cast<int>(combine.size()) != width)
     lmp->error->all(FLERR, "EpiCell2D reduce_by_key: {} combine modes for {} columns",
                     combine.size(), width);
+  // one rank: each key has one partial, which is its total
+  if (lmp->comm->nprocs == 1) return partials;
   ReduceContext ctx{lmp->memory, width, 2 * sizeof(std::uint64_t) + width * sizeof(double),
                     &combine};
   const int n = static_cast<int>(partials.size());

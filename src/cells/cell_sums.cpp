@@ -73,27 +73,25 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
 {
   Atom *atom = lmp->atom;
   ring.update();
+  const RingTopology::Cells &slots = ring.cells();
   double **x = atom->x;
   const int nlocal = atom->nlocal;
   const int width = NFIXED + nextra;
+  const size_t ncells = slots.id.size();
 
-  std::unordered_map<tagint, std::vector<double>> local;
-  std::unordered_map<tagint, bool> split;
+  // dense per-slot sums (the slots of this rank's cells, see RingTopology::cells)
+  std::vector<double> local(ncells * width, 0.0);
+  std::vector<char> present(ncells, 0), split(ncells, 0);
   std::vector<double> more(nextra);
   const double *l0s = bond_rest_lengths(lmp);
-  // beads of one cell often follow each other in memory: look the cell up once per run
-  tagint last_cell = -1;
-  std::vector<double> *last = nullptr;
+  const double *h = lmp->domain->h;
+  const imageint *image = atom->image;
   for (int i = 0; i < nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const int in = ring.next(i), ip = ring.prev(i);
-    const tagint cell = atom->molecule[i];
-    if (cell != last_cell) {
-      last = &local[cell];
-      last_cell = cell;
-      if (last->empty()) last->assign(width, 0.0);
-    }
-    auto &v = *last;
+    const int slot = slots.slot[i];
+    double *v = &local[static_cast<size_t>(slot) * width];
+    present[slot] = 1;
     // a neighbour owned elsewhere (map() prefers the owned copy) puts the cell on
     // several ranks; an owned neighbour is never elsewhere
     const auto elsewhere = [&](int j) {
@@ -101,13 +99,18 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
       const int o = atom->map(atom->tag[j]);
       return o < 0 || o >= nlocal;
     };
-    if (elsewhere(in) || elsewhere(ip)) split[cell] = true;
+    if (elsewhere(in) || elsewhere(ip)) split[slot] = 1;
 
-    double xu[3];
-    lmp->domain->unmap(x[i], atom->image[i], xu);
+    // Domain::unmap, inlined
+    const imageint img = image[i];
+    const int xbox = (img & IMGMASK) - IMGMAX;
+    const int ybox = (img >> IMGBITS & IMGMASK) - IMGMAX;
+    const int zbox = (img >> IMG2BITS) - IMGMAX;
+    const double xu0 = x[i][0] + h[0] * xbox + h[5] * ybox + h[4] * zbox;
+    const double xu1 = x[i][1] + h[1] * ybox + h[3] * zbox;
     const double dx = x[in][0] - x[i][0], dy = x[in][1] - x[i][1];
     Ring::AreaIntegrals edge;
-    edge.add_edge({xu[0], xu[1]}, {xu[0] + dx, xu[1] + dy});
+    edge.add_edge({xu0, xu1}, {xu0 + dx, xu1 + dy});
     const double r = sqrt(dx * dx + dy * dy);
     v[AREA] += edge.area;
     v[PERIMETER] += r;
@@ -128,15 +131,19 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
   }
 
   PartialSums shared;
-  for (const auto &kv : split) shared[kv.first] = local[kv.first];
+  for (size_t c = 0; c < ncells; c++)
+    if (split[c])
+      shared[slots.id[c]].assign(local.begin() + c * width, local.begin() + (c + 1) * width);
   const PartialSums totals = reduce_by_key(lmp, shared, width);
 
   CellMap cells;
-  cells.reserve(local.size());
-  for (const auto &kv : local) {
-    const auto it = totals.find(kv.first);
-    const std::vector<double> &v = it == totals.end() ? kv.second : it->second;
-    CellTotals &t = cells[kv.first];
+  cells.reserve(ncells);
+  for (size_t c = 0; c < ncells; c++) {
+    if (!present[c]) continue;
+    const double *v = &local[c * width];
+    if (split[c]) v = totals.at(slots.id[c]).data();
+    CellTotals &t = cells[slots.id[c]];
+    t.slot = static_cast<int>(c);
     t.integrals = {v[AREA], v[SX], v[SY], v[SXX], v[SYY], v[SXY]};
     t.area = v[AREA];
     t.perimeter = v[PERIMETER];
@@ -144,7 +151,7 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
     t.pressure_sum = v[PRESSURE];
     t.strain_sum = v[STRAIN];
     t.type = static_cast<int>(std::lround(v[TYPE] / v[BEADS]));
-    t.extra.assign(v.begin() + NFIXED, v.end());
+    t.extra.assign(v + NFIXED, v + width);
   }
   return cells;
 }

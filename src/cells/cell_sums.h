@@ -23,6 +23,7 @@ struct CellTotals {
   double area = 0.0, perimeter = 0.0;
   double beads = 0.0, pressure_sum = 0.0, strain_sum = 0.0;
   int type = 0;
+  int slot = -1;    // the cell's slot on this rank (RingTopology::cells)
   std::vector<double> extra;
 
   double cx() const { return integrals.centroid().x; }

@@ -1,6 +1,7 @@
 #include "cells/ring_topology.h"
 
 #include "cells/epicell_error.h"
+#include "cells/id_index.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -8,9 +9,24 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <map>
+
 using namespace LAMMPS_NS;
 
 namespace EpiCell {
+
+RingTopology::RingTopology(LAMMPS *lmp, const char *style) : Pointers(lmp), style_(style)
+{
+  // one table per LAMMPS instance, alive while a style holds it (a later instance at the
+  // same address finds the old entry expired); styles are made on the main thread
+  static std::map<LAMMPS *, std::weak_ptr<Table>> tables;
+  auto &entry = tables[lmp];
+  table_ = entry.lock();
+  if (!table_) {
+    table_ = std::make_shared<Table>();
+    entry = table_;
+  }
+}
 
 void RingTopology::neighbours_by_tag(int i, tagint &prev_tag, tagint &next_tag) const
 {
@@ -32,10 +48,20 @@ void RingTopology::neighbours_by_tag(int i, tagint &prev_tag, tagint &next_tag) 
   }
 }
 
+// The local index of the image of atom `tag` closest to bead i (Domain::closest_image,
+// with its common case inline: an atom without periodic or ghost copies).
+int RingTopology::closest(int i, tagint tag) const
+{
+  const int j = atom->map(tag);
+  if (j < 0 || atom->sametag[j] < 0) return j;
+  return domain->closest_image(i, j);
+}
+
 void RingTopology::update()
 {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
+  Table &t = *table_;
   // Rebuilt at every call during a run's setup: the setup sorts the atoms and rebuilds
   // the neighbour lists, possibly on the step the previous build happened (a run that
   // continues one that ended on a reneighbouring step, run 0, minimize, every setup after
@@ -43,18 +69,19 @@ void RingTopology::update()
   // for the old order. LAMMPS's count of builds restarts at each setup, so it is no key
   // either. Within a run, atoms are reordered only when the lists are rebuilt, at most once
   // a step; a minimizer rebuilds them within one step (line searches do not advance it),
-  // so it rebuilds at every call too.
+  // so it rebuilds at every call too. The table is shared: within a run the first style
+  // to call after a build fills it for the others.
   const bool minimizing = lmp->update->whichflag == 2;
-  if (!lmp->update->setupflag && !minimizing && built_at_ == neighbor->lastcall &&
-      built_nlocal_ == nlocal && built_nall_ == nall)
+  if (!lmp->update->setupflag && !minimizing && t.built_at == neighbor->lastcall &&
+      t.built_nlocal == nlocal && t.built_nall == nall)
     return;
 
-  prev_.assign(nlocal, -1);
-  next_.assign(nlocal, -1);
+  t.prev.resize(nlocal);
+  t.next.resize(nlocal);
   for (int i = 0; i < nlocal; i++) {
     tagint pt, nt;
     neighbours_by_tag(i, pt, nt);
-    const int jp = atom->map(pt), jn = atom->map(nt);
+    const int jp = closest(i, pt), jn = closest(i, nt);
     if (jp < 0 || jn < 0)
       stop_one(lmp, FLERR,
                fmt::format("{}: ring neighbour {} of atom {} (cell {}) is not on this processor: "
@@ -63,12 +90,39 @@ void RingTopology::update()
                            "the communication cutoff is shorter than the longest bond (raise "
                            "'comm_modify cutoff')",
                            style_, jp < 0 ? pt : nt, atom->tag[i], atom->molecule[i]));
-    prev_[i] = domain->closest_image(i, jp);
-    next_[i] = domain->closest_image(i, jn);
+    t.prev[i] = jp;
+    t.next[i] = jn;
   }
-  built_at_ = neighbor->lastcall;
-  built_nlocal_ = nlocal;
-  built_nall_ = nall;
+  t.built_at = neighbor->lastcall;
+  t.built_nlocal = nlocal;
+  t.built_nall = nall;
+  t.cells_built = false;
+}
+
+const RingTopology::Cells &RingTopology::cells()
+{
+  Table &t = *table_;
+  if (t.cells_built) return t.cells;
+  const int nlocal = atom->nlocal;
+  const tagint *molecule = atom->molecule;
+  Cells &c = t.cells;
+  c.slot.resize(nlocal);
+  c.id.clear();
+  IdIndex index(nlocal / 16 + 1);    // grows if the rings are smaller
+  tagint last = -1;
+  int last_slot = -1;
+  for (int i = 0; i < nlocal; i++) {
+    const tagint m = molecule[i];
+    if (m != last) {
+      bool added;
+      last_slot = index.find_or_add(m, static_cast<int>(c.id.size()), added);
+      if (added) c.id.push_back(m);
+      last = m;
+    }
+    c.slot[i] = last_slot;
+  }
+  t.cells_built = true;
+  return c;
 }
 
 bool RingTopology::is_anchor(int i) const

@@ -10,13 +10,16 @@
 
 #include "pointers.h"
 
+#include <memory>
 #include <vector>
 
 namespace EpiCell {
 
 class RingTopology : protected LAMMPS_NS::Pointers {
  public:
-  RingTopology(LAMMPS_NS::LAMMPS *lmp, const char *style) : Pointers(lmp), style_(style) {}
+  // Every style of one LAMMPS instance shares one table (the first style to need it after
+  // a neighbour-list build fills it for all); `style` names the command in errors.
+  RingTopology(LAMMPS_NS::LAMMPS *lmp, const char *style);
 
   // (Re)builds the local indices of the closest images of each owned bead's ring
   // neighbours. Ghosts carry no special lists in LAMMPS, so styles that need ghost ring
@@ -25,19 +28,36 @@ class RingTopology : protected LAMMPS_NS::Pointers {
   // sorts the atoms) and after a change in the atom count.
   void update();
 
-  int prev(int i) const { return prev_[i]; }
-  int next(int i) const { return next_[i]; }
+  int prev(int i) const { return table_->prev[i]; }
+  int next(int i) const { return table_->next[i]; }
   // True for the one bead per cell whose previous neighbour has a larger tag (the
   // first bead of the cell's tag block): counting these counts cells without a reduction.
   bool is_anchor(int i) const;
 
+  // The cells of the owned beads, numbered 0..ncells-1 on this rank (in order of first
+  // bead): slot[i] for owned bead i, id[slot] the cell's molecule ID. Built on first use
+  // after a neighbour-list build (as the ring neighbours), so that per-cell sums index
+  // arrays instead of looking up molecule IDs bead by bead. Call update() first.
+  struct Cells {
+    std::vector<int> slot;
+    std::vector<LAMMPS_NS::tagint> id;
+  };
+  const Cells &cells();
+
+  struct Table {
+    LAMMPS_NS::bigint built_at = -1;
+    int built_nlocal = -1, built_nall = -1;
+    std::vector<int> prev, next;
+    bool cells_built = false;
+    Cells cells;
+  };
+
  private:
   void neighbours_by_tag(int i, LAMMPS_NS::tagint &prev_tag, LAMMPS_NS::tagint &next_tag) const;
+  int closest(int i, LAMMPS_NS::tagint tag) const;
 
   const char *style_;
-  LAMMPS_NS::bigint built_at_ = -1;
-  int built_nlocal_ = -1, built_nall_ = -1;
-  std::vector<int> prev_, next_;
+  std::shared_ptr<Table> table_;
 };
 
 }    // namespace EpiCell

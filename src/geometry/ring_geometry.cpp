@@ -252,12 +252,15 @@ namespace Ring {
       std::vector<Vec2> pts = resample(outline, n);
       if (!(contact > 0.0)) return pts;
       const Vec2 normal{-side * d.y, side * d.x};    // from the cut line into this daughter
+      const double contact2 = contact * contact;
       for (Vec2 &x : pts) {
         for (int pass = 0; pass < 3; ++pass) {    // a bead between two valleys: both
           bool moved = false;
           for (const Vec2 q : valleys) {
-            const double dist = norm(x - q);
-            if (dist < contact && dist > 0.0) {
+            const double d2 = norm2(x - q);    // most valleys are far: no square root
+            if (d2 >= contact2 || !(d2 > 0.0)) continue;
+            const double dist = std::sqrt(d2);
+            if (dist < contact) {
               x = q + (contact / dist) * (x - q);
               moved = true;
             }

@@ -4,6 +4,7 @@
 #include "cells/cell_convention.h"
 #include "cells/cell_sums.h"
 #include "cells/epicell_params.h"
+#include "cells/id_index.h"
 #include "cells/ring_topology.h"
 #include "compat/epicell_compat.h"
 #include "geometry/cell_random.h"
@@ -499,23 +500,23 @@ void FixEpiCellDivide::check_cells()
     contact = EpiCell::cell_contact_sums(lmp, *contact_pair, cells, update->ntimestep - 1, cmd);
 
   // every rank holding beads of a cell sees the same totals, so all make the same call
-  // (every bead of a cell carries its state; a cell's beads often follow each other)
-  std::unordered_map<tagint, int> alive;
-  std::unordered_map<tagint, double> cell_dwell;
-  tagint last_cell = -1;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && atom->molecule[i] != last_cell) {
-      last_cell = atom->molecule[i];
-      alive[last_cell] = state[i][ALIVE] != 0.0;
-      cell_dwell[last_cell] = state[i][DWELL];
+  // (every bead of a cell carries its state)
+  const EpiCell::RingTopology::Cells &slots = ring->cells();
+  const int nlocal = atom->nlocal;
+  std::vector<char> alive(slots.id.size(), 0);
+  std::vector<double> cell_dwell(slots.id.size(), 0.0);
+  for (int i = 0; i < nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      alive[slots.slot[i]] = state[i][ALIVE] != 0.0;
+      cell_dwell[slots.slot[i]] = state[i][DWELL];
     }
   const double interval = nevery * update->dt;
   std::vector<tagint> dividing, dying;
-  std::unordered_map<tagint, double> new_dwell;
+  std::vector<double> new_dwell(slots.id.size(), -1.0);    // -1: unchanged
   for (const auto &kv : cells) {
     const tagint cell = kv.first;
     const auto &c = kv.second;
-    if (!alive[cell]) continue;
+    if (!alive[c.slot]) continue;
     const int t = c.type;
     bool dies = adeath[t] > 0.0 && c.area < adeath[t];
     if (pdeath[t] > 0.0 || xdeath[t] > 0.0) {
@@ -523,8 +524,8 @@ void FixEpiCellDivide::check_cells()
       const bool pressed = pdeath[t] > 0.0 && contact[cell][0] / c.perimeter > pdeath[t];
       const bool deformed = xdeath[t] > 0.0 && c.shape().aspect > xdeath[t];
       const bool stressed = pressed || deformed;
-      const double d = stressed ? cell_dwell[cell] + interval : 0.0;
-      new_dwell[cell] = d;
+      const double d = stressed ? cell_dwell[c.slot] + interval : 0.0;
+      new_dwell[c.slot] = d;
       if (stressed && d >= dwell[t]) dies = true;
     }
     if (dies)
@@ -532,16 +533,8 @@ void FixEpiCellDivide::check_cells()
     else if (c.area >= adiv[t])
       dividing.push_back(cell);
   }
-  last_cell = -1;
-  const double *dwell_now = nullptr;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (atom->molecule[i] != last_cell) {
-      last_cell = atom->molecule[i];
-      const auto it = new_dwell.find(last_cell);
-      dwell_now = it != new_dwell.end() ? &it->second : nullptr;
-    }
-    if (dwell_now) state[i][DWELL] = *dwell_now;
-  }
+  for (int i = 0; i < nlocal; i++)
+    if (new_dwell[slots.slot[i]] >= 0.0) state[i][DWELL] = new_dwell[slots.slot[i]];
 
   kill(dying);
   pending_removal = remove_dead ? dying : std::vector<tagint>();
@@ -554,13 +547,21 @@ void FixEpiCellDivide::check_cells()
   vector_step = -1;
 }
 
+// The cells as a set of molecule IDs.
+static EpiCell::IdIndex id_set(const std::vector<tagint> &cells)
+{
+  EpiCell::IdIndex set(cells.size());
+  bool added;
+  for (tagint c : cells) set.find_or_add(c, 0, added);
+  return set;
+}
+
 void FixEpiCellDivide::kill(const std::vector<tagint> &cells)
 {
-  std::unordered_map<tagint, int> set;
-  for (tagint c : cells) set[c] = 1;
+  const EpiCell::IdIndex set = id_set(cells);
   bigint local = 0;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!set.count(atom->molecule[i])) continue;
+    if (set.find(atom->molecule[i]) < 0) continue;
     state[i][ALIVE] = 0.0;
     pressure->set_state(i, 0.0, false);
     if (ring->is_anchor(i)) local++;
@@ -572,10 +573,9 @@ void FixEpiCellDivide::kill(const std::vector<tagint> &cells)
 
 void FixEpiCellDivide::remove_cells(const std::vector<tagint> &cells)
 {
-  std::unordered_map<tagint, int> set;
-  for (tagint c : cells) set[c] = 1;
+  const EpiCell::IdIndex set = id_set(cells);
   delete_local_if([&](int i) {
-    return set.count(atom->molecule[i]) > 0;
+    return set.find(atom->molecule[i]) >= 0;
   });
   recount();
 }
@@ -606,15 +606,21 @@ int FixEpiCellDivide::number_divisions(const std::unordered_map<tagint, int> &be
                                        tagint &cell_base)
 {
   // each dividing cell once (from the rank of its anchor bead), as (cell, bead count)
-  std::vector<tagint> mine;
+  std::vector<tagint> mine, bead_counts;
+  EpiCell::IdIndex dividing(beads.size());
+  for (const auto &kv : beads) {
+    bool added;
+    dividing.find_or_add(kv.first, static_cast<int>(bead_counts.size()), added);
+    bead_counts.push_back(kv.second);
+  }
   tagint maxtag = 0, maxmol = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     maxtag = std::max(maxtag, atom->tag[i]);
     maxmol = std::max(maxmol, atom->molecule[i]);
-    const auto it = beads.find(atom->molecule[i]);
-    if (it != beads.end() && ring->is_anchor(i)) {
-      mine.push_back(it->first);
-      mine.push_back(it->second);
+    const int k = dividing.find(atom->molecule[i]);
+    if (k >= 0 && ring->is_anchor(i)) {
+      mine.push_back(atom->molecule[i]);
+      mine.push_back(bead_counts[k]);
     }
   }
   tagint maxes[2] = {maxtag, maxmol}, maxes_all[2];
@@ -650,9 +656,14 @@ int FixEpiCellDivide::number_divisions(const std::unordered_map<tagint, int> &be
 void FixEpiCellDivide::take_out_mothers(const std::unordered_map<tagint, int> &beads,
                                         std::vector<MotherBead> &out, std::vector<int> &procs)
 {
+  EpiCell::IdIndex dividing(beads.size());
+  for (const auto &kv : beads) {
+    bool added;
+    dividing.find_or_add(kv.first, 0, added);
+  }
   delete_local_if(
       [&](int i) {
-        return beads.count(atom->molecule[i]) > 0;
+        return dividing.find(atom->molecule[i]) >= 0;
       },
       [&](int i) {
         MotherBead b;
