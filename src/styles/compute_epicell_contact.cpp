@@ -4,6 +4,7 @@
 
 #include "cells/cell_contacts.h"
 #include "cells/cell_sums.h"
+#include "cells/id_index.h"
 #include "cells/ring_topology.h"
 #include "styles/pair_epicell_contact.h"
 
@@ -81,7 +82,9 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
   const tagint *molecule = atom->molecule;
   double **cutsq = pair->cutsq;
 
-  EpiCell::PartialSums membrane;
+  // one entry per (owned bead, other cell it touches); summed per cell pair after a sort,
+  // so the map below gets one entry per cell pair, not one lookup per bead
+  std::vector<std::pair<std::uint64_t, double>> shares;
   std::vector<tagint> touched;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -100,11 +103,19 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
     const double ax = x[in][0] - x[i][0], ay = x[in][1] - x[i][1];
     const double bx = x[i][0] - x[ip][0], by = x[i][1] - x[ip][1];
     const double share = 0.5 * (sqrt(ax * ax + ay * ay) + sqrt(bx * bx + by * by));
-    for (const tagint other : touched) {
-      auto &v = membrane[PairEpiCellContact::contact_key(molecule[i], other)];
-      if (v.empty()) v.assign(1, 0.0);
-      v[0] += share;
-    }
+    for (const tagint other : touched)
+      shares.emplace_back(PairEpiCellContact::contact_key(molecule[i], other), share);
+  }
+  // stable: the beads of one cell pair are summed in the order of the loop above
+  std::stable_sort(shares.begin(), shares.end(),
+                   [](const std::pair<std::uint64_t, double> &a,
+                      const std::pair<std::uint64_t, double> &b) { return a.first < b.first; });
+  EpiCell::PartialSums membrane;
+  for (size_t k = 0; k < shares.size();) {
+    const std::uint64_t key = shares[k].first;
+    double sum = 0.0;
+    for (; k < shares.size() && shares[k].first == key; k++) sum += shares[k].second;
+    membrane[key].assign(1, sum);
   }
   return membrane;
 }
@@ -116,18 +127,23 @@ void ComputeEpiCellContact::compute_local()
   const auto contacts =
       EpiCell::cell_contacts(lmp, *pair, update->ntimestep, cmd, contact_membrane(), 1);
 
-  // the reporting rank holds beads of both cells, as owned atoms or ghosts
-  std::unordered_map<tagint, bool> member;
-  tagint last_cell = -1;    // a cell's beads often follow each other: one lookup per run
+  // the reporting rank holds beads of both cells, as owned atoms or ghosts (slot 1: in the
+  // group, 0: not; whole cells are in or out)
+  EpiCell::IdIndex member(contacts.size() + 1);
+  tagint last_cell = -1;
   for (int i = 0; i < atom->nlocal + atom->nghost; i++)
     if (atom->molecule[i] != last_cell) {
       last_cell = atom->molecule[i];
-      member.emplace(last_cell, (atom->mask[i] & groupbit) != 0);
+      bool added;
+      member.find_or_add(last_cell, (atom->mask[i] & groupbit) != 0, added);
     }
+  const auto in_group = [&member](tagint cell) {
+    return member.find(cell) == 1;
+  };
 
   int rows = 0;
   for (const auto &c : contacts)
-    if (member[c.a] && member[c.b]) rows++;
+    if (in_group(c.a) && in_group(c.b)) rows++;
   if (rows > nmax) {
     nmax = rows;
     memory->destroy(array_local);
@@ -137,7 +153,7 @@ void ComputeEpiCellContact::compute_local()
 
   int n = 0;
   for (const auto &c : contacts) {
-    if (!member[c.a] || !member[c.b]) continue;
+    if (!in_group(c.a) || !in_group(c.b)) continue;
     double *row = array_local[n++];
     row[A] = c.a;
     row[B] = c.b;

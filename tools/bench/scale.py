@@ -440,6 +440,74 @@ def sort_study(lmp, plugin, params, data, mu, sizes, steps, settings, work):
     return rows
 
 
+def lammps_header(data, rep):
+    """The same beads, bonds and box with LAMMPS's own styles only (bond harmonic, pair
+    soft at the adhesion range, fix nve + viscous + enforce2d, no pressure, no division):
+    the reference for how the cost per bead-step of this machine grows with the size."""
+    rep_line = f"replicate {rep[0]} {rep[1]} 1" if tuple(rep) != (1, 1) else ""
+    return f"""units micro
+dimension 2
+boundary p p p
+atom_style bond
+atom_modify map array
+read_data {data} extra/bond/per/atom 2 extra/special/per/atom 6
+{rep_line}
+special_bonds lj 0.0 0.0 0.0
+mass * {1000.0 / N_BEADS}
+bond_style harmonic
+bond_coeff * 2000.0 {2 * R0 * math.sin(math.pi / N_BEADS)}
+pair_style soft 0.75
+pair_coeff * * 10.0
+comm_modify vel yes cutoff 2.0
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+fix nve all nve
+fix medium all viscous 100.0
+fix 2d all enforce2d
+timestep 0.005
+reset_timestep 0
+"""
+
+
+def reference_study(lmp, plugin, params, data, mu, sizes, steps, rounds, work):
+    """Ordinary steps only (1 rank): the model (header(), no division check, no contact
+    output) against LAMMPS's own styles on the same beads (lammps_header()), interleaved
+    over `rounds`, at each size. If LAMMPS's own styles grow from 10^3 to 10^5 cells by as
+    much as the model, the growth is the machine's (caches, memory bandwidth), not ours."""
+    rows = []
+    for rnd in range(rounds):
+        for size in sizes:
+            for styles in ("epicell", "lammps"):
+                where = Path(work) / f"ref-{size}-{styles}-{rnd}"
+                where.mkdir(parents=True)
+                head = header(plugin, params, data, SIZES[size], mu, 10 ** 9) if styles == "epicell" \
+                    else lammps_header(data, SIZES[size])
+                script = head + f"thermo_style custom step atoms cpu\nthermo {steps[size]}\nrun 5\nrun {steps[size]}\n"
+                text, wall, peaks = lammps(lmp, script, 1, where, "ref")
+                a = parse_runs(text)[-1]
+                shutil.rmtree(where)
+                row = {"kind": "reference", "styles": styles, "round": rnd, "cells": a["atoms"] // N_BEADS,
+                       "beads": a["atoms"], "ranks": 1, "steps": a["steps"], "loop_s": a["loop"],
+                       "neigh_builds": a["builds"],
+                       "ns_per_bead_step": 1e9 * a["loop"] / (a["atoms"] * a["steps"]),
+                       **{f"{k}_pct": 100.0 * a[k] / a["loop"] for k in SECTIONS},
+                       "rss_MB": max(peaks), "wall_s": wall, "other_lmp": len(others_running()),
+                       "load1": round(os.getloadavg()[0], 2)}
+                rows.append(row)
+                per = {k: row["ns_per_bead_step"] * row[f"{k}_pct"] / 100 for k in SECTIONS}
+                print(f"scale: reference {styles:>7} round {rnd}: {row['cells']:>7,} cells "
+                      f"{row['ns_per_bead_step']:6.1f} ns/bead-step (" + ", ".join(f"{k} {v:.1f}" for k, v in per.items())
+                      + f") [load {row['load1']}]", flush=True)
+    for styles in ("epicell", "lammps"):
+        best = {size: min(r["ns_per_bead_step"] for r in rows if r["styles"] == styles and
+                          r["cells"] == SIZES[size][0] * SIZES[size][1] * LATTICE[0] * LATTICE[1])
+                for size in sizes}
+        small = best[sizes[0]]
+        print(f"scale: reference {styles:>7}: best of {rounds} rounds " +
+              ", ".join(f"{size} {v:.1f} ns ({v / small:.2f}x)" for size, v in best.items()), flush=True)
+    return rows
+
+
 def setup_study(lmp, plugin, params, data, mu, sizes, work):
     """Where the setup time goes (1 rank): wall-clock stamps (`shell date`) around
     read_data, replicate, the styles, the fixes and three `run 0`: with every fix, again,
@@ -700,6 +768,10 @@ def main(argv=None):
     ap.add_argument("--setup-study", action="store_true",
                     help="only time the setup (read_data, replicate, run 0 with and without the EpiCell2D "
                          "fixes) at --sizes, replacing the kind=setup rows of --csv")
+    ap.add_argument("--reference-study", type=int, metavar="ROUNDS", nargs="?", const=2,
+                    help="only time ordinary steps at --sizes for the model and for LAMMPS's own styles on "
+                         "the same beads, ROUNDS interleaved rounds (default 2), replacing the "
+                         "kind=reference rows of --csv")
     ap.add_argument("--sort-study", nargs="*", metavar="SETTING",
                     help="only time ordinary steps at --sizes under each `atom_modify sort` SETTING "
                          "('default' or e.g. '1000 8.5'), replacing the kind=sort rows of --csv")
@@ -742,6 +814,20 @@ def main(argv=None):
         old_rows = [r for r in read_csv(args.csv) if r["kind"] != "setup"] if Path(args.csv).exists() else []
         for r in new_rows:
             r["notes"] = f"setup study; waited {waited / 60:.0f} min for other lmp runs" + \
+                ("; ran alongside them" if gave_up else "")
+        write_csv(old_rows + new_rows, args.csv)
+        print(f"scale: wrote {args.csv}")
+        return
+    if args.reference_study is not None:
+        waited, gave_up = wait_for_idle(args.wait)
+        work = Path(tempfile.mkdtemp(prefix="scale-ref-", dir="/tmp"))
+        steps = {k: args.steps[i] for i, k in enumerate(SIZES)}
+        new_rows = reference_study(lmp, plugin, params, data, args.mu, args.sizes, steps,
+                                   args.reference_study, work)
+        shutil.rmtree(work, ignore_errors=True)
+        old_rows = [r for r in read_csv(args.csv) if r["kind"] != "reference"] if Path(args.csv).exists() else []
+        for r in new_rows:
+            r["notes"] = f"reference study; waited {waited / 60:.0f} min for other lmp runs" + \
                 ("; ran alongside them" if gave_up else "")
         write_csv(old_rows + new_rows, args.csv)
         print(f"scale: wrote {args.csv}")
@@ -879,7 +965,10 @@ def main(argv=None):
     report(rows, comm_rows, args, note, time.time() - t_start, adiv)
     for r in rows:
         r["notes"] = note
-    write_csv(rows, args.csv)
+    # the studies' rows (their own options) stay
+    kept = [r for r in read_csv(args.csv) if r["kind"] in ("sort", "setup", "reference")] \
+        if Path(args.csv).exists() and not args.dev else []
+    write_csv(rows + kept, args.csv)
     if comm_rows:
         write_csv(comm_rows, args.comm_csv)
     chart(rows, comm_rows, args.png, args.mu,
