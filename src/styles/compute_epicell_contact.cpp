@@ -82,9 +82,11 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
   const tagint *molecule = atom->molecule;
   double **cutsq = pair->cutsq;
 
-  // one entry per (owned bead, other cell it touches); summed per cell pair after a sort,
-  // so the map below gets one entry per cell pair, not one lookup per bead
-  std::vector<std::pair<std::uint64_t, double>> shares;
+  // per cell of this rank (its slot), the cells it touches, each with the length of its
+  // membrane in contact with it: a short list per cell (a cell touches a few others), so
+  // no map lookup per bead
+  const EpiCell::RingTopology::Cells &slots = ring->cells();
+  std::vector<std::vector<std::pair<tagint, double>>> touching(slots.id.size());
   std::vector<tagint> touched;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -103,20 +105,24 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
     const double ax = x[in][0] - x[i][0], ay = x[in][1] - x[i][1];
     const double bx = x[i][0] - x[ip][0], by = x[i][1] - x[ip][1];
     const double share = 0.5 * (sqrt(ax * ax + ay * ay) + sqrt(bx * bx + by * by));
-    for (const tagint other : touched)
-      shares.emplace_back(PairEpiCellContact::contact_key(molecule[i], other), share);
+    auto &mine = touching[slots.slot[i]];
+    for (const tagint other : touched) {
+      auto it = std::find_if(mine.begin(), mine.end(),
+                             [other](const std::pair<tagint, double> &p) { return p.first == other; });
+      if (it == mine.end())
+        mine.emplace_back(other, share);
+      else
+        it->second += share;
+    }
   }
-  // stable: the beads of one cell pair are summed in the order of the loop above
-  std::stable_sort(shares.begin(), shares.end(),
-                   [](const std::pair<std::uint64_t, double> &a,
-                      const std::pair<std::uint64_t, double> &b) { return a.first < b.first; });
+  // the key is symmetric: both cells' membranes in the contact add up under it
   EpiCell::PartialSums membrane;
-  for (size_t k = 0; k < shares.size();) {
-    const std::uint64_t key = shares[k].first;
-    double sum = 0.0;
-    for (; k < shares.size() && shares[k].first == key; k++) sum += shares[k].second;
-    membrane[key].assign(1, sum);
-  }
+  for (size_t c = 0; c < touching.size(); c++)
+    for (const auto &p : touching[c]) {
+      auto &v = membrane[PairEpiCellContact::contact_key(slots.id[c], p.first)];
+      if (v.empty()) v.assign(1, 0.0);
+      v[0] += p.second;
+    }
   return membrane;
 }
 
