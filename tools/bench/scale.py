@@ -621,22 +621,39 @@ def chart(rows, comm_rows, png, mu, note):
                for r in sorts if r["sort"] == setting]
         a.plot([p[0] + 0.38 for p in pts], [p[1] for p in pts], ["x", "D", "v", "^", "s"][k % 5], color="k",
                mfc="none", ms=7, ls="none", label="sort study: " +
-               ("default (bins 0.525 um)" if setting == "default" else f"atom_modify sort {setting}"))
+               ("default bins" if setting == "default" else f"sort {setting}"))
+    refs = [r for r in rows if r["kind"] == "reference"]
+    for styles, marker, name in (("epicell", "o", "the model"),
+                                 ("lammps", "s", "LAMMPS's own styles, same beads")):
+        mine = [r for r in refs if r["styles"] == styles]
+        if not mine:
+            continue
+        best = {}
+        for r in mine:
+            x = list(cells_).index(min(cells_, key=lambda c: abs(c - r["cells"])))
+            best[x] = min(best.get(x, math.inf), r["ns_per_bead_step"])
+        rounds = len({r["round"] for r in mine})
+        xs_ = sorted(best)
+        a.plot([x - 0.38 for x in xs_], [best[x] for x in xs_], marker + "--", color="k", mfc="white", ms=6,
+               lw=0.8, label=f"reference study: {name} (best of {rounds}; "
+                              f"{best[xs_[-1]] / best[xs_[0]]:.2f}x)")
     if sizes:
         ref = sizes[0]["ns_per_bead_step"]
         a.axhspan(ref * (1 - GOALS["linear"]), ref * (1 + GOALS["linear"]), color="k", alpha=0.08,
                   label="goal: within 10% of 10^3")
     a.set_xticks(xs, labels)
-    a.set_ylim(0, 1.45 * max([r["ns_per_bead_step"] for r in sizes] + [r["ns_per_bead_step"] for r in sorts]))
+    a.set_ylim(0, 1.45 * max([r["ns_per_bead_step"] for r in sizes] + [r["ns_per_bead_step"] for r in sorts]
+                             + [r["ns_per_bead_step"] for r in refs]))
     a.set_ylabel("ns per bead-step, 1 rank")
     a.set_title("Cost per bead-step, stacked by LAMMPS's timing sections")
     handles, names = a.get_legend_handles_labels()
-    first = [k for k, n in enumerate(names) if not n.startswith("sort study")]
-    later = [k for k, n in enumerate(names) if n.startswith("sort study")]
+    studies = ("sort study", "reference study")
+    first = [k for k, n in enumerate(names) if not n.startswith(studies)]
+    later = [k for k, n in enumerate(names) if n.startswith(studies)]
     a.add_artist(a.legend([handles[k] for k in first], [names[k] for k in first], fontsize=7.5, ncol=4,
                           loc="upper left"))
     if later:
-        a.legend([handles[k] for k in later], [names[k] for k in later], fontsize=7.5, ncol=2,
+        a.legend([handles[k] for k in later], [names[k] for k in later], fontsize=6.5, ncol=2,
                  loc="upper center", bbox_to_anchor=(0.5, -0.13))
 
     a = ax[0, 1]
