@@ -1,9 +1,15 @@
 #include "cells/cell_contacts.h"
 
+#include "cells/id_index.h"
+#include "cells/ring_topology.h"
 #include "styles/pair_epicell_contact.h"
 
+#include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "force.h"
+#include "neighbor.h"
+#include "pair.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +17,42 @@
 using namespace LAMMPS_NS;
 
 namespace EpiCell {
+
+namespace {
+  // The cells whose every bead is owned here, farther than the pair cutoff plus twice the skin
+  // from this subdomain's faces (slot 1 in the index). Every bead pair of such a cell is
+  // computed on this rank, between owned beads (its neighbours' beads within the cutoff
+  // lie inside the subdomain too), so its contact sums are complete here and need no
+  // reduction over ranks. One rank: every cell; a triclinic box: none (not worked out).
+  IdIndex complete_cells(LAMMPS *lmp, const char *who)
+  {
+    Atom *atom = lmp->atom;
+    RingTopology ring(lmp, who);
+    ring.update();
+    const RingTopology::Cells &slots = ring.cells();
+    const int nlocal = atom->nlocal;
+    const bool all = lmp->comm->nprocs == 1;
+    std::vector<char> complete(slots.id.size(), all || !lmp->domain->triclinic);
+    if (!all && !lmp->domain->triclinic) {
+      // the skin twice: a bead moves up to half of it between rebuilds, and the tally may be
+      // a step older than these positions
+      const double margin = lmp->force->pair->cutforce + 2.0 * lmp->neighbor->skin;
+      const double *lo = lmp->domain->sublo, *hi = lmp->domain->subhi;
+      double **x = atom->x;
+      for (int i = 0; i < nlocal; i++) {
+        const bool inside = x[i][0] - lo[0] >= margin && hi[0] - x[i][0] >= margin &&
+            x[i][1] - lo[1] >= margin && hi[1] - x[i][1] >= margin;
+        if (!inside || ring.next(i) >= nlocal || ring.prev(i) >= nlocal)
+          complete[slots.slot[i]] = 0;
+      }
+    }
+    IdIndex set(slots.id.size());
+    bool added;
+    for (size_t c = 0; c < slots.id.size(); c++)
+      if (complete[c]) set.find_or_add(slots.id[c], 1, added);
+    return set;
+  }
+}    // namespace
 
 std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pair, bigint step,
                                        const char *who, const PartialSums &extra, int nextra)
@@ -41,9 +83,16 @@ std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pa
     }
     std::copy(kv.second.begin(), kv.second.end(), v.begin() + NFIXED);
   }
+  // a pair with a cell complete here is complete here: only the others go to the owners
+  const IdIndex complete = complete_cells(lmp, who);
+  PartialSums totals, shared;
+  for (auto &kv : partials) {
+    const tagint a = static_cast<tagint>(kv.first >> 32), b = static_cast<tagint>(kv.first & 0xffffffffu);
+    (complete.find(a) == 1 || complete.find(b) == 1 ? totals : shared)[kv.first] = std::move(kv.second);
+  }
   std::vector<Combine> combine(width, Combine::sum);
   combine[RANK] = Combine::min;
-  const PartialSums totals = reduce_by_key(lmp, partials, width, combine);
+  for (auto &kv : reduce_by_key(lmp, shared, width, combine)) totals[kv.first] = std::move(kv.second);
 
   std::vector<CellContact> mine;
   for (const auto &kv : totals) {
@@ -80,7 +129,8 @@ std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
                                                                     const CellMap &cells,
                                                                     bigint step, const char *who)
 {
-  // every rank with a bead of a cell asks for its totals, so that every bead gets them
+  // every rank with a bead of a cell asks for its totals, so that every bead gets them;
+  // a cell complete here has every contact reported here (cell_contacts) and is summed here
   PartialSums partials;
   for (const auto &kv : cells) partials[kv.first].assign(2, 0.0);
   for (const auto &c : cell_contacts(lmp, pair, step, who)) {
@@ -92,8 +142,17 @@ std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
       v[1] += 1.0;
     }
   }
+  const IdIndex complete = complete_cells(lmp, who);
+  PartialSums shared;
   std::unordered_map<tagint, std::array<double, 2>> sums;
-  for (const auto &kv : reduce_by_key(lmp, partials, 2))
+  for (auto &kv : partials) {
+    const tagint id = static_cast<tagint>(kv.first);
+    if (complete.find(id) == 1)
+      sums[id] = {kv.second[0], kv.second[1]};
+    else
+      shared[kv.first] = std::move(kv.second);
+  }
+  for (const auto &kv : reduce_by_key(lmp, shared, 2))
     if (cells.count(kv.first)) sums[kv.first] = {kv.second[0], kv.second[1]};
   return sums;
 }

@@ -159,17 +159,20 @@ def read(prefix, ranks):
     return out
 
 
-def loop_counts(prefix, ranks, loop_seconds, tolerance=0.1):
+def loop_counts(prefix, ranks, loop_seconds, tolerance=0.1, spans=False):
     """Per rank, the counts of a run's time-step loop: the interval between two consecutive
     barriers whose length is closest to the loop time LAMMPS printed (LAMMPS also puts
     barriers after the loop, at its clean-up). Returns a list of dicts (p2p_bytes, p2p_msgs,
-    coll_bytes, coll_calls, seconds); raises when no interval is within tolerance."""
+    coll_bytes, coll_calls, seconds); raises when no interval is within tolerance. With
+    spans, the interval may span barriers inside the loop (the closest span of any two)."""
     result = []
     for rows in read(prefix, ranks):
         barriers = [r for r in rows if r[0] == "barrier"]
         if len(barriers) < 2:
             raise RuntimeError(f"mpi_bytes: {prefix}: fewer than two barriers recorded")
-        pairs = list(zip(barriers[:-1], barriers[1:]))
+        # spans: any two barriers, for a loop with barriers of its own (a division's)
+        pairs = [(a, b) for k, a in enumerate(barriers) for b in barriers[k + 1:]] if spans \
+            else list(zip(barriers[:-1], barriers[1:]))
         a, b = min(pairs, key=lambda ab: abs(ab[1][1] - ab[0][1] - loop_seconds))
         seconds = b[1] - a[1]
         if abs(seconds - loop_seconds) > tolerance * loop_seconds + 0.02:

@@ -592,6 +592,57 @@ def comm_run(lmp, plugin, params, data, rep, mu, steps, ranks, where, name, lib)
     return r, counts, "x".join(grid.groups()[:2]), wall
 
 
+def division_comm_study(lmp, plugin, params, data, mu, sizes, adiv, ranks, steps, work, lib):
+    """The bytes a division check sends, by difference (one LAMMPS run of steps[size] steps per
+    variant, the PMPI
+    counts of its time-step loop, per rank): `ordinary` steps only; `check`, one check in the
+    run where no cell divides (the per-cell reductions); `divide`, one check at the lowered
+    Adiv (about 1% of the cells divide: the reductions, the rendezvous that cuts the mothers
+    and the neighbour-list rebuild it forces); `rebuild`, a rebuild on every step (LAMMPS's
+    exchange and borders, per rebuild). The rendezvous is divide - check - one rebuild."""
+    rows = []
+    for size in sizes:
+        rep = SIZES[size]
+        nsteps = steps[size]
+        one = nsteps // 2 + 1    # the one check step of the run
+        variants = {
+            "ordinary": header(plugin, params, data, rep, mu, 10 ** 9),
+            "check": header(plugin, params, data, rep, mu, one),
+            "divide": header(plugin, params, data, rep, mu, one, adiv),
+            "rebuild": header(plugin, params, data, rep, mu, 10 ** 9).replace(
+                "neigh_modify every 1 delay 0 check yes", "neigh_modify every 1 delay 0 check no"),
+        }
+        got = {}
+        for name, head in variants.items():
+            where = Path(work) / f"dcomm-{size}-{name}"
+            where.mkdir(parents=True)
+            script = head + f"thermo_style custom step atoms f_div[3] cpu\nthermo {nsteps}\nrun {nsteps}\n"
+            text, wall, _ = lammps(lmp, script, ranks, where, "dcomm", preload=lib, rss=False)
+            r = parse_runs(text)[-1]
+            counts = mpi_bytes.loop_counts(str(where / "dcomm.mpi"), ranks, r["loop"], spans=True)
+            got[name] = {"bytes": [c["p2p_bytes"] + c["coll_bytes"] for c in counts],
+                         "divisions": int(r["thermo"]["f_div[3]"][-1]), "atoms": r["atoms"],
+                         "nghost": r.get("Nghost_ave", float("nan"))}
+            shutil.rmtree(where)
+        mean = {k: statistics.mean(v["bytes"]) for k, v in got.items()}
+        per_rebuild = (mean["rebuild"] - mean["ordinary"]) / nsteps
+        reductions = mean["check"] - mean["ordinary"]
+        rendezvous = mean["divide"] - mean["check"] - per_rebuild
+        ndiv = got["divide"]["divisions"]
+        row = {"kind": "division_comm", "cells": got["ordinary"]["atoms"] // N_BEADS,
+               "beads": got["ordinary"]["atoms"], "ranks": ranks, "steps": nsteps, "divisions": ndiv,
+               "check_bytes_per_rank": reductions, "rebuild_bytes_per_rank": per_rebuild,
+               "rendezvous_bytes_per_rank": rendezvous,
+               "rendezvous_bytes_per_division": rendezvous * ranks / ndiv if ndiv else float("nan"),
+               "nghost_ave": got["ordinary"]["nghost"]}
+        rows.append(row)
+        print(f"scale: division comm {row['cells']:>7,} cells {ranks} ranks: the check's reductions "
+              f"{reductions / 1e3:.1f} kB per rank, a rebuild {per_rebuild / 1e3:.1f} kB, the rendezvous of "
+              f"{ndiv} divisions {rendezvous / 1e3:.1f} kB per rank ({row['rendezvous_bytes_per_division'] / 1e3:.1f} "
+              f"kB per division, sent and returned)", flush=True)
+    return rows
+
+
 # ---------------------------------------------------------------------------------------
 # chart
 
@@ -789,6 +840,9 @@ def main(argv=None):
                     help="only time ordinary steps at --sizes for the model and for LAMMPS's own styles on "
                          "the same beads, ROUNDS interleaved rounds (default 2), replacing the "
                          "kind=reference rows of --csv")
+    ap.add_argument("--division-comm", action="store_true",
+                    help="only measure the bytes of a division check (reductions, rendezvous, rebuild) at "
+                         "--sizes on --comm-ranks[-1] ranks, replacing the kind=division_comm rows of --csv")
     ap.add_argument("--sort-study", nargs="*", metavar="SETTING",
                     help="only time ordinary steps at --sizes under each `atom_modify sort` SETTING "
                          "('default' or e.g. '1000 8.5'), replacing the kind=sort rows of --csv")
@@ -832,6 +886,18 @@ def main(argv=None):
         for r in new_rows:
             r["notes"] = f"setup study; waited {waited / 60:.0f} min for other lmp runs" + \
                 ("; ran alongside them" if gave_up else "")
+        write_csv(old_rows + new_rows, args.csv)
+        print(f"scale: wrote {args.csv}")
+        return
+    if args.division_comm:
+        work = Path(tempfile.mkdtemp(prefix="scale-dcomm-", dir="/tmp"))
+        new_rows = division_comm_study(lmp, plugin, params, data, args.mu, args.sizes, adiv,
+                                       args.comm_ranks[-1], {k: args.comm_steps[i] for i, k in enumerate(SIZES)},
+                                       work, mpi_bytes.build(CACHE))
+        shutil.rmtree(work, ignore_errors=True)
+        old_rows = [r for r in read_csv(args.csv) if r["kind"] != "division_comm"] if Path(args.csv).exists() else []
+        for r in new_rows:
+            r["notes"] = "division comm study (bytes: no timing)"
         write_csv(old_rows + new_rows, args.csv)
         print(f"scale: wrote {args.csv}")
         return
@@ -983,7 +1049,7 @@ def main(argv=None):
     for r in rows:
         r["notes"] = note
     # the studies' rows (their own options) stay
-    kept = [r for r in read_csv(args.csv) if r["kind"] in ("sort", "setup", "reference")] \
+    kept = [r for r in read_csv(args.csv) if r["kind"] in ("sort", "setup", "reference", "division_comm")] \
         if Path(args.csv).exists() and not args.dev else []
     write_csv(rows + kept, args.csv)
     if comm_rows:
