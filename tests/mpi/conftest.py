@@ -28,16 +28,16 @@ POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
                                  Path(__file__).resolve().parents[2] / "potentials"))
 
 
-def grid_tissue(folder):
-    """A 3 x 3 grid of cells, stiff and soft alternating, with rest gaps of 0.3 um (inside
+def grid_tissue(folder, n=3):
+    """An n x n grid of cells, stiff and soft alternating, with rest gaps of 0.3 um (inside
     the adhesion range) in a periodic box; shifted so that rows and columns of cells
     straddle the box edges. Returns the data file."""
     spacing = 2 * 4.0 + 0.3
-    grid = np.arange(3) * spacing + 1.0
+    grid = np.arange(n) * spacing + 1.0
     centres = np.array([(x, y) for x in grid for y in grid])
-    types = np.array([cells.STIFF if k % 2 == 0 else cells.SOFT for k in range(9)])
+    types = np.array([cells.STIFF if k % 2 == 0 else cells.SOFT for k in range(n * n)])
     path = Path(folder) / "tissue.data"
-    lammpsio.write_data(path, centres, types, box=(0.0, 3 * spacing, 0.0, 3 * spacing), wrap=True)
+    lammpsio.write_data(path, centres, types, box=(0.0, n * spacing, 0.0, n * spacing), wrap=True)
     return path
 
 

@@ -60,16 +60,16 @@ def outputs(folder):
     }
 
 
-def check_once_and_consistent(out):
+def check_once_and_consistent(out, ncells=NCELLS):
     """Each cell and cell pair reported once; the per-cell contact columns agree with
     the pair rows; every bead carries its cell's row."""
     for cell_rows, pair_rows, bond_rows, beads in zip(out["cells"], out["contacts"],
                                                       out["bonds"], out["beads"]):
-        assert sorted(cell_rows[:, CELL["id"]]) == list(range(1, NCELLS + 1))
+        assert sorted(cell_rows[:, CELL["id"]]) == list(range(1, ncells + 1))
         a, b = pair_rows[:, CONTACT["a"]], pair_rows[:, CONTACT["b"]]
         assert np.all(a < b)
         assert len(set(zip(a, b))) == len(a), "a cell pair reported twice"
-        assert len(a) >= 2 * NCELLS, "every cell touches its four neighbours"
+        assert len(a) >= 2 * ncells, "every cell touches its four neighbours"
         for row in cell_rows:
             mine = (a == row[CELL["id"]]) | (b == row[CELL["id"]])
             assert row[CELL["contacts"]] == mine.sum()
@@ -80,8 +80,8 @@ def check_once_and_consistent(out):
         np.testing.assert_allclose(pair_rows[:, CONTACT["fmag"]],
                                    np.hypot(pair_rows[:, CONTACT["fx"]], pair_rows[:, CONTACT["fy"]]),
                                    rtol=1e-12)
-        assert len(bond_rows) == NCELLS * BEADS
-        assert len(np.unique(bond_rows[:, 0])) == NCELLS * BEADS, "a bond reported twice"
+        assert len(bond_rows) == ncells * BEADS
+        assert len(np.unique(bond_rows[:, 0])) == ncells * BEADS, "a bond reported twice"
         # beads: id mol proc x y xu yu c_cell[1..18] c_strain
         by_cell = {int(r[CELL["id"]]): r for r in cell_rows}
         per_bead = beads[:, 7:7 + len(CELL)]
@@ -126,3 +126,36 @@ def test_rows_match_between_one_and_four_ranks(run_lammps, tissue):
     cells_end = ref["cells"][-1]
     assert np.all(cells_end[:, CELL["area"]] > 40.0)
     assert np.all(cells_end[:, CELL["alive"]] == 1)
+
+
+def test_cells_inside_a_rank_are_summed_there_as_on_one_rank(run_lammps, tmp_path_factory):
+    """A 6 x 6 grid on a 2 x 2 grid of ranks: the middle cell of each rank's 3 x 3 block
+    lies wholly on that rank, far from its faces, so its contact sums skip the reduction
+    over ranks (cell_contacts: complete cells). Rows as on one rank."""
+    tissue6 = grid_tissue(tmp_path_factory.mktemp("tissue6"), 6)
+    runs = {"np1": outputs(run_lammps(script(tissue6, "on"), 1, "g6np1")),
+            "np4": outputs(run_lammps(script(tissue6, "on"), 4, "g6np4"))}
+    for out in runs.values():
+        check_once_and_consistent(out, 36)
+    # the principal-axis angle of a nearly round ring is ill-conditioned (sums taken in
+    # another order move it by up to 1e-8 of its range): compared apart, loosely
+    for out in runs.values():
+        out["angles"] = [c[:, CELL["angle"]] for c in out["cells"]]
+        out["cells"] = [np.delete(c, CELL["angle"], axis=1) for c in out["cells"]]
+        out["beads"] = [np.delete(b, 7 + CELL["angle"], axis=1) for b in out["beads"]]
+    compare(runs["np1"], runs["np4"], "6x6 np4")
+    for a, b in zip(runs["np1"]["angles"], runs["np4"]["angles"]):
+        np.testing.assert_allclose(b, a, atol=1e-6)
+    beads = runs["np4"]["beads"][-1]
+    mol, proc, x, y = beads[:, 1], beads[:, 2], beads[:, 3], beads[:, 4]
+    half = 3 * (2 * 4.0 + 0.3)
+    inside = 0
+    for m in range(1, 37):
+        mine = mol == m
+        if len(np.unique(proc[mine])) != 1:
+            continue
+        # distance of its beads from the subdomain faces (the box is [0, 2 half]^2)
+        fx, fy = np.mod(x[mine], half), np.mod(y[mine], half)
+        if min(fx.min(), half - fx.max(), fy.min(), half - fy.max()) > 0.75 + 2 * 0.3:
+            inside += 1
+    assert inside >= 4, "one cell inside each rank's subdomain"
