@@ -87,12 +87,15 @@ std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pa
   const IdIndex complete = complete_cells(lmp, who);
   PartialSums totals, shared;
   for (auto &kv : partials) {
-    const tagint a = static_cast<tagint>(kv.first >> 32), b = static_cast<tagint>(kv.first & 0xffffffffu);
-    (complete.find(a) == 1 || complete.find(b) == 1 ? totals : shared)[kv.first] = std::move(kv.second);
+    const tagint a = static_cast<tagint>(kv.first >> 32),
+                 b = static_cast<tagint>(kv.first & 0xffffffffu);
+    (complete.find(a) == 1 || complete.find(b) == 1 ? totals : shared)[kv.first] =
+        std::move(kv.second);
   }
   std::vector<Combine> combine(width, Combine::sum);
   combine[RANK] = Combine::min;
-  for (auto &kv : reduce_by_key(lmp, shared, width, combine)) totals[kv.first] = std::move(kv.second);
+  for (auto &kv : reduce_by_key(lmp, shared, width, combine))
+    totals[kv.first] = std::move(kv.second);
 
   std::vector<CellContact> mine;
   for (const auto &kv : totals) {

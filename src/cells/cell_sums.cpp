@@ -3,6 +3,7 @@
 #include "cells/cell_reduce.h"
 #include "cells/epicell_error.h"
 #include "cells/ring_topology.h"
+#include "cells/unwrap.h"
 
 #include "atom.h"
 #include "bond.h"
@@ -101,13 +102,8 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
     };
     if (elsewhere(in) || elsewhere(ip)) split[slot] = 1;
 
-    // Domain::unmap, inlined
-    const imageint img = image[i];
-    const int xbox = (img & IMGMASK) - IMGMAX;
-    const int ybox = (img >> IMGBITS & IMGMASK) - IMGMAX;
-    const int zbox = (img >> IMG2BITS) - IMGMAX;
-    const double xu0 = x[i][0] + h[0] * xbox + h[5] * ybox + h[4] * zbox;
-    const double xu1 = x[i][1] + h[1] * ybox + h[3] * zbox;
+    double xu0, xu1;
+    unwrapped_xy(x[i], image[i], h, xu0, xu1);
     const double dx = x[in][0] - x[i][0], dy = x[in][1] - x[i][1];
     Ring::AreaIntegrals edge;
     edge.add_edge({xu0, xu1}, {xu0 + dx, xu1 + dy});

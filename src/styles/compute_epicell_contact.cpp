@@ -107,8 +107,9 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
     const double share = 0.5 * (sqrt(ax * ax + ay * ay) + sqrt(bx * bx + by * by));
     auto &mine = touching[slots.slot[i]];
     for (const tagint other : touched) {
-      auto it = std::find_if(mine.begin(), mine.end(),
-                             [other](const std::pair<tagint, double> &p) { return p.first == other; });
+      auto it = std::find_if(mine.begin(), mine.end(), [other](const std::pair<tagint, double> &p) {
+        return p.first == other;
+      });
       if (it == mine.end())
         mine.emplace_back(other, share);
       else

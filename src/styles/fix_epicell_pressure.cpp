@@ -4,6 +4,7 @@
 #include "cells/epicell_error.h"
 #include "cells/epicell_params.h"
 #include "cells/ring_topology.h"
+#include "cells/unwrap.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -115,8 +116,7 @@ void FixEpiCellPressure::parse_keywords(int narg, char **arg)
                                                           : value("Pmax", pmax[t]);
               parse_type(t, t, p, p, 0.0);
             } else {
-              parse_type(t, t, value("P0", p0[t]), value("Pmax", pmax[t]),
-                         value("rate", rate[t]));
+              parse_type(t, t, value("P0", p0[t]), value("Pmax", pmax[t]), value("rate", rate[t]));
             }
           });
       any = true;
@@ -334,18 +334,14 @@ void FixEpiCellPressure::local_area_energy(double &area, double &energy)
   double **x = atom->x;
   int *mask = atom->mask;
   imageint *image = atom->image;
-  // unwrapping inlined (Domain::unmap is an out-of-line call per bead), sums in locals
+  // unwrapping inlined (cells/unwrap.h), sums in locals
   const double *h = domain->h;
   area = energy = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const int in = ring->next(i);
-    const imageint img = image[i];
-    const int xbox = (img & IMGMASK) - IMGMAX;
-    const int ybox = (img >> IMGBITS & IMGMASK) - IMGMAX;
-    const int zbox = (img >> IMG2BITS) - IMGMAX;
-    const double xu0 = x[i][0] + h[0] * xbox + h[5] * ybox + h[4] * zbox;
-    const double xu1 = x[i][1] + h[1] * ybox + h[3] * zbox;
+    double xu0, xu1;
+    EpiCell::unwrapped_xy(x[i], image[i], h, xu0, xu1);
     const double share = 0.5 * (xu0 * (x[in][1] - x[i][1]) - xu1 * (x[in][0] - x[i][0]));
     area += share;
     energy -= state[i][PRESSURE] * share;

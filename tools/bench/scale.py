@@ -235,19 +235,24 @@ def params_values(params):
     return {t: [vals[(t, k)] for k in ("Adiv", "Adeath", "Pdeath", "dwell")] for t in ("stiff", "soft")}
 
 
-def header(plugin, params, data, rep, mu, every, adiv=None, extra=""):
-    """The scene's settings (examples/common/tissue.lmp) on a replicated periodic tissue."""
-    vel = "comm_modify vel yes cutoff 2.0" if mu > 0 else "comm_modify cutoff 2.0"
+def tissue_box(data, rep):
+    """The periodic 2D box of the base tissue, replicated rep[0] x rep[1] times."""
     rep_line = f"replicate {rep[0]} {rep[1]} 1" if tuple(rep) != (1, 1) else ""
-    return f"""plugin load {plugin}
-units micro
+    return f"""units micro
 dimension 2
 boundary p p p
 atom_style bond
 atom_modify map array
 read_data {data} extra/bond/per/atom 2 extra/special/per/atom 6
 {rep_line}
-special_bonds lj 0.0 0.0 0.0
+special_bonds lj 0.0 0.0 0.0"""
+
+
+def header(plugin, params, data, rep, mu, every, adiv=None, extra=""):
+    """The scene's settings (examples/common/tissue.lmp) on a replicated periodic tissue."""
+    vel = "comm_modify vel yes cutoff 2.0" if mu > 0 else "comm_modify cutoff 2.0"
+    return f"""plugin load {plugin}
+{tissue_box(data, rep)}
 bond_style epicell/membrane
 bond_coeff * file {params} stiff soft
 pair_style epicell/contact self yes
@@ -413,6 +418,22 @@ run {w}
     return row, text
 
 
+def ordinary_row(kind, a, peaks, wall, **more):
+    """A CSV row for a run of ordinary steps on 1 rank (parse_runs' `a`)."""
+    return {"kind": kind, **more, "cells": a["atoms"] // N_BEADS, "beads": a["atoms"], "ranks": 1,
+            "steps": a["steps"], "loop_s": a["loop"],
+            "ns_per_bead_step": 1e9 * a["loop"] / (a["atoms"] * a["steps"]),
+            **{f"{k}_pct": 100.0 * a[k] / a["loop"] for k in SECTIONS},
+            "rss_MB": max(peaks), "wall_s": wall, "other_lmp": len(others_running()),
+            "load1": round(os.getloadavg()[0], 2)}
+
+
+def ordinary_text(row):
+    per = {k: row["ns_per_bead_step"] * row[f"{k}_pct"] / 100 for k in SECTIONS}
+    return (f"{row['cells']:>7,} cells {row['ns_per_bead_step']:6.1f} ns/bead-step ("
+            + ", ".join(f"{k} {v:.1f}" for k, v in per.items()) + f") [load {row['load1']}]")
+
+
 def sort_study(lmp, plugin, params, data, mu, sizes, steps, settings, work):
     """Ordinary steps only (1 rank), one run per atom_modify sort setting: what the spatial
     sort of the atoms does to the cost per bead-step at each size."""
@@ -427,16 +448,9 @@ def sort_study(lmp, plugin, params, data, mu, sizes, steps, settings, work):
             text, wall, peaks = lammps(lmp, script, 1, where, "sort")
             a = parse_runs(text)[-1]
             shutil.rmtree(where)
-            row = {"kind": "sort", "cells": a["atoms"] // N_BEADS, "beads": a["atoms"], "ranks": 1,
-                   "steps": a["steps"], "loop_s": a["loop"], "sort": setting,
-                   "ns_per_bead_step": 1e9 * a["loop"] / (a["atoms"] * a["steps"]),
-                   **{f"{k}_pct": 100.0 * a[k] / a["loop"] for k in SECTIONS},
-                   "rss_MB": max(peaks), "wall_s": wall, "other_lmp": len(others_running()),
-                   "load1": round(os.getloadavg()[0], 2)}
+            row = ordinary_row("sort", a, peaks, wall, sort=setting)
             rows.append(row)
-            per = {k: row["ns_per_bead_step"] * row[f"{k}_pct"] / 100 for k in SECTIONS}
-            print(f"scale: sort {setting:>10}: {row['cells']:>7,} cells {row['ns_per_bead_step']:6.1f} ns/bead-step ("
-                  + ", ".join(f"{k} {v:.1f}" for k, v in per.items()) + f") [load {row['load1']}]", flush=True)
+            print(f"scale: sort {setting:>10}: {ordinary_text(row)}", flush=True)
     return rows
 
 
@@ -444,15 +458,7 @@ def lammps_header(data, rep):
     """The same beads, bonds and box with LAMMPS's own styles only (bond harmonic, pair
     soft at the adhesion range, fix nve + viscous + enforce2d, no pressure, no division):
     the reference for how the cost per bead-step of this machine grows with the size."""
-    rep_line = f"replicate {rep[0]} {rep[1]} 1" if tuple(rep) != (1, 1) else ""
-    return f"""units micro
-dimension 2
-boundary p p p
-atom_style bond
-atom_modify map array
-read_data {data} extra/bond/per/atom 2 extra/special/per/atom 6
-{rep_line}
-special_bonds lj 0.0 0.0 0.0
+    return f"""{tissue_box(data, rep)}
 mass * {1000.0 / N_BEADS}
 bond_style harmonic
 bond_coeff * 2000.0 {2 * R0 * math.sin(math.pi / N_BEADS)}
@@ -486,18 +492,10 @@ def reference_study(lmp, plugin, params, data, mu, sizes, steps, rounds, work):
                 text, wall, peaks = lammps(lmp, script, 1, where, "ref")
                 a = parse_runs(text)[-1]
                 shutil.rmtree(where)
-                row = {"kind": "reference", "styles": styles, "round": rnd, "cells": a["atoms"] // N_BEADS,
-                       "beads": a["atoms"], "ranks": 1, "steps": a["steps"], "loop_s": a["loop"],
-                       "neigh_builds": a["builds"],
-                       "ns_per_bead_step": 1e9 * a["loop"] / (a["atoms"] * a["steps"]),
-                       **{f"{k}_pct": 100.0 * a[k] / a["loop"] for k in SECTIONS},
-                       "rss_MB": max(peaks), "wall_s": wall, "other_lmp": len(others_running()),
-                       "load1": round(os.getloadavg()[0], 2)}
+                row = ordinary_row("reference", a, peaks, wall, styles=styles, round=rnd,
+                                   neigh_builds=a["builds"])
                 rows.append(row)
-                per = {k: row["ns_per_bead_step"] * row[f"{k}_pct"] / 100 for k in SECTIONS}
-                print(f"scale: reference {styles:>7} round {rnd}: {row['cells']:>7,} cells "
-                      f"{row['ns_per_bead_step']:6.1f} ns/bead-step (" + ", ".join(f"{k} {v:.1f}" for k, v in per.items())
-                      + f") [load {row['load1']}]", flush=True)
+                print(f"scale: reference {styles:>7} round {rnd}: {ordinary_text(row)}", flush=True)
     for styles in ("epicell", "lammps"):
         best = {size: min(r["ns_per_bead_step"] for r in rows if r["styles"] == styles and
                           r["cells"] == SIZES[size][0] * SIZES[size][1] * LATTICE[0] * LATTICE[1])
@@ -882,12 +880,7 @@ def main(argv=None):
         work = Path(tempfile.mkdtemp(prefix="scale-setup-", dir="/tmp"))
         new_rows = setup_study(lmp, plugin, params, data, args.mu, args.sizes, work)
         shutil.rmtree(work, ignore_errors=True)
-        old_rows = [r for r in read_csv(args.csv) if r["kind"] != "setup"] if Path(args.csv).exists() else []
-        for r in new_rows:
-            r["notes"] = f"setup study; waited {waited / 60:.0f} min for other lmp runs" + \
-                ("; ran alongside them" if gave_up else "")
-        write_csv(old_rows + new_rows, args.csv)
-        print(f"scale: wrote {args.csv}")
+        replace_rows(args.csv, "setup", new_rows, study_note("setup study", waited, gave_up))
         return
     if args.division_comm:
         work = Path(tempfile.mkdtemp(prefix="scale-dcomm-", dir="/tmp"))
@@ -895,11 +888,7 @@ def main(argv=None):
                                        args.comm_ranks[-1], {k: args.comm_steps[i] for i, k in enumerate(SIZES)},
                                        work, mpi_bytes.build(CACHE))
         shutil.rmtree(work, ignore_errors=True)
-        old_rows = [r for r in read_csv(args.csv) if r["kind"] != "division_comm"] if Path(args.csv).exists() else []
-        for r in new_rows:
-            r["notes"] = "division comm study (bytes: no timing)"
-        write_csv(old_rows + new_rows, args.csv)
-        print(f"scale: wrote {args.csv}")
+        replace_rows(args.csv, "division_comm", new_rows, "division comm study (bytes: no timing)")
         return
     if args.reference_study is not None:
         waited, gave_up = wait_for_idle(args.wait)
@@ -908,12 +897,7 @@ def main(argv=None):
         new_rows = reference_study(lmp, plugin, params, data, args.mu, args.sizes, steps,
                                    args.reference_study, work)
         shutil.rmtree(work, ignore_errors=True)
-        old_rows = [r for r in read_csv(args.csv) if r["kind"] != "reference"] if Path(args.csv).exists() else []
-        for r in new_rows:
-            r["notes"] = f"reference study; waited {waited / 60:.0f} min for other lmp runs" + \
-                ("; ran alongside them" if gave_up else "")
-        write_csv(old_rows + new_rows, args.csv)
-        print(f"scale: wrote {args.csv}")
+        replace_rows(args.csv, "reference", new_rows, study_note("reference study", waited, gave_up))
         return
     if args.sort_study is not None:
         settings = args.sort_study or ["default", "1000 8.5", "0 0"]
@@ -922,12 +906,7 @@ def main(argv=None):
         steps = {k: args.steps[i] for i, k in enumerate(SIZES)}
         new_rows = sort_study(lmp, plugin, params, data, args.mu, args.sizes, steps, settings, work)
         shutil.rmtree(work, ignore_errors=True)
-        old_rows = [r for r in read_csv(args.csv) if r["kind"] != "sort"] if Path(args.csv).exists() else []
-        for r in new_rows:
-            r["notes"] = f"sort study; waited {waited / 60:.0f} min for other lmp runs" + \
-                ("; ran alongside them" if gave_up else "")
-        write_csv(old_rows + new_rows, args.csv)
-        print(f"scale: wrote {args.csv}")
+        replace_rows(args.csv, "sort", new_rows, study_note("sort study", waited, gave_up))
         return
     waited, gave_up = wait_for_idle(args.wait)
     note = (f"waited {waited / 60:.0f} min for other lmp runs" + ("; gave up and ran alongside them" if gave_up
@@ -1054,9 +1033,23 @@ def main(argv=None):
     write_csv(rows + kept, args.csv)
     if comm_rows:
         write_csv(comm_rows, args.comm_csv)
-    chart(rows, comm_rows, args.png, args.mu,
+    chart(rows + kept, comm_rows, args.png, args.mu,
           f"{note}; other work (compiles, tests) may have run alongside; 2 cores, ranks > 2 oversubscribed")
     print(f"scale: wrote {args.csv}, {args.comm_csv}, {args.png}; total {(time.time() - t_start) / 60:.1f} min")
+
+
+def study_note(what, waited, gave_up):
+    return f"{what}; waited {waited / 60:.0f} min for other lmp runs" + ("; ran alongside them" if gave_up else "")
+
+
+def replace_rows(path, kind, new_rows, note):
+    """Writes `new_rows` into the CSV at `path` in place of its rows of `kind` (a study's),
+    each noted with `note`."""
+    old_rows = [r for r in read_csv(path) if r["kind"] != kind] if Path(path).exists() else []
+    for r in new_rows:
+        r["notes"] = note
+    write_csv(old_rows + new_rows, path)
+    print(f"scale: wrote {path}")
 
 
 def write_csv(rows, path):
