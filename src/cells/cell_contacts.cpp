@@ -150,9 +150,9 @@ std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
   std::unordered_map<tagint, std::array<double, 2>> sums;
   for (auto &kv : partials) {
     const tagint id = static_cast<tagint>(kv.first);
-    if (complete.find(id) == 1)
-      sums[id] = {kv.second[0], kv.second[1]};
-    else
+    if (complete.find(id) == 1) {
+      if (cells.count(id)) sums[id] = {kv.second[0], kv.second[1]};
+    } else
       shared[kv.first] = std::move(kv.second);
   }
   for (const auto &kv : reduce_by_key(lmp, shared, 2))
