@@ -130,9 +130,14 @@ file(GLOB EPICELL_STYLE_SOURCES CONFIGURE_DEPENDS src/styles/*.cpp src/cells/*.c
 add_library(epicell2dplugin MODULE src/plugin/epicell2d_plugin.cpp ${EPICELL_STYLE_SOURCES})
 target_include_directories(epicell2dplugin PRIVATE src)
 target_link_libraries(epicell2dplugin PRIVATE epicell_core lammps_headers)
+target_compile_options(epicell2dplugin PRIVATE ${EPICELL_WARNINGS})
 # Calls between the plugin's own functions stay direct and may be inlined (a shared
 # object otherwise calls its own exported functions through the PLT, in every bead loop)
-target_compile_options(epicell2dplugin PRIVATE ${EPICELL_WARNINGS} -fno-semantic-interposition)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-fno-semantic-interposition EPICELL_HAVE_NO_SEMANTIC_INTERPOSITION)
+if(EPICELL_HAVE_NO_SEMANTIC_INTERPOSITION)
+  target_compile_options(epicell2dplugin PRIVATE -fno-semantic-interposition)
+endif()
 
 # The /omp styles (src/omp) build on LAMMPS's OPENMP package: its headers, and at load time
 # its classes in the LAMMPS library. Off for a LAMMPS built without OPENMP (the plugin would
