@@ -52,71 +52,78 @@ namespace {
       if (complete[c]) set.find_or_add(slots.id[c], 1, added);
     return set;
   }
+
+  // cell_contacts, with the cells complete on this rank given (complete_cells)
+  std::vector<CellContact> contacts_of(LAMMPS *lmp, const PairEpiCellContact &pair, bigint step,
+                                       const char *who, const PartialSums &extra, int nextra,
+                                       const IdIndex &complete)
+  {
+    enum { FCX, FCY, FFX, FFY, NCONTACT, RANK, NFIXED };
+    const int width = NFIXED + nextra;
+    const double me = lmp->comm->me;
+
+    // A bead pair is tallied on one rank only, but the bead pairs of one cell pair spread
+    // over every rank that computed one of them; each such rank gets the totals back.
+    // The lowest of those ranks (a min-reduced column) is the one that reports the pair.
+    PartialSums partials;
+    for (const auto &kv : pair.contact_tally(step, who)) {
+      auto &v = partials[kv.first];
+      v.assign(width, 0.0);
+      v[FCX] = kv.second.fc[0];
+      v[FCY] = kv.second.fc[1];
+      v[FFX] = kv.second.ff[0];
+      v[FFY] = kv.second.ff[1];
+      v[NCONTACT] = kv.second.contacts;
+      v[RANK] = me;
+    }
+    for (const auto &kv : extra) {
+      auto &v = partials[kv.first];
+      if (v.empty()) {
+        v.assign(width, 0.0);
+        v[RANK] = me;
+      }
+      std::copy(kv.second.begin(), kv.second.end(), v.begin() + NFIXED);
+    }
+    // a pair with a cell complete here is complete here: only the others go to the owners
+    PartialSums totals, shared;
+    for (auto &kv : partials) {
+      const tagint a = static_cast<tagint>(kv.first >> 32),
+                   b = static_cast<tagint>(kv.first & 0xffffffffu);
+      (complete.find(a) == 1 || complete.find(b) == 1 ? totals : shared)[kv.first] =
+          std::move(kv.second);
+    }
+    std::vector<Combine> combine(width, Combine::sum);
+    combine[RANK] = Combine::min;
+    for (auto &kv : reduce_by_key(lmp, shared, width, combine))
+      totals[kv.first] = std::move(kv.second);
+
+    std::vector<CellContact> mine;
+    for (const auto &kv : totals) {
+      const auto &v = kv.second;
+      if (v[RANK] != me || v[NCONTACT] == 0.0) continue;
+      CellContact c;
+      // the inverse of PairEpiCellContact::contact_key
+      c.a = static_cast<tagint>(kv.first >> 32);
+      c.b = static_cast<tagint>(kv.first & 0xffffffffu);
+      c.fc[0] = v[FCX];
+      c.fc[1] = v[FCY];
+      c.ff[0] = v[FFX];
+      c.ff[1] = v[FFY];
+      c.contacts = v[NCONTACT];
+      c.extra.assign(v.begin() + NFIXED, v.end());
+      mine.push_back(std::move(c));
+    }
+    std::sort(mine.begin(), mine.end(), [](const CellContact &p, const CellContact &q) {
+      return p.a < q.a || (p.a == q.a && p.b < q.b);
+    });
+    return mine;
+  }
 }    // namespace
 
 std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pair, bigint step,
                                        const char *who, const PartialSums &extra, int nextra)
 {
-  enum { FCX, FCY, FFX, FFY, NCONTACT, RANK, NFIXED };
-  const int width = NFIXED + nextra;
-  const double me = lmp->comm->me;
-
-  // A bead pair is tallied on one rank only, but the bead pairs of one cell pair spread
-  // over every rank that computed one of them; each such rank gets the totals back.
-  // The lowest of those ranks (a min-reduced column) is the one that reports the pair.
-  PartialSums partials;
-  for (const auto &kv : pair.contact_tally(step, who)) {
-    auto &v = partials[kv.first];
-    v.assign(width, 0.0);
-    v[FCX] = kv.second.fc[0];
-    v[FCY] = kv.second.fc[1];
-    v[FFX] = kv.second.ff[0];
-    v[FFY] = kv.second.ff[1];
-    v[NCONTACT] = kv.second.contacts;
-    v[RANK] = me;
-  }
-  for (const auto &kv : extra) {
-    auto &v = partials[kv.first];
-    if (v.empty()) {
-      v.assign(width, 0.0);
-      v[RANK] = me;
-    }
-    std::copy(kv.second.begin(), kv.second.end(), v.begin() + NFIXED);
-  }
-  // a pair with a cell complete here is complete here: only the others go to the owners
-  const IdIndex complete = complete_cells(lmp, who);
-  PartialSums totals, shared;
-  for (auto &kv : partials) {
-    const tagint a = static_cast<tagint>(kv.first >> 32),
-                 b = static_cast<tagint>(kv.first & 0xffffffffu);
-    (complete.find(a) == 1 || complete.find(b) == 1 ? totals : shared)[kv.first] =
-        std::move(kv.second);
-  }
-  std::vector<Combine> combine(width, Combine::sum);
-  combine[RANK] = Combine::min;
-  for (auto &kv : reduce_by_key(lmp, shared, width, combine))
-    totals[kv.first] = std::move(kv.second);
-
-  std::vector<CellContact> mine;
-  for (const auto &kv : totals) {
-    const auto &v = kv.second;
-    if (v[RANK] != me || v[NCONTACT] == 0.0) continue;
-    CellContact c;
-    // the inverse of PairEpiCellContact::contact_key
-    c.a = static_cast<tagint>(kv.first >> 32);
-    c.b = static_cast<tagint>(kv.first & 0xffffffffu);
-    c.fc[0] = v[FCX];
-    c.fc[1] = v[FCY];
-    c.ff[0] = v[FFX];
-    c.ff[1] = v[FFY];
-    c.contacts = v[NCONTACT];
-    c.extra.assign(v.begin() + NFIXED, v.end());
-    mine.push_back(std::move(c));
-  }
-  std::sort(mine.begin(), mine.end(), [](const CellContact &p, const CellContact &q) {
-    return p.a < q.a || (p.a == q.a && p.b < q.b);
-  });
-  return mine;
+  return contacts_of(lmp, pair, step, who, extra, nextra, complete_cells(lmp, who));
 }
 
 PairEpiCellContact *find_contact_pair(LAMMPS *lmp)
@@ -134,9 +141,10 @@ std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
 {
   // every rank with a bead of a cell asks for its totals, so that every bead gets them;
   // a cell complete here has every contact reported here (cell_contacts) and is summed here
+  const IdIndex complete = complete_cells(lmp, who);
   PartialSums partials;
   for (const auto &kv : cells) partials[kv.first].assign(2, 0.0);
-  for (const auto &c : cell_contacts(lmp, pair, step, who)) {
+  for (const auto &c : contacts_of(lmp, pair, step, who, {}, 0, complete)) {
     const double f = std::hypot(c.fc[0], c.fc[1]);
     for (const tagint id : {c.a, c.b}) {
       auto &v = partials[id];
@@ -145,7 +153,6 @@ std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
       v[1] += 1.0;
     }
   }
-  const IdIndex complete = complete_cells(lmp, who);
   PartialSums shared;
   std::unordered_map<tagint, std::array<double, 2>> sums;
   for (auto &kv : partials) {

@@ -601,26 +601,19 @@ void FixEpiCellDivide::delete_local_if(const std::function<bool(int)> &take,
 // `order` the dividing cells sorted, `first_tag` the first tag of each one's daughter B
 // (after every tag in use), `cell_base` the molecule ID of the first daughter B.
 // Returns the number of divisions. Collective.
-int FixEpiCellDivide::number_divisions(const std::unordered_map<tagint, int> &beads,
-                                       std::vector<tagint> &order, std::vector<tagint> &first_tag,
-                                       tagint &cell_base)
+int FixEpiCellDivide::number_divisions(const EpiCell::IdIndex &dividing, std::vector<tagint> &order,
+                                       std::vector<tagint> &first_tag, tagint &cell_base)
 {
   // each dividing cell once (from the rank of its anchor bead), as (cell, bead count)
-  std::vector<tagint> mine, bead_counts;
-  EpiCell::IdIndex dividing(beads.size());
-  for (const auto &kv : beads) {
-    bool added;
-    dividing.find_or_add(kv.first, static_cast<int>(bead_counts.size()), added);
-    bead_counts.push_back(kv.second);
-  }
+  std::vector<tagint> mine;
   tagint maxtag = 0, maxmol = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     maxtag = std::max(maxtag, atom->tag[i]);
     maxmol = std::max(maxmol, atom->molecule[i]);
-    const int k = dividing.find(atom->molecule[i]);
-    if (k >= 0 && ring->is_anchor(i)) {
+    const int beads = dividing.find(atom->molecule[i]);
+    if (beads >= 0 && ring->is_anchor(i)) {
       mine.push_back(atom->molecule[i]);
-      mine.push_back(bead_counts[k]);
+      mine.push_back(beads);
     }
   }
   tagint maxes[2] = {maxtag, maxmol}, maxes_all[2];
@@ -653,14 +646,9 @@ int FixEpiCellDivide::number_divisions(const std::unordered_map<tagint, int> &be
 
 // Takes the beads of the dividing cells out of this rank, addressed to rank
 // (cell % nprocs), which cuts them.
-void FixEpiCellDivide::take_out_mothers(const std::unordered_map<tagint, int> &beads,
+void FixEpiCellDivide::take_out_mothers(const EpiCell::IdIndex &dividing,
                                         std::vector<MotherBead> &out, std::vector<int> &procs)
 {
-  EpiCell::IdIndex dividing(beads.size());
-  for (const auto &kv : beads) {
-    bool added;
-    dividing.find_or_add(kv.first, 0, added);
-  }
   delete_local_if(
       [&](int i) {
         return dividing.find(atom->molecule[i]) >= 0;
@@ -718,14 +706,19 @@ void FixEpiCellDivide::insert_bead(DaughterBead &b)
 // `beads`: the cells to divide, with their bead counts (every rank holding a bead of one).
 void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
 {
+  EpiCell::IdIndex dividing(beads.size());
+  for (const auto &kv : beads) {
+    bool added;
+    dividing.find_or_add(kv.first, kv.second, added);
+  }
   std::vector<tagint> order, first_tag;
   tagint cell_base = 0;
-  const int ntotal = number_divisions(beads, order, first_tag, cell_base);
+  const int ntotal = number_divisions(dividing, order, first_tag, cell_base);
   if (ntotal == 0) return;
 
   std::vector<MotherBead> mothers;
   std::vector<int> procs;
-  take_out_mothers(beads, mothers, procs);
+  take_out_mothers(dividing, mothers, procs);
   DivisionJob job{settings, &order, &first_tag, cell_base, update->ntimestep,
                   pressure, domain, comm,       memory,    0};
   char *received = nullptr;

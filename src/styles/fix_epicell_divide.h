@@ -20,6 +20,7 @@ FixStyle(epicell/divide,FixEpiCellDivide);
 #define EPICELL_FIX_DIVIDE_H
 
 #include "cells/fix_epicell_state.h"
+#include "cells/id_index.h"
 
 #include <functional>
 #include <unordered_map>
@@ -93,9 +94,10 @@ class FixEpiCellDivide : public FixEpiCellState {
   void kill(const std::vector<tagint> &cells);
   void remove_cells(const std::vector<tagint> &cells);
   void divide(const std::unordered_map<tagint, int> &beads);
-  int number_divisions(const std::unordered_map<tagint, int> &beads, std::vector<tagint> &order,
+  // `dividing`: the dividing cells' molecule IDs, each with its bead count as its slot
+  int number_divisions(const EpiCell::IdIndex &dividing, std::vector<tagint> &order,
                        std::vector<tagint> &first_tag, tagint &cell_base);
-  void take_out_mothers(const std::unordered_map<tagint, int> &beads, std::vector<MotherBead> &out,
+  void take_out_mothers(const EpiCell::IdIndex &dividing, std::vector<MotherBead> &out,
                         std::vector<int> &procs);
   void insert_bead(DaughterBead &b);
   void delete_local_if(const std::function<bool(int)> &take,

@@ -65,6 +65,17 @@ inline void expect_error(LammpsSession &s, const std::string &command, const cha
   expect_error(s, command, std::vector<std::string>{needle});
 }
 
+// Gives every local bead a velocity of 0.3 um/us that varies with its tag: a moving scene
+// whose friction and medium forces are not zero.
+inline void stir(LammpsSession &s)
+{
+  auto *atom = s.lmp()->atom;
+  for (int i = 0; i < atom->nlocal; i++) {
+    atom->v[i][0] = 0.3 * std::sin(0.7 * atom->tag[i]);
+    atom->v[i][1] = 0.3 * std::cos(1.3 * atom->tag[i]);
+  }
+}
+
 // Displaces every local bead by a uniform random amount in [-amp, amp] in x and y.
 inline void jiggle(LammpsSession &s, double amp, unsigned seed)
 {

@@ -30,11 +30,7 @@ void pressed_cells(LammpsSession &s)
   s.cmd("pair_coeff * * file " + params + " stiff soft mu 200.0");
   s.cmd("comm_modify vel yes cutoff 2.0");
   s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
-  auto *atom = s.lmp()->atom;
-  for (int i = 0; i < atom->nlocal; i++) {
-    atom->v[i][0] = 0.3 * std::sin(0.7 * atom->tag[i]);
-    atom->v[i][1] = 0.3 * std::cos(1.3 * atom->tag[i]);
-  }
+  stir(s);
 }
 
 std::map<LAMMPS_NS::tagint, std::array<double, 2>> positions(LammpsSession &s)

@@ -45,11 +45,7 @@ void cluster(LammpsSession &s, bool omp)
   s.cmd("fix 2d all enforce2d");
   s.cmd("thermo_style custom step pe press");
   jiggle(s, 0.12, 7);
-  auto *atom = s.lmp()->atom;
-  for (int i = 0; i < atom->nlocal; i++) {
-    atom->v[i][0] = 0.3 * std::sin(0.7 * atom->tag[i]);
-    atom->v[i][1] = 0.3 * std::cos(1.3 * atom->tag[i]);
-  }
+  stir(s);
 }
 
 std::map<LAMMPS_NS::tagint, std::array<double, 4>> by_tag(LammpsSession &s)
