@@ -376,3 +376,43 @@ TEST(Divide, TheCheckSeesGhostNeighboursAtTheStepsPositions)
     EXPECT_DOUBLE_EQ(s.fix_value("div", 4), 0.0) << "deaths, v = " << v;
   }
 }
+
+// displace_atoms between two runs reorders and re-wraps the beads without a run: the
+// ring table and the cell slots of the check must follow. A growing cluster moved by 30 um
+// (across the periodic boundary) after 1500 steps makes the same divisions and deaths as
+// the unmoved one and ends at the same positions, shifted, to round-off.
+TEST(Divide, DisplaceAtomsBetweenRunsKeepsTheDivisions)
+{
+  std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> end;
+  std::map<int, std::array<double, 3>> counts;    // divisions, deaths, atoms
+  for (int moved = 0; moved < 2; moved++) {
+    LammpsSession s;
+    tissue_box(s, 40.0, true);
+    add_cell(s, 2, 0.0, 0.0);
+    for (int k = 0; k < 6; k++)
+      add_cell(s, 1 + k % 2, 8.3 * std::cos(k * M_PI / 3), 8.3 * std::sin(k * M_PI / 3));
+    s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
+    s.cmd("fix div all epicell/divide 100 pressure p file " + params + " stiff soft");
+    s.cmds({"fix nve all nve", "fix medium all epicell/medium file " + params + " stiff soft",
+            "fix 2d all enforce2d"});
+    s.cmd("run 1537 post no");
+    if (moved) s.cmd("displace_atoms all move 30.0 0.0 0.0 units box");
+    s.cmd("run 1463 post no");
+    counts[moved] = {s.fix_value("div", 3), s.fix_value("div", 4),
+                     double(s.lmp()->atom->natoms)};
+    auto *atom = s.lmp()->atom;
+    for (int i = 0; i < atom->nlocal; i++) {
+      double xu[3];
+      s.lmp()->domain->unmap(atom->x[i], atom->image[i], xu);
+      end[moved][atom->tag[i]] = {xu[0] - (moved ? 30.0 : 0.0), xu[1]};
+    }
+  }
+  EXPECT_GT(counts[0][0], 0.0) << "soft cells divided";
+  EXPECT_EQ(counts[1], counts[0]);
+  ASSERT_EQ(end[1].size(), end[0].size());
+  double worst = 0.0;
+  for (const auto &kv : end[0])
+    for (int d = 0; d < 2; d++)
+      worst = std::max(worst, std::fabs(kv.second[d] - end[1].at(kv.first)[d]));
+  EXPECT_LT(measured("moved vs unmoved position difference (um)", worst), 1e-8);
+}
