@@ -8,8 +8,11 @@
 #include "bond.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "group.h"
+#include "modify.h"
+#include "utils.h"
 
 #include <cmath>
 #include <string>
@@ -153,6 +156,29 @@ void check_cell_convention(LAMMPS *lmp, RingTopology &ring, int igroup, const ch
   shown.keep(static_cast<tagint>(detail[0]), static_cast<int>(detail[1]), detail[2], detail[3],
              detail[4]);
   stop_all(lmp, FLERR, message(shown, style));
+}
+
+void check_no_other_fix_on_its_cells(LAMMPS *lmp, const std::string &who, int igroup,
+                                     const char *family, const std::string &why, const char *remedy,
+                                     const Fix *self, const Fix *allowed)
+{
+  Modify *modify = lmp->modify;
+  const std::string pattern = std::string("^") + family;
+  const int groupbit = lmp->group->bitmask[igroup];
+  for (int k = 0; k < modify->nfix; k++) {
+    const Fix *other = modify->fix[k];
+    if (other == self || other == allowed || !utils::strmatch(other->style, pattern)) continue;
+    const int both = groupbit | other->groupbit;
+    bigint mine = 0, shared = 0;
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      if ((lmp->atom->mask[i] & both) == both) mine++;
+    MPI_Allreduce(&mine, &shared, 1, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
+    if (shared == 0) continue;
+    stop_all(lmp, FLERR,
+             fmt::format("{}: {} beads of its group {} are also in group {} of fix {} {}: {}; {}",
+                         who, shared, lmp->group->names[igroup], lmp->group->names[other->igroup],
+                         other->id, other->style, why, remedy));
+  }
 }
 
 }    // namespace EpiCell

@@ -16,6 +16,12 @@
 
 #include "pointers.h"
 
+#include <string>
+
+namespace LAMMPS_NS {
+class Fix;
+}
+
 namespace EpiCell {
 
 class RingTopology;
@@ -23,6 +29,17 @@ class RingTopology;
 // Collective. `style` names the command in the error.
 void check_cell_convention(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int igroup,
                            const char *style);
+
+// Collective. Stops the run when a bead of group `igroup` of the command `who` (e.g. "fix
+// p epicell/pressure") is also in the group of another fix whose style starts with
+// `family` (its /omp variant included), other than `self` and `allowed`: two
+// epicell/pressure fixes on one cell add their pressures, and the divide fix and compute
+// epicell/cell see only the pressure fix they name (`allowed`). `why` and `remedy`
+// complete the message.
+void check_no_other_fix_on_its_cells(LAMMPS_NS::LAMMPS *lmp, const std::string &who, int igroup,
+                                     const char *family, const std::string &why, const char *remedy,
+                                     const LAMMPS_NS::Fix *self,
+                                     const LAMMPS_NS::Fix *allowed = nullptr);
 
 }    // namespace EpiCell
 

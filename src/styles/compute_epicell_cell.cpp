@@ -1,6 +1,7 @@
 #include "styles/compute_epicell_cell.h"
 
 #include "cells/cell_contacts.h"
+#include "cells/cell_convention.h"
 #include "cells/ring_topology.h"
 #include "compat/epicell_compat.h"
 #include "geometry/ring_geometry.h"
@@ -76,6 +77,12 @@ void ComputeEpiCellCell::init()
     if (!pressure)
       error->all(FLERR, "{}: fix '{}' (keyword 'pressure') is a fix {}, not epicell/pressure", cmd,
                  pressure_id, fix->style);
+    EpiCell::check_no_other_fix_on_its_cells(
+        lmp, fmt::format("compute {} {}", id, style), igroup, "epicell/pressure",
+        fmt::format("their pressure column would show fix {}'s values", pressure_id),
+        "give the compute a group under the named pressure fix only, or one compute per "
+        "pressure fix",
+        nullptr, pressure);
   }
   lineage = nullptr;
   if (!lineage_id.empty()) {
@@ -117,8 +124,8 @@ void ComputeEpiCellCell::evaluate()
   enum { GROWING, MOTHER_SUM, GENERATION_SUM, NEXTRA };
   std::function<double(int)> bead_pressure;
   if (pressure)
-    bead_pressure = [this](int i) {
-      return pressure->pressure(i);
+    bead_pressure = [this](int i) {    // beads outside the fix's group feel no pressure
+      return (atom->mask[i] & pressure->groupbit) ? pressure->pressure(i) : 0.0;
     };
   const auto extra = [this](int i, double *v) {
     v[GROWING] = pressure ? (pressure->growing(i) ? 1.0 : 0.0) : 1.0;

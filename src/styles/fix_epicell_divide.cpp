@@ -438,6 +438,19 @@ void FixEpiCellDivide::init()
                "Adiv Adeath Pdeath dwell' or name it in 'file'",
                cmd, any, any);
 
+  const std::string who = fmt::format("fix {} {}", id, style);
+  EpiCell::check_no_other_fix_on_its_cells(
+      lmp, who, igroup, "epicell/pressure",
+      fmt::format("a death would not remove that fix's pressure, nor a division set its "
+                  "daughters' (this fix names 'pressure {}')",
+                  pressure_id),
+      "put these cells under the named pressure fix only, or use one fix epicell/divide per "
+      "pressure fix",
+      this, pressure);
+  EpiCell::check_no_other_fix_on_its_cells(lmp, who, igroup, "epicell/divide",
+                                           "a cell would be checked, divided and killed twice",
+                                           "give each cell one epicell/divide fix", this);
+
   contact_pair = EpiCell::find_contact_pair(lmp);
   if (any_pressure_death()) {
     if (!contact_pair)

@@ -220,6 +220,12 @@ void FixEpiCellPressure::init()
                "{}: atom type {} is in group {} but has no growth law; add 'type {} {}' "
                "or name it in 'file'",
                cmd, any, group->names[igroup], any, law == CONSTANT ? "P" : "P0 Pmax rate");
+  EpiCell::check_no_other_fix_on_its_cells(
+      lmp, fmt::format("fix {} {}", id, style), igroup, "epicell/pressure",
+      "their cells would feel both pressures",
+      "give each cell one epicell/pressure fix (its 'type' keyword sets each type's law) or "
+      "make the groups disjoint",
+      this);
 }
 
 void FixEpiCellPressure::setup(int vflag)

@@ -5,6 +5,7 @@
 #include "cell_scene.h"
 
 #include "compat/epicell_compat.h"
+#include "styles/compute_epicell_cell.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -221,6 +222,55 @@ TEST(Settings, ContradictoryModelSettingsAreRefused)
   // the pressure fix's columns are not a lineage
   s.cmd("compute cells all epicell/cell pressure p lineage p");
   expect_error(s, "run 0 post no", {"compute epicell/cell", "'p'", "epicell/divide"});
+}
+
+// Two pressure fixes on one cell added their pressures (two fixes at 50 nN/um inflated it
+// as one at 100, while compute epicell/cell and the death rule saw 50), and a divide fix
+// naming one pressure fix killed cells of another without removing their pressure: both
+// are refused; pressure fixes on disjoint groups, each cell under one, still work.
+TEST(Settings, ACellUnderTwoPressureOrDivideFixesIsRefused)
+{
+  LammpsSession s;
+  stiff_and_soft(s, -10.0, 0.0, 10.0, 0.0);
+  s.cmds({"group stiff type 1", "group soft type 2"});
+  s.cmd("fix p all epicell/pressure type * 50");
+  s.cmd("fix q all epicell/pressure type * 50");
+  expect_error(s, "run 0 post no", {"fix p epicell/pressure", "fix q epicell/pressure",
+                                    "152 beads", "both pressures", "disjoint"});
+  s.cmds({"unfix q", "unfix p"});
+
+  // one fix per type group: each cell feels its own fix's pressure only
+  s.cmd("fix p stiff epicell/pressure type * 50");
+  s.cmd("fix q soft epicell/pressure type * 30");
+  s.cmd("run 0 post no");
+  const double area = 0.5 * kBeads * kRadius * kRadius * std::sin(2.0 * M_PI / kBeads);
+  EXPECT_NEAR(s.fix_value("p", 0), -50.0 * area, 1e-9 * 50.0 * area);
+  EXPECT_NEAR(s.fix_value("q", 0), -30.0 * area, 1e-9 * 30.0 * area);
+
+  s.cmd("fix div all epicell/divide 10 pressure p type * 100 0 0 0");
+  expect_error(s, "run 0 post no",
+               {"fix div epicell/divide", "fix q epicell/pressure", "'pressure p'", "death"});
+  s.cmd("fix div stiff epicell/divide 10 pressure p type * 100 0 0 0");
+  s.cmd("run 0 post no");
+  s.cmd("fix div2 all epicell/divide 10 pressure q type * 100 0 0 0");
+  expect_error(s, "run 0 post no", {"fix div2 epicell/divide", "fix div epicell/divide",
+                                    "twice"});
+  s.cmd("fix div2 soft epicell/divide 10 pressure q type * 100 0 0 0");
+  s.cmd("run 0 post no");
+
+  // compute epicell/cell reads the pressure of the fix it names only
+  s.cmd("compute cells all epicell/cell pressure p");
+  expect_error(s, "run 0 post no",
+               {"compute cells epicell/cell", "fix q epicell/pressure", "pressure column"});
+  s.cmds({"unfix div2", "unfix q", "run 0 post no"});
+  // the soft cell is under no pressure fix now: its pressure is 0, not fix p's 50
+  auto *c = EpiCell::find_compute(s.lmp()->modify, "cells");
+  c->compute_local();
+  ASSERT_EQ(c->size_local_rows, 2);
+  using Cell = LAMMPS_NS::ComputeEpiCellCell;
+  for (int r = 0; r < 2; r++)
+    EXPECT_EQ(c->array_local[r][Cell::PRESSURE], c->array_local[r][Cell::TYPE] == 1 ? 50.0 : 0.0)
+        << "cell of type " << c->array_local[r][Cell::TYPE];
 }
 
 // Two cells of different N divide on the same step: daughter B's tags are a prefix sum of
