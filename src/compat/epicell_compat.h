@@ -94,6 +94,16 @@ inline void forward_comm_pair(LAMMPS_NS::Comm *comm, LAMMPS_NS::Pair *pair)
 #endif
 }
 
+// Reverse communication of a Compute's comm_reverse values from ghosts to their owners.
+inline void reverse_comm_compute(LAMMPS_NS::Comm *comm, LAMMPS_NS::Compute *compute)
+{
+#if EPICELL_HAVE_COMM_OVERLOADS
+  comm->reverse_comm(compute);
+#else
+  comm->reverse_comm_compute(compute);
+#endif
+}
+
 // ---- neighbor list requests -------------------------------------------------------
 
 // Flags for request_neighbor_list(), combined with |: the NeighConst::REQ_* values.

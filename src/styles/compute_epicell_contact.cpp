@@ -27,7 +27,8 @@ static const char cmd[] = "compute epicell/contact";
 
 /* compute ID group epicell/contact */
 ComputeEpiCellContact::ComputeEpiCellContact(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), pair(nullptr), list(nullptr), ring(nullptr), nmax(0)
+    Compute(lmp, narg, arg), pair(nullptr), list(nullptr), ring(nullptr), nmax(0), touch(nullptr),
+    nmax_touch(0), touch_overflow(false)
 {
   if (narg != 3)
     error->all(FLERR, "{}: takes no arguments (got '{}'); usage: compute ID group epicell/contact",
@@ -38,6 +39,7 @@ ComputeEpiCellContact::ComputeEpiCellContact(LAMMPS *lmp, int narg, char **arg) 
   timeflag = 1;    // the pair tallies contacts on the steps outputs schedule (matchstep)
   size_local_rows = 0;
   size_local_cols = NCOLUMNS;
+  comm_reverse = kTouch;
   ring = new EpiCell::RingTopology(lmp, cmd);
 }
 
@@ -45,6 +47,7 @@ ComputeEpiCellContact::~ComputeEpiCellContact()
 {
   if (auto *p = EpiCell::find_contact_pair(lmp)) p->remove_contact_tally(this);
   memory->destroy(array_local);
+  memory->destroy(touch);
   delete ring;
 }
 
@@ -60,8 +63,8 @@ void ComputeEpiCellContact::init()
     return matchstep(step) != 0;
   });
 
-  // occasional full list: each owned bead sees every bead near it, so the beads in
-  // contact with a cell are found (and counted once) on the bead's owner
+  // occasional full list, built only when a bead touches more than kTouch cells: each
+  // owned bead sees every bead near it, so the cells it touches are found on its owner
   EpiCell::request_neighbor_list(neighbor, this, instance_me,
                                  EpiCell::REQ_FULL | EpiCell::REQ_OCCASIONAL);
 }
@@ -71,12 +74,84 @@ void ComputeEpiCellContact::init_list(int, NeighList *ptr)
   list = ptr;
 }
 
+// Adds `cell` to a bead's set; false when the set is full.
+bool ComputeEpiCellContact::add_touch(double *set, double cell)
+{
+  for (int k = 0; k < kTouch; k++) {
+    if (set[k] == cell) return true;
+    if (set[k] == 0.0) {
+      set[k] = cell;
+      return true;
+    }
+  }
+  return false;
+}
+
+// touch[i] for every owned bead i: the other cells with a bead within the pair cutoff of
+// it. Every bead pair within the cutoff is in some rank's half list (the pair style's,
+// current since the last build: no list to build), a pair with a ghost on one rank only
+// under newton, on both without; the ghost's entries go back to its owner, where the sets
+// merge (a union, so a pair seen twice counts once). Collective; false when a bead
+// touches more than kTouch cells on some rank (the caller uses the full list).
+bool ComputeEpiCellContact::touching_from_half_list()
+{
+  if (atom->nmax > nmax_touch) {
+    nmax_touch = atom->nmax;
+    memory->destroy(touch);
+    memory->create(touch, nmax_touch, kTouch, "epicell/contact:touch");
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall > 0) std::fill(&touch[0][0], &touch[0][0] + (size_t) nall * kTouch, 0.0);
+  double **x = atom->x;
+  const int *type = atom->type;
+  const tagint *molecule = atom->molecule;
+  double **cutsq = pair->cutsq;
+  const NeighList *half = pair->list;
+  bool fits = true;
+  for (int ii = 0; ii < half->inum; ii++) {
+    const int i = half->ilist[ii];
+    const int *jlist = half->firstneigh[i];
+    for (int jj = 0; jj < half->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] == molecule[i]) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+      if (dx * dx + dy * dy >= cutsq[type[i]][type[j]]) continue;
+      fits &= add_touch(touch[i], (double) molecule[j]);
+      fits &= add_touch(touch[j], (double) molecule[i]);
+    }
+  }
+  touch_overflow = !fits;
+  EpiCell::reverse_comm_compute(comm, this);
+  int mine = touch_overflow ? 1 : 0, any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+  return any == 0;
+}
+
+int ComputeEpiCellContact::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < kTouch; k++) buf[m++] = touch[i][k];
+  return m;
+}
+
+void ComputeEpiCellContact::unpack_reverse_comm(int n, int *list_in, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++) {
+    double *set = touch[list_in[i]];
+    for (int k = 0; k < kTouch; k++, m++)
+      if (buf[m] != 0.0 && !add_touch(set, buf[m])) touch_overflow = true;
+  }
+}
+
 // Per cell-pair key, the membrane length (half of each of its two bonds) of the owned
 // beads that lie within the pair cutoff of a bead of the other cell.
 EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
 {
-  neighbor->build_one(list);
   ring->update();
+  const bool from_half = touching_from_half_list();
+  if (!from_half) neighbor->build_one(list);
   double **x = atom->x;
   const int *type = atom->type;
   const tagint *molecule = atom->molecule;
@@ -88,17 +163,23 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
   const EpiCell::RingTopology::Cells &slots = ring->cells();
   std::vector<std::vector<std::pair<tagint, double>>> touching(slots.id.size());
   std::vector<tagint> touched;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
+  const int n = from_half ? atom->nlocal : list->inum;
+  for (int ii = 0; ii < n; ii++) {
+    const int i = from_half ? ii : list->ilist[ii];
     touched.clear();
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (molecule[j] == molecule[i]) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
-      if (dx * dx + dy * dy >= cutsq[type[i]][type[j]]) continue;
-      if (std::find(touched.begin(), touched.end(), molecule[j]) == touched.end())
-        touched.push_back(molecule[j]);
+    if (from_half) {
+      for (int k = 0; k < kTouch && touch[i][k] != 0.0; k++)
+        touched.push_back(static_cast<tagint>(touch[i][k]));
+    } else {
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (molecule[j] == molecule[i]) continue;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+        if (dx * dx + dy * dy >= cutsq[type[i]][type[j]]) continue;
+        if (std::find(touched.begin(), touched.end(), molecule[j]) == touched.end())
+          touched.push_back(molecule[j]);
+      }
     }
     if (touched.empty()) continue;
     const int in = ring->next(i), ip = ring->prev(i);
@@ -176,5 +257,5 @@ void ComputeEpiCellContact::compute_local()
 
 double ComputeEpiCellContact::memory_usage()
 {
-  return (double) nmax * NCOLUMNS * sizeof(double);
+  return (double) (nmax * NCOLUMNS + nmax_touch * kTouch) * sizeof(double);
 }

@@ -49,6 +49,8 @@ class ComputeEpiCellContact : public Compute {
   void init_list(int, class NeighList *) override;
   void compute_local() override;
   double memory_usage() override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
   enum { A, B, FX, FY, FMAG, FFX, FFY, CONTACTS, LENGTH, NCOLUMNS };
 
@@ -57,6 +59,16 @@ class ComputeEpiCellContact : public Compute {
   class NeighList *list;
   EpiCell::RingTopology *ring;
   int nmax;
+
+  // The other cells each bead touches (molecule IDs, 0 = none), up to kTouch: filled
+  // from the pair style's half list, the ghosts' entries merged into their owners by
+  // reverse communication. More cells at one bead: the occasional full list instead.
+  static constexpr int kTouch = 4;
+  double **touch;
+  int nmax_touch;
+  bool touch_overflow;
+  bool add_touch(double *set, double cell);
+  bool touching_from_half_list();
 
   EpiCell::PartialSums contact_membrane();
 };

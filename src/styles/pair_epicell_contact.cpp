@@ -127,6 +127,22 @@ void PairEpiCellContact::tally_pair(int i, int j, int nlocal, int newton_pair, d
 // (`ctx` is passed on: the thread's data in the /omp style).
 void PairEpiCellContact::eval(int from, int to, double **f, ContactMap *tally, void *ctx)
 {
+  using Loop = void (PairEpiCellContact::*)(int, int, double **, ContactMap *, void *);
+  // [evflag][tally][friction]
+  static constexpr Loop loops[2][2][2] = {{{&PairEpiCellContact::eval_loop<false, false, false>,
+                                            &PairEpiCellContact::eval_loop<false, false, true>},
+                                           {&PairEpiCellContact::eval_loop<false, true, false>,
+                                            &PairEpiCellContact::eval_loop<false, true, true>}},
+                                          {{&PairEpiCellContact::eval_loop<true, false, false>,
+                                            &PairEpiCellContact::eval_loop<true, false, true>},
+                                           {&PairEpiCellContact::eval_loop<true, true, false>,
+                                            &PairEpiCellContact::eval_loop<true, true, true>}}};
+  (this->*loops[evflag != 0][tally != nullptr][any_friction])(from, to, f, tally, ctx);
+}
+
+template <bool EVFLAG, bool TALLY, bool FRICTION>
+void PairEpiCellContact::eval_loop(int from, int to, double **f, ContactMap *tally, void *ctx)
+{
   double **x = atom->x;
   double **v = atom->v;
   int *type = atom->type;
@@ -178,8 +194,8 @@ void PairEpiCellContact::eval(int from, int to, double **f, ContactMap *tally, v
       // friction along the shared tangent: the membranes of two facing CCW cells run
       // antiparallel, so t is the mean of t_i and -t_j (of t_j if they run alike)
       double ffx = 0.0, ffy = 0.0;
-      const double mu_ij = mu[itype][jtype];
-      if (!same_cell && mu_ij > 0.0 && r < rA[itype][jtype]) {
+      const double mu_ij = FRICTION ? mu[itype][jtype] : 0.0;
+      if (FRICTION && !same_cell && mu_ij > 0.0 && r < rA[itype][jtype]) {
         const double sign =
             tangent[i][0] * tangent[j][0] + tangent[i][1] * tangent[j][1] > 0.0 ? 1.0 : -1.0;
         const double tx = tangent[i][0] + sign * tangent[j][0];
@@ -201,7 +217,7 @@ void PairEpiCellContact::eval(int from, int to, double **f, ContactMap *tally, v
         f[j][1] -= fy + ffy;
       }
 
-      if (tally && !same_cell && (j < nlocal || newton_pair || tag[i] < tag[j])) {
+      if (TALLY && !same_cell && (j < nlocal || newton_pair || tag[i] < tag[j])) {
         // the force on the lower-ID cell
         const double s = moli < molecule[j] ? 1.0 : -1.0;
         const std::uint64_t key = contact_key(moli, molecule[j]);
@@ -217,7 +233,7 @@ void PairEpiCellContact::eval(int from, int to, double **f, ContactMap *tally, v
         c.contacts++;
       }
 
-      if (evflag)
+      if (EVFLAG)
         tally_pair(i, j, nlocal, newton_pair, eflag_either ? energy : 0.0, fx + ffx, fy + ffy, delx,
                    dely, ctx);
     }

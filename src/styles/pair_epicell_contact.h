@@ -126,6 +126,10 @@ class PairEpiCellContact : public Pair {
   void compute_tangents();
   bool prepare_step();
   void eval(int from, int to, double **f, ContactMap *tally, void *ctx);
+  // the loop of eval, its per-pair branches on energy/virial, tally and friction resolved
+  // at compile time (LAMMPS's EVFLAG templates)
+  template <bool EVFLAG, bool TALLY, bool FRICTION>
+  void eval_loop(int from, int to, double **f, ContactMap *tally, void *ctx);
   // energy and virial of one bead pair (Pair::ev_tally_xyz; the /omp style: per thread)
   virtual void tally_pair(int i, int j, int nlocal, int newton_pair, double energy, double fx,
                           double fy, double delx, double dely, void *ctx);

@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -501,6 +502,110 @@ TEST(ContactCompute, ContactLengthIsTheMembraneWithinReachOfTheOtherCell)
   ASSERT_EQ(rows.size(), 1u);
   ASSERT_GT(membrane, 1.0);
   EXPECT_NEAR(rows[0][Contact::LENGTH], 0.5 * membrane, 1e-12 * membrane);
+}
+
+namespace {
+
+// The contact length of every pair of cells in contact by brute force over all bead pairs
+// (minimum image in a periodic box of side `period`, 0: none): per cell pair (a < b), half
+// the sum of both cells' membrane (half of each bead's two bonds) within rA of the other
+// cell. Cells of kBeads beads with consecutive tags. `most` gets the largest number of
+// other cells one bead touches.
+std::map<std::pair<int, int>, double> brute_force_lengths(LammpsSession &s, double period,
+                                                          int &most)
+{
+  auto *atom = s.lmp()->atom;
+  std::map<int, std::array<double, 3>> bead;    // tag -> x, y, molecule
+  for (int i = 0; i < atom->nlocal; i++)
+    bead[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], double(atom->molecule[i])};
+  const auto dist = [period](const std::array<double, 3> &a, const std::array<double, 3> &b) {
+    double dx = a[0] - b[0], dy = a[1] - b[1];
+    if (period > 0.0) {
+      dx -= period * std::round(dx / period);
+      dy -= period * std::round(dy / period);
+    }
+    return std::hypot(dx, dy);
+  };
+  std::map<std::pair<int, int>, double> length;
+  most = 0;
+  for (const auto &b : bead) {
+    std::set<int> near;
+    for (const auto &o : bead)
+      if (o.second[2] != b.second[2] && dist(o.second, b.second) < rA)
+        near.insert(static_cast<int>(o.second[2]));
+    most = std::max(most, static_cast<int>(near.size()));
+    const int first = b.first - (b.first - 1) % kBeads, k = b.first - first;
+    const auto &next = bead[first + (k + 1) % kBeads];
+    const auto &prev = bead[first + (k + kBeads - 1) % kBeads];
+    const double share = 0.5 * (dist(next, b.second) + dist(b.second, prev));
+    const int cell = static_cast<int>(b.second[2]);
+    for (const int other : near)
+      length[{std::min(cell, other), std::max(cell, other)}] += 0.5 * share;
+  }
+  return length;
+}
+
+void expect_brute_force_lengths(LammpsSession &s, double period, int &most)
+{
+  const auto expected = brute_force_lengths(s, period, most);
+  const auto rows = local_rows(s, "contact");
+  ASSERT_EQ(rows.size(), expected.size());
+  double worst = 0.0;
+  for (const auto &row : rows) {
+    const std::pair<int, int> key{static_cast<int>(row[Contact::A]),
+                                  static_cast<int>(row[Contact::B])};
+    ASSERT_EQ(expected.count(key), 1u) << "cells " << key.first << ", " << key.second;
+    worst = std::max(worst, std::fabs(row[Contact::LENGTH] - expected.at(key)));
+  }
+  measured("largest contact-length deviation (um)", worst);
+  EXPECT_LT(worst, 1e-12);
+}
+
+}    // namespace
+
+// The cells each bead touches come from the pair style's half list, ghosts' entries
+// reverse-communicated to their owners: across periodic images with newton on and off
+// (a ghost pair seen once or twice) the lengths equal the brute force; and a bead touching
+// more than the 4 cells a bead's set holds (5 rings crowded at one bead) makes the
+// compute use its full neighbour list, again with the brute-force lengths.
+TEST(ContactCompute, ContactLengthsEqualTheBruteForceAcrossImagesAndAtCrowdedBeads)
+{
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton " + newton);
+    LammpsSession s;
+    // three pressed cells (centres 7.2 um apart) meeting near x = 16, the boundary of the
+    // periodic box, their rings straddling it; and two cells facing each other across it,
+    // so that every bead pair between them has a ghost (and is in one rank's list only)
+    const double hw = 16.0, c = hw - 2.5, d = 7.2 / std::sqrt(3.0);
+    scene(s, hw, true, 0.0, newton);
+    for (int k = 0; k < 3; k++) {
+      const double a = M_PI + 2.0 * M_PI * k / 3.0;
+      add_cell(s, 1 + k % 2, c + d * std::cos(a), d * std::sin(a));
+    }
+    add_cell(s, 1, hw - kRadius - 0.05, -11.5);
+    add_cell(s, 2, -hw + kRadius + 0.05, -11.5);
+    bonds_and_pressure(s, 4000, 1000, 0.0, 0.0);
+    jiggle(s, 0.08, 41);
+    s.cmd("run 0 post no");
+    int most = 0;
+    expect_brute_force_lengths(s, 2.0 * hw, most);
+    EXPECT_GE(most, 2) << "a bead at the junction touches two cells";
+    EXPECT_LE(most, 4) << "the half-list path holds up to 4 cells per bead";
+  }
+  {
+    LammpsSession s;
+    scene(s, 30.0, false);
+    add_cell(s, 1, 0.0, 0.0);    // its first bead at (kRadius, 0)
+    for (int k = 0; k < 5; k++) {
+      const double a = 2.0 * M_PI * k / 5.0, d = kRadius + 0.2;
+      add_cell(s, 2, kRadius + d * std::cos(a), d * std::sin(a));
+    }
+    bonds_and_pressure(s, 4000, 1000, 0.0, 0.0);
+    s.cmd("run 0 post no");
+    int most = 0;
+    expect_brute_force_lengths(s, 0.0, most);
+    EXPECT_GE(most, 5) << "the first bead touches all five rings";
+  }
 }
 
 // One row per ring bond, strain = (r - l0)/l0 with r from compute bond/local and l0 the
