@@ -25,6 +25,27 @@ using namespace LAMMPS_NS;
 
 static const char cmd[] = "compute epicell/contact";
 
+namespace {
+
+// Calls touch(j) for every neighbour j of bead i in `list` that belongs to another cell
+// and lies within the pair cutoff.
+template <class F>
+void for_each_contact(const Atom *atom, double **cutsq, const NeighList *list, int i, F touch)
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const tagint *molecule = atom->molecule;
+  const int *jlist = list->firstneigh[i];
+  for (int jj = 0; jj < list->numneigh[i]; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    if (molecule[j] == molecule[i]) continue;
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+    if (dx * dx + dy * dy < cutsq[type[i]][type[j]]) touch(j);
+  }
+}
+
+}    // namespace
+
 /* compute ID group epicell/contact */
 ComputeEpiCellContact::ComputeEpiCellContact(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pair(nullptr), list(nullptr), ring(nullptr), nmax(0), touch(nullptr),
@@ -102,23 +123,15 @@ bool ComputeEpiCellContact::touching_from_half_list()
   }
   const int nall = atom->nlocal + atom->nghost;
   if (nall > 0) std::fill(&touch[0][0], &touch[0][0] + (size_t) nall * kTouch, 0.0);
-  double **x = atom->x;
-  const int *type = atom->type;
   const tagint *molecule = atom->molecule;
-  double **cutsq = pair->cutsq;
   const NeighList *half = pair->list;
   bool fits = true;
   for (int ii = 0; ii < half->inum; ii++) {
     const int i = half->ilist[ii];
-    const int *jlist = half->firstneigh[i];
-    for (int jj = 0; jj < half->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (molecule[j] == molecule[i]) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
-      if (dx * dx + dy * dy >= cutsq[type[i]][type[j]]) continue;
+    for_each_contact(atom, pair->cutsq, half, i, [&](int j) {
       fits &= add_touch(touch[i], (double) molecule[j]);
       fits &= add_touch(touch[j], (double) molecule[i]);
-    }
+    });
   }
   touch_overflow = !fits;
   EpiCell::reverse_comm_compute(comm, this);
@@ -153,9 +166,7 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
   const bool from_half = touching_from_half_list();
   if (!from_half) neighbor->build_one(list);
   double **x = atom->x;
-  const int *type = atom->type;
   const tagint *molecule = atom->molecule;
-  double **cutsq = pair->cutsq;
 
   // per cell of this rank (its slot), the cells it touches, each with the length of its
   // membrane in contact with it: a short list per cell (a cell touches a few others), so
@@ -171,15 +182,10 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
       for (int k = 0; k < kTouch && touch[i][k] != 0.0; k++)
         touched.push_back(static_cast<tagint>(touch[i][k]));
     } else {
-      const int *jlist = list->firstneigh[i];
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (molecule[j] == molecule[i]) continue;
-        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
-        if (dx * dx + dy * dy >= cutsq[type[i]][type[j]]) continue;
+      for_each_contact(atom, pair->cutsq, list, i, [&](int j) {
         if (std::find(touched.begin(), touched.end(), molecule[j]) == touched.end())
           touched.push_back(molecule[j]);
-      }
+      });
     }
     if (touched.empty()) continue;
     const int in = ring->next(i), ip = ring->prev(i);
