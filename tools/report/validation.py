@@ -434,7 +434,11 @@ def load_reason(run):
             "nN/um (largest of any stiff cell "
             f"{np.nanmax(np.where(living(run, STIFF), run['cp'], np.nan)):.0f}). Soft neighbours cannot push on "
             "a stiff cell harder than their own pressure, so nothing loads the stiff cells above theirs, as the "
-            f"paper's map needs. Force scale: {force_scale(run)}; the paper's map spans 0-150 nN.")
+            "paper's map needs. Tested by raising the stiff cells' own pressure (quick mixture, "
+            "examples/STUDY-growth-law.md, section 6): at 160 nN/um their contact pressure passes the soft "
+            "cells' and the forces do concentrate on them, but then they proliferate too (12 -> 186 living "
+            "cells), against the paper's low growth potential. "
+            f"Force scale: {force_scale(run)}; the paper's map spans 0-150 nN.")
 
 
 def friction_reason(n0, n200, p0, p200, size="quick"):
