@@ -137,7 +137,21 @@ def tail_reason(run, e_mix, e_one):
     return (what + ". At one pressure for all a contact carries about the pressure times its length (" +
             force_scale(run) + "; F_ab and contact length correlate, r = "
             f"{np.corrcoef(run['fmag'], run['length'])[0, 1]:.2f}): the contact lengths of a confluent tissue, "
-            "bounded by the cell size, bound the forces.")
+            "bounded by the cell size, bound the forces. " + boundary_tail(run))
+
+
+def boundary_tail(run):
+    """How many of the last frame's contacts touch a stiff cell, and how heavy their forces are
+    against the mixture's mean + 2 sd: where the paper's tail comes from."""
+    stiff = (run["ta"] == STIFF) | (run["tb"] == STIFF)
+    if not np.any(stiff):
+        return "No contact touches a stiff cell."
+    f = run["fmag"]
+    beyond = float(np.mean(f[stiff] > f.mean() + 2 * f.std()))
+    return (f"Only {100 * np.mean(stiff):.1f}% of the mixture's contacts touch a stiff cell (n={int(stiff.sum())}, "
+            f"last frame: the stiff cells hardly divide, so the confluent mixture is nearly a one-type tissue), "
+            f"and {100 * beyond:.1f}% of those lie beyond the mixture's mean + 2 sd: the stiff/soft boundaries, "
+            "where the paper's tail comes from, carry no heavier forces here.")
 
 
 def area_peaks(run):
