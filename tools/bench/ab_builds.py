@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""Two builds of the plugin side by side: the per-step cost of an ordinary step and of a
+step that writes a dump of compute epicell/contact, in interleaved rounds (the order of
+the two builds alternates), on the confluent tissue of tools/bench/scale.py.
+
+    PYTHONPATH=tools /usr/bin/python3 tools/bench/ab_builds.py --old A.so --new B.so \\
+        [--size 1e3|1e4|1e5] [--rounds 5] [--steps 300] [--contact-steps 60] [--mu 200]
+
+Per run it prints the ordinary step (ms) with its Pair share, the contact output (ms per
+dump) and the output step in ordinary steps (every second step writes the dump:
+2 x mean - ordinary); at the end the median of each and new/old. A timing is a ratio
+measured here, side by side: run nothing else meanwhile (other lmp processes are waited
+for, as in scale.py). One rank, OMP_NUM_THREADS=1.
+"""
+import argparse
+import shutil
+import statistics
+import sys
+import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import scale  # noqa: E402  (the tissue, LAMMPS runner and log parser beside this script)
+
+
+def script(plugin, params, data, rep, mu, steps, contact_steps):
+    return scale.header(plugin, params, data, rep, mu, 10 ** 9, extra=f"""thermo 1000
+run 5
+run {steps}
+dump contacts all local 2 contacts.dump c_contact[1] c_contact[2] c_contact[3] c_contact[4] c_contact[5] c_contact[8] c_contact[9]
+run {contact_steps}
+""")
+
+
+def measure(lmp, plugin, args, data, work, name):
+    text, _, _ = scale.lammps(lmp, script(plugin, args.params, data, scale.SIZES[args.size], args.mu,
+                                          args.steps, args.contact_steps), 1, work, name, rss=False)
+    runs = scale.parse_runs(text)
+    plain, dumped = runs[-2], runs[-1]
+    ordinary = 1e3 * plain["loop"] / plain["steps"]
+    mean = 1e3 * dumped["loop"] / dumped["steps"]
+    return {"ordinary": ordinary, "pair": 1e3 * plain["Pair"] / plain["steps"],
+            "output": 1e3 * dumped["Output"] / (dumped["steps"] // 2),
+            "output_steps": (2 * mean - ordinary) / ordinary}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--old", required=True, help="plugin .so of the first build")
+    ap.add_argument("--new", required=True, help="plugin .so of the second build")
+    ap.add_argument("--lmp", help="LAMMPS binary (default: tools/setup/plugin.sh's)")
+    ap.add_argument("--params", default=str(scale.ROOT / "potentials" / "epicell2d.params"))
+    ap.add_argument("--size", default="1e4", choices=list(scale.SIZES))
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--steps", type=int, default=300, help="ordinary steps per run")
+    ap.add_argument("--contact-steps", type=int, default=60, help="steps with a contact dump every 2")
+    ap.add_argument("--mu", type=float, default=200.0)
+    ap.add_argument("--equil", type=int, default=4000, help="relaxation steps of the base tissue")
+    ap.add_argument("--wait", type=float, default=40.0, help="minutes to wait for other lmp processes")
+    args = ap.parse_args(argv)
+    if args.contact_steps < 2 or args.contact_steps % 2:
+        ap.error("--contact-steps must be even and at least 2")
+
+    lmp = args.lmp or scale.lmp_and_plugin(argparse.Namespace(lmp=None, plugin=args.old))[0]
+    work = Path(tempfile.mkdtemp(prefix="epicell-ab-"))
+    builds = {}
+    for tag in ("old", "new"):    # private copies: a rebuild meanwhile changes nothing here
+        builds[tag] = str(work / f"{tag}.so")
+        shutil.copyfile(getattr(args, tag), builds[tag])
+    data, _ = scale.base_tissue(lmp, builds["old"], args.params, args.mu, args.equil)
+    scale.wait_for_idle(args.wait)
+
+    results = {"old": [], "new": []}
+    for r in range(args.rounds):
+        for tag in (("old", "new") if r % 2 == 0 else ("new", "old")):
+            m = measure(lmp, builds[tag], args, data, work, f"{tag}{r}")
+            results[tag].append(m)
+            print(f"{tag} round {r + 1}: ordinary {m['ordinary']:.1f} ms/step (Pair {m['pair']:.1f}); "
+                  f"contact output {m['output']:.1f} ms per dump; output step {m['output_steps']:.2f} "
+                  "ordinary steps", flush=True)
+    print(f"medians over {args.rounds} rounds ({args.size} cells, mu {args.mu:g}, 1 rank):")
+    for key, unit in (("ordinary", "ms/step"), ("pair", "ms/step"), ("output", "ms per dump"),
+                      ("output_steps", "ordinary steps")):
+        old = statistics.median(m[key] for m in results["old"])
+        new = statistics.median(m[key] for m in results["new"])
+        ratios = [n[key] / o[key] for o, n in zip(results["old"], results["new"])]
+        print(f"  {key:13s} old {old:8.2f}  new {new:8.2f} {unit}; new/old per round median "
+              f"{statistics.median(ratios):.3f} (range {min(ratios):.3f}-{max(ratios):.3f})")
+    shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
