@@ -158,6 +158,16 @@ void check_cell_convention(LAMMPS *lmp, RingTopology &ring, int igroup, const ch
   stop_all(lmp, FLERR, message(shown, style));
 }
 
+bigint shared_beads(LAMMPS *lmp, int groupbit, const Fix *other)
+{
+  const int both = groupbit | other->groupbit;
+  bigint mine = 0, shared = 0;
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    if ((lmp->atom->mask[i] & both) == both) mine++;
+  MPI_Allreduce(&mine, &shared, 1, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
+  return shared;
+}
+
 void check_no_other_fix_on_its_cells(LAMMPS *lmp, const std::string &who, int igroup,
                                      const char *family, const std::string &why, const char *remedy,
                                      const Fix *self, const Fix *allowed)
@@ -168,11 +178,7 @@ void check_no_other_fix_on_its_cells(LAMMPS *lmp, const std::string &who, int ig
   for (int k = 0; k < modify->nfix; k++) {
     const Fix *other = modify->fix[k];
     if (other == self || other == allowed || !utils::strmatch(other->style, pattern)) continue;
-    const int both = groupbit | other->groupbit;
-    bigint mine = 0, shared = 0;
-    for (int i = 0; i < lmp->atom->nlocal; i++)
-      if ((lmp->atom->mask[i] & both) == both) mine++;
-    MPI_Allreduce(&mine, &shared, 1, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
+    const bigint shared = shared_beads(lmp, groupbit, other);
     if (shared == 0) continue;
     stop_all(lmp, FLERR,
              fmt::format("{}: {} beads of its group {} are also in group {} of fix {} {}: {}; {}",

@@ -30,6 +30,9 @@ class RingTopology;
 void check_cell_convention(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int igroup,
                            const char *style);
 
+// Collective. The number of beads in both `groupbit` and the group of fix `other`.
+LAMMPS_NS::bigint shared_beads(LAMMPS_NS::LAMMPS *lmp, int groupbit, const LAMMPS_NS::Fix *other);
+
 // Collective. Stops the run when a bead of group `igroup` of the command `who` (e.g. "fix
 // p epicell/pressure") is also in the group of another fix whose style starts with
 // `family` (its /omp variant included), other than `self` and `allowed`: two

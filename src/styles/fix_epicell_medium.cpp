@@ -1,10 +1,13 @@
 #include "styles/fix_epicell_medium.h"
 
+#include "cells/cell_convention.h"
 #include "cells/epicell_params.h"
 #include "params/param_file.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
+#include "modify.h"
 #include "utils.h"
 
 #include <string>
@@ -80,4 +83,21 @@ void FixEpiCellMedium::init()
                "{}: atom type {} is in the group but has no drag; add 'type {} gamma' "
                "or name it in 'file'",
                cmd, any, any);
+  const std::string who = fmt::format("fix {} {}", id, style);
+  EpiCell::check_no_other_fix_on_its_cells(
+      lmp, who, igroup, "epicell/medium", "their drag would add up (gamma_m twice)",
+      "give each bead one epicell/medium fix (its 'type' keyword sets each type's gamma_m) or "
+      "make the groups disjoint",
+      this);
+  // fix viscous on the same beads may be meant (extra damping while relaxing): a warning
+  for (int k = 0; k < modify->nfix; k++) {
+    const Fix *other = modify->fix[k];
+    if (other == this || !utils::strmatch(other->style, "^viscous")) continue;
+    const bigint shared = EpiCell::shared_beads(lmp, groupbit, other);
+    if (shared > 0 && comm->me == 0)
+      error->warning(FLERR,
+                     "{}: {} beads of its group are also under fix {} {}: their drag adds up "
+                     "(gamma_m + gamma); unfix one unless that is meant",
+                     who, shared, other->id, other->style);
+  }
 }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -120,4 +121,37 @@ TEST(Medium, BadInputNamesTheCommandTheArgumentAndTheRemedy)
     f << "# DATE: 2026-12-15 UNITS: micro\ncell stiff Adiv 100.0\ncell soft Adiv 100.0\n";
   }
   expect_error(s, "fix m all epicell/medium file " + no_gamma + " stiff soft", "gamma_m");
+}
+
+// Two epicell/medium fixes on one bead would add their drag, with compute and parameter
+// file saying gamma_m: refused, naming both fixes; on disjoint groups they work, each bead
+// with its one drag (a bead moving at v feels -gamma_m v from its type's fix only).
+TEST(Medium, TwoMediaOnOneBeadAreRefused)
+{
+  LammpsSession s;
+  s.cmds(box_commands(30.0, 2, true));
+  add_cell(s, 1, 0.0, 0.0);
+  add_cell(s, 2, 10.0, 0.0);
+  s.cmd("bond_coeff * 0.0 " + std::to_string(rest_length()));
+  s.cmd("pair_style epicell/contact");
+  s.cmd("pair_coeff * * 1e4 0.5 100 0.75 0");
+  s.cmds({"group stiff type 1", "group soft type 2"});
+  s.cmd("fix m all epicell/medium type * 100.0");
+  s.cmd("fix m2 soft epicell/medium type * 50.0");
+  expect_error(s, "run 0 post no",
+               {"fix m epicell/medium", "fix m2 epicell/medium", "76 beads", "gamma_m twice"});
+  s.cmds({"unfix m", "fix m stiff epicell/medium type * 100.0"});
+  auto *atom = s.lmp()->atom;
+  for (int i = 0; i < atom->nlocal; i++) {
+    atom->v[i][0] = 0.2;
+    atom->v[i][1] = -0.1;
+  }
+  s.cmd("run 0 post no");
+  double worst = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double gamma = atom->type[i] == 1 ? 100.0 : 50.0;
+    worst = std::max({worst, std::fabs(atom->f[i][0] + gamma * 0.2),
+                      std::fabs(atom->f[i][1] - gamma * 0.1)});
+  }
+  EXPECT_LT(measured("largest drag deviation (nN)", worst), 1e-12);
 }
