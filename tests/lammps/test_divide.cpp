@@ -310,6 +310,27 @@ TEST(Divide, AnElongatedCellDiesByTheShapeRuleAfterTheDwellTime)
   }
 }
 
+namespace {
+
+// Two runs of one growing tissue (index 0 and 1) made the same divisions, deaths and atoms
+// (counts) and ended at the same positions (end, by tag) to 1e-8 um; `what` names the
+// measured difference.
+void expect_same_tissue(std::map<int, std::array<double, 3>> &counts,
+                        std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> &end,
+                        const std::string &what)
+{
+  EXPECT_GT(counts[0][0], 0.0) << "soft cells divided";
+  EXPECT_EQ(counts[1], counts[0]);
+  ASSERT_EQ(end[1].size(), end[0].size());
+  double worst = 0.0;
+  for (const auto &kv : end[0])
+    for (int d = 0; d < 2; d++)
+      worst = std::max(worst, std::fabs(kv.second[d] - end[1].at(kv.first)[d]));
+  EXPECT_LT(measured(what, worst), 1e-8);
+}
+
+}    // namespace
+
 // Atom sorting reorders the beads (the check's per-cell sums and state reads
 // take the beads in memory order): a growing cluster with divisions, sorted
 // every 100 steps or never, makes the same divisions and deaths at the same
@@ -339,15 +360,7 @@ TEST(Divide, AtomSortingDoesNotChangeTheDivisions) {
     for (int i = 0; i < atom->nlocal; i++)
       end[sorted][atom->tag[i]] = {atom->x[i][0], atom->x[i][1]};
   }
-  EXPECT_GT(counts[0][0], 0.0) << "soft cells divided";
-  EXPECT_EQ(counts[1], counts[0]);
-  ASSERT_EQ(end[1].size(), end[0].size());
-  double worst = 0.0;
-  for (const auto &kv : end[0])
-    for (int d = 0; d < 2; d++)
-      worst = std::max(worst, std::fabs(kv.second[d] - end[1].at(kv.first)[d]));
-  EXPECT_LT(measured("sorted vs unsorted position difference (um)", worst),
-            1e-8);
+  expect_same_tissue(counts, end, "sorted vs unsorted position difference (um)");
 }
 
 // The check sums each cell at the step's new positions, ghosts included: a ring bead
@@ -407,12 +420,5 @@ TEST(Divide, DisplaceAtomsBetweenRunsKeepsTheDivisions)
       end[moved][atom->tag[i]] = {xu[0] - (moved ? 30.0 : 0.0), xu[1]};
     }
   }
-  EXPECT_GT(counts[0][0], 0.0) << "soft cells divided";
-  EXPECT_EQ(counts[1], counts[0]);
-  ASSERT_EQ(end[1].size(), end[0].size());
-  double worst = 0.0;
-  for (const auto &kv : end[0])
-    for (int d = 0; d < 2; d++)
-      worst = std::max(worst, std::fabs(kv.second[d] - end[1].at(kv.first)[d]));
-  EXPECT_LT(measured("moved vs unmoved position difference (um)", worst), 1e-8);
+  expect_same_tissue(counts, end, "moved vs unmoved position difference (um)");
 }
