@@ -96,6 +96,30 @@ def test_unknown_size_is_refused(tmp_path):
     assert "read_data" not in log.split("is not a scene size")[1]   # stopped before reading cells
 
 
+@pytest.mark.parametrize("fidelity, dt, check", [("paper", 0.005, 200), ("fast", 0.01, 100),
+                                                 ("faster", 0.02, 50)])
+def test_fidelity_presets_set_the_time_step_and_keep_the_checks_every_microsecond(
+        tmp_path, fidelity, dt, check):
+    result, log = run_scene(tmp_path, "mixture/in.mixture", "-var", "fidelity", fidelity, "-skiprun")
+    assert result.returncode == 0, result.stdout + result.stderr + log
+    assert re.search(rf"^timestep\s+{dt}\s*$", log, re.M), log[-2000:]
+    assert re.search(rf"^fix\s+div all epicell/divide {check} ", log, re.M)
+    assert check * dt == pytest.approx(1.0)
+    assert re.findall(r"^run\s+(\d+)\s*$", log, re.M) == [str(round(5 * 70.0 / dt))]
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["-var", "fidelity", "faster", "-var", "mu", "200"],
+     "-var fidelity faster (dt 0.02 us) is for mu = 0: at mu = 200 ug/s friction limits the time step"),
+    (["-var", "fidelity", "fastest"], "-var fidelity fastest: use paper, fast or faster"),
+])
+def test_a_preset_that_does_not_fit_the_scene_is_refused_before_the_cells_are_read(tmp_path, extra, message):
+    result, log = run_scene(tmp_path, "friction/in.friction", *extra)
+    assert result.returncode != 0
+    assert message in log, log[-2000:]
+    assert "read_data" not in log.split(message)[1]
+
+
 def last_frame(dump):
     """id -> (xu, yu) text of the last frame of a gzipped LAMMPS custom dump."""
     lines = gzip.decompress(dump.read_bytes()).decode().splitlines()

@@ -82,14 +82,16 @@ def l0(beads, radius=4.0):
     return 2 * radius * np.sin(np.pi / beads)
 
 
-def scaled_params(beads, kA, folder):
+def scaled_params(beads, kA, folder, ranges=False):
     """A copy of the parameter file for N beads per cell at the same cell: the same rest
     radius, cell mass (the bead mass follows from `beads`) and contact ranges (a membrane
     separation, not a bead spacing: N must keep l0 below rR, N > 2 pi R0 / rR = 50), and
     the same stiffness and friction per membrane length: K = E_m / l0 (E_m = K l0 of the
     file); kR, kA and mu in proportion to l0^2 (a bead pair's force, summed over the beads
     of both membranes, 1/l0 per length on each side: force per length ~ k / l0^2). kA
-    given: that adhesion for every pair instead."""
+    given: that adhesion for every pair instead. ranges: rR and rA in proportion to l0
+    too, the only way below N = 50 to keep a neighbour's bead from slipping between two
+    beads (it moves the cells' separation with N)."""
     ratio = l0(beads) / l0(76)
     out = []
     for line in PARAMS.read_text().splitlines():
@@ -97,6 +99,8 @@ def scaled_params(beads, kA, folder):
         if len(w) >= 4 and w[0] == "cell" and w[2] in ("beads", "K"):
             value = beads if w[2] == "beads" else float(w[3]) / ratio
             line = f"cell {w[1]} {w[2]} {value}"
+        elif len(w) >= 5 and w[0] == "pair" and w[3] in ("rR", "rA") and ranges:
+            line = f"pair {w[1]} {w[2]} {w[3]} {float(w[4]) * ratio}"
         elif len(w) >= 5 and w[0] == "pair" and w[3] in ("kR", "kA", "mu"):
             value = float(w[4]) * ratio ** 2
             if w[3] == "kA" and kA is not None:
@@ -126,30 +130,34 @@ def scaled_data(scene, beads, folder):
 SCALING = "kR kA mu ~ l0^2, gamma ~ l0"     # part of a cached run's key (scaled_params)
 
 
-def cached_run(cache, lmp, plugin, scene, setting, cycles, ranks):
-    """run(), or its result from an earlier invocation with the same inputs (--cache)."""
+def cached_run(cache, lmp, plugin, scene, setting, cycles, ranks, size="quick", need=()):
+    """run(), or its result from an earlier invocation with the same inputs (--cache) that
+    holds the keys `need` (a run cached before a key was added runs again)."""
+    sized = {} if size == "quick" else {"size": size}
     key = json.dumps({"scene": scene, "cycles": cycles, "ranks": ranks, "scaling": SCALING,
-                      **dict(DEFAULT, **setting)}, sort_keys=True)
+                      **sized, **dict(DEFAULT, **setting)}, sort_keys=True)
     if cache:
         Path(cache).mkdir(parents=True, exist_ok=True)
         path = Path(cache, hashlib.sha1(key.encode()).hexdigest()[:16] + ".json")
         for candidate in Path(cache).glob("*.json"):
             stored = json.loads(candidate.read_text())
-            if stored["key"] == key:
+            if stored["key"] == key and all(k in stored["result"] for k in need):
                 return stored["result"]
-    result = run(lmp, plugin, scene, setting, cycles, ranks)
+    result = run(lmp, plugin, scene, setting, cycles, ranks, size)
     if cache and not result["failed"]:
         path.write_text(json.dumps({"key": key, "result": result}))
     return result
 
 
-def run(lmp, plugin, scene, setting, cycles, ranks):
+def run(lmp, plugin, scene, setting, cycles, ranks, size="quick"):
     s = dict(DEFAULT, **setting)
+    if size != "quick" and s["beads"] != 76:
+        raise ValueError("other bead counts are made from the quick scenes' cells only")
     with tempfile.TemporaryDirectory() as tmp:
         params = PARAMS
         extra = []
-        if s["beads"] != 76 or s["kA"] is not None:
-            params = scaled_params(s["beads"], s["kA"], tmp)
+        if s["beads"] != 76 or s["kA"] is not None or s.get("ranges"):
+            params = scaled_params(s["beads"], s["kA"], tmp, s.get("ranges", False))
         if s["beads"] != 76:
             # the medium friction per bead, too, in proportion to l0
             extra += ["-var", "data", str(scaled_data(scene, s["beads"], tmp)),
@@ -160,11 +168,13 @@ def run(lmp, plugin, scene, setting, cycles, ranks):
                "-in", str(ROOT / "examples" / scene / f"in.{scene}"), "-screen", "none",
                "-log", "log.lammps", "-var", "plugin", plugin, "-var", "params", str(params),
                "-var", "common", str(ROOT / "examples" / "common"),
-               "-var", "data_dir", str(ROOT / "examples" / "data"), "-var", "size", "quick",
+               "-var", "data_dir", str(ROOT / "examples" / "data"), "-var", "size", size,
                "-var", "cycles", str(cycles), "-var", "seed", str(s["seed"]),
                "-var", "dt", str(s["dt"]), "-var", "check", str(check),
                "-var", "skin", str(s["skin"]), "-var", "self", s["self"],
                "-var", "every", str(every)] + extra
+        if "rebuild" in s:   # not in DEFAULT, so that earlier runs' cache keys stay valid
+            cmd += ["-var", "rebuild", str(s["rebuild"])]
         start = time.time()
         res = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
         wall = time.time() - start
@@ -175,6 +185,7 @@ def run(lmp, plugin, scene, setting, cycles, ranks):
             tail = (text or res.stderr)[-600:]
             return {"failed": True, "why": tail.strip().splitlines()[-1] if tail.strip() else "no log"}
         thermo = dumps.read_log(log)[-1]
+        dangerous = re.search(r"^Dangerous builds = (\d+)", text, re.M)
         loop_s, steps = float(loop.group(1)), int(loop.group(3))
         step, atoms = thermo["Step"], thermo["Atoms"]
         bead_steps = float(np.trapz(atoms, step))
@@ -185,7 +196,9 @@ def run(lmp, plugin, scene, setting, cycles, ranks):
                 "s_per_cycle": loop_s / cycles, "ns_per_bead_step": 1e9 * loop_s * ranks / bead_steps,
                 "time": thermo["v_time"].tolist(), "living": thermo["f_div[1]"].tolist(),
                 "dead": float(thermo["f_div[2]"][-1]),
+                "dangerous_builds": int(dangerous.group(1)) if dangerous else None,
                 "areas": np.asarray(cells["c_cell[4]"])[alive].tolist(),
+                "types": np.asarray(cells["c_cell[2]"])[alive].astype(int).tolist(),
                 "forces": np.asarray(contacts["c_contact[5]"]).tolist()}
 
 

@@ -601,8 +601,9 @@ def write(rows, size, output, cycles, epithelium=()):
     def step(dt):
         if dt is None:
             return ""
-        return ", dt 0.005 us" if abs(dt - 0.005) < 1e-12 else f", dt {dt:g} us (-var fidelity fast)" \
-            if abs(dt - 0.01) < 1e-12 else f", dt {dt:g} us"
+        preset = {0.005: "", 0.01: " (-var fidelity fast)", 0.02: " (-var fidelity faster)"}
+        name = next((v for k, v in preset.items() if abs(dt - k) < 1e-12), "")
+        return f", dt {dt:g} us{name}"
     ran_what = ", ".join(f"`examples/run.sh {scene} {size}` ({c:.1f} division cycles of {cycle:g} us, "
                          f"law {law}{step(dt)})" for scene, c, law, cycle, *rest in cycles
                          for dt in [rest[0] if rest else None]) or "no scene"
