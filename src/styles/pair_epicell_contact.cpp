@@ -5,6 +5,7 @@
 #include "compat/epicell_compat.h"
 
 #include "atom.h"
+#include "bond.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
@@ -13,6 +14,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -443,7 +445,52 @@ void PairEpiCellContact::init_style()
                    cmd, k + 1, slj[k]);
   }
   comm_forward = any_friction ? 2 : 0;
+  if (any_friction) warn_friction_time_step();
   Pair::init_style();
+}
+
+// Velocity Verlet integrates the friction between sliding membranes explicitly: a bead
+// facing z beads of the other membrane (z = 2 sqrt(rA^2 - rR^2) / l0 within reach) relaxes
+// their relative velocity in m / (z mu), and a longer time step overshoots and grows. The
+// stability chart (README, "Stability") measured the largest stable step at this limit
+// (0.0205 us at mu = 200 against 0.0195 predicted), so a step above it is reported before
+// the run, rather than left to the blow-up check.
+void PairEpiCellContact::warn_friction_time_step()
+{
+  if (comm->me != 0 || !(update->dt > 0.0) || !atom->mass) return;
+  const int n = atom->ntypes;
+  // the type pair with the shortest limit
+  double limit = 0.0, m = 0.0, z = 0.0;
+  int ti = 0, tj = 0;
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      if (!setflag[i][j] || !(mu[i][j] > 0.0)) continue;
+      if (!atom->mass_setflag[i] || !atom->mass_setflag[j]) return;
+      const double mij = std::min(atom->mass[i], atom->mass[j]);
+      double l0 = rR[i][j];    // without the bond style's rest lengths: a bead per rR
+      if (force->bond) {
+        const double li = force->bond->equilibrium_distance(i);
+        const double lj = force->bond->equilibrium_distance(j);
+        if (li > 0.0 && lj > 0.0) l0 = std::min(li, lj);
+      }
+      const double reach = std::sqrt(std::max(0.0, rA[i][j] * rA[i][j] - rR[i][j] * rR[i][j]));
+      const double zij = std::max(1.0, 2.0 * reach / l0);
+      const double lij = mij / (zij * mu[i][j]);
+      if (ti == 0 || lij < limit) {
+        limit = lij;
+        m = mij;
+        z = zij;
+        ti = i;
+        tj = j;
+      }
+    }
+  if (ti > 0 && update->dt > limit)
+    error->warning(FLERR,
+                   "{}: timestep {} us is above the friction stability limit m / (z mu) = {:.4g} "
+                   "us of atom types {} {} (bead mass {:.4g} pg, mu = {} ug/s, z = {:.3g} facing "
+                   "beads): sliding membranes overshoot and the run may blow up; use a timestep "
+                   "of at most {:.3g} us (README, Stability)",
+                   cmd, update->dt, limit, ti, tj, m, mu[ti][tj], z, 0.5 * limit);
 }
 
 double PairEpiCellContact::init_one(int i, int j)

@@ -104,6 +104,7 @@ class PairEpiCellContact : public Pair {
   }
 
  protected:
+  void warn_friction_time_step();
   double **kR, **rR, **kA, **rA, **mu;
   double **cut;
   // adhesion well depth kA (rA - rR)^2 / 4 (U continuous at rR, zero from rA on) and the

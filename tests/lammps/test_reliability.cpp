@@ -18,6 +18,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -460,6 +462,37 @@ TEST(BlowUp, TooLargeATimeStepOrPressureIsDiagnosed)
     pressed_pair(s, "type * 1e6");
     expect_error(s, "run 2000 post no", {"is blowing up", "pressure"});
   }
+}
+
+// A time step above the friction limit m / (z mu) is reported before the run, with the
+// limit and the remedy; at the scenes' steps (0.005 and 0.01 us at mu = 200, limit 0.0194
+// us: bead mass 1000/76 pg, z = 2 sqrt(0.75^2 - 0.5^2) / l0 = 3.38) nothing is said.
+TEST(BlowUp, ATimeStepAboveTheFrictionLimitIsReported)
+{
+  auto warned = [](double dt, double mu) {
+    LammpsSession s;
+    stiff_and_soft(s, -4.2, 0.0, 4.2, 0.5);
+    s.cmd("comm_modify vel yes");
+    s.cmd("pair_coeff * * 1e4 0.5 100 0.75 " + std::to_string(mu));
+    s.cmds({"fix nve all nve", "fix 2d all enforce2d", "timestep " + std::to_string(dt)});
+    const std::string log = scratch_path("friction_limit.log");
+    s.cmd("log " + log);
+    s.cmd("run 0 post no");
+    s.cmd("log none");
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return text;
+  };
+  const std::string over = warned(0.025, 200.0);
+  // one warning, for the type pair with the shortest limit (here all three are equal)
+  EXPECT_EQ(over.find("friction stability limit"), over.rfind("friction stability limit"));
+  for (const char *needle : {"pair_style epicell/contact: timestep 0.025 us is above the friction "
+                             "stability limit m / (z mu) = 0.0194",
+                             "atom types 1 1", "z = 3.38", "use a timestep of at most 0.00973"})
+    EXPECT_NE(over.find(needle), std::string::npos) << needle << "\n" << over;
+  for (double dt : {0.005, 0.01})
+    EXPECT_EQ(warned(dt, 200.0).find("friction stability limit"), std::string::npos) << dt;
+  EXPECT_EQ(warned(0.025, 0.0).find("friction stability limit"), std::string::npos);
 }
 
 TEST(BadInput, ParameterFilesAndCoefficientsNameWhatIsMissing)

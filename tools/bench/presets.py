@@ -115,17 +115,25 @@ def chart(rows, measures, scene, reference, cycles, ranks, path):
               "soft": "soft cells at the end: relative gap of the means"}
     fig, axes = plt.subplots(1, len(measures), figsize=(5 * len(measures), 4.8))
     for ax, m in zip(axes, measures):
+        # the scale of the noise bands and of the settings inside them; a setting far
+        # outside is drawn at the top edge with its value in the label
+        near = [r for r in rows if r[f"p_{m}"] >= 0.05] or rows
+        top = 1.4 * max(max(r[f"q95_{m}"], r[m]) for r in near)
         for n, r in enumerate(rows):
             inside = r[f"p_{m}"] >= 0.05
-            ax.scatter(r["speedup"], r[m], color="tab:blue" if inside else "tab:red", zorder=3,
-                       marker="o" if r["inside"] else "x", s=40)
-            ax.plot([r["speedup"]] * 2, [0, r[f"q95_{m}"]], color="0.75", lw=5, zorder=1,
-                    solid_capstyle="butt")
-            ax.annotate(f"{r['label']} (p {r[f'p_{m}']:.2f})", (r["speedup"], r[m]), fontsize=6,
-                        xytext=(3, 3 + 8 * (n % 3)), textcoords="offset points")
-        ax.set_xlabel(f"speed-up over the default ({ranks} ranks, loop time per cycle)")
+            off = r[m] > top
+            y = 0.96 * top if off else r[m]
+            ax.scatter(r["speedup"], y, color="tab:blue" if inside else "tab:red", zorder=3,
+                       marker="^" if off else "o" if r["inside"] else "x", s=40)
+            ax.plot([r["speedup"]] * 2, [0, min(r[f"q95_{m}"], top)], color="0.75", lw=5,
+                    zorder=1, solid_capstyle="butt")
+            text = f"{r['label']} (p {r[f'p_{m}']:.2f}" + (f", {r[m]:.3f} off scale)" if off else ")")
+            ax.annotate(text, (r["speedup"], y), fontsize=6,
+                        xytext=(3, -10 if off else 3 + 8 * (n % 3)), textcoords="offset points")
+        ax.set_ylim(0, top)
         ax.set_title(titles[m], fontsize=9)
         ax.axvline(3.0, color="tab:green", ls=":", lw=1)
+        ax.set_xlabel(f"speed-up over the default ({ranks} ranks, loop time per cycle)")
     axes[0].plot([], [], color="0.75", lw=5, label="95% of the permutation distribution (noise)")
     axes[0].scatter([], [], color="tab:blue", label="p >= 0.05 on this measure")
     axes[0].scatter([], [], color="tab:red", label="p < 0.05")
