@@ -239,11 +239,16 @@ def chart(rows, floor, scene, cycles, path):
         ax.set_xscale("log")
         ax.set_xlabel(f"cost: wall s per division cycle ({rows[0]['ranks']} ranks)")
         ax.set_title(title, fontsize=9)
+    save_chart(fig, axes, f"quick {scene}, {cycles} division cycles: distance to the finest "
+               "setting against cost (tools/bench/fidelity.py)", path, top=1.0)
+
+
+def save_chart(fig, axes, title, path, top=0.95):
+    """The legend of the first panel's entries under the panels, the title, the file."""
     handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=len(labels))
-    fig.suptitle(f"quick {scene}, {cycles} division cycles: distance to the finest setting "
-                 "against cost (tools/bench/fidelity.py)", fontsize=10)
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0.07, 1, top))
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
 

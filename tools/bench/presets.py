@@ -40,7 +40,7 @@ import numpy as np
 from scipy import stats as sps
 
 from division_cycle import plugin_and_lmp
-from fidelity import REFERENCE, cached_run
+from fidelity import REFERENCE, cached_run, save_chart
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -139,15 +139,9 @@ def chart(rows, measures, scene, reference, cycles, ranks, path):
     axes[0].scatter([], [], color="tab:red", label="p < 0.05")
     axes[0].scatter([], [], color="k", marker="x", label="x: outside the noise on some measure")
     axes[0].plot([], [], color="tab:green", ls=":", label="3x (the speed issue's goal)")
-    handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=len(labels))
-    fig.suptitle(f"{scene}, {cycles:g} division cycles: each setting's seeds pooled "
-                 f"against the {reference} setting's, with a permutation test "
-                 "(tools/bench/presets.py)",
-                 fontsize=10)
-    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
-    fig.savefig(path, dpi=110)
-    print(f"wrote {path}")
+    save_chart(fig, axes, f"{scene}, {cycles:g} division cycles: each setting's seeds pooled "
+               f"against the {reference} setting's, with a permutation test "
+               "(tools/bench/presets.py)", path)
 
 
 def main():
