@@ -53,21 +53,59 @@ namespace {
     return set;
   }
 
-  // cell_contacts, with the cells complete on this rank given (complete_cells)
+  bool complete_pair(const IdIndex &complete, std::uint64_t key)
+  {
+    // the inverse of PairEpiCellContact::contact_key
+    return complete.find(static_cast<tagint>(key >> 32)) == 1 ||
+        complete.find(static_cast<tagint>(key & 0xffffffffu)) == 1;
+  }
+
+  CellContact make_contact(std::uint64_t key, const PairEpiCellContact::ContactSum &s,
+                           const double *extra, int nextra)
+  {
+    CellContact c;
+    c.a = static_cast<tagint>(key >> 32);
+    c.b = static_cast<tagint>(key & 0xffffffffu);
+    c.fc[0] = s.fc[0];
+    c.fc[1] = s.fc[1];
+    c.ff[0] = s.ff[0];
+    c.ff[1] = s.ff[1];
+    c.contacts = s.contacts;
+    if (extra)
+      c.extra.assign(extra, extra + nextra);
+    else
+      c.extra.assign(nextra, 0.0);
+    return c;
+  }
+
+  // cell_contacts, with the cells complete on this rank given (complete_cells); with
+  // `shared_only`, the pairs of two incomplete cells only (the others the caller reads
+  // from the tally itself)
   std::vector<CellContact> contacts_of(LAMMPS *lmp, const PairEpiCellContact &pair, bigint step,
                                        const char *who, const PartialSums &extra, int nextra,
-                                       const IdIndex &complete)
+                                       const IdIndex &complete, bool shared_only = false)
   {
     enum { FCX, FCY, FFX, FFY, NCONTACT, RANK, NFIXED };
     const int width = NFIXED + nextra;
     const double me = lmp->comm->me;
+    const PairEpiCellContact::ContactMap &tally = pair.contact_tally(step, who);
 
-    // A bead pair is tallied on one rank only, but the bead pairs of one cell pair spread
-    // over every rank that computed one of them; each such rank gets the totals back.
-    // The lowest of those ranks (a min-reduced column) is the one that reports the pair.
-    PartialSums partials;
-    for (const auto &kv : pair.contact_tally(step, who)) {
-      auto &v = partials[kv.first];
+    // A pair with a cell complete here (complete_cells) is complete here: it is reported
+    // from this rank's tally as it stands. A bead pair is tallied on one rank only, but the
+    // bead pairs of any other cell pair spread over every rank that computed one of them;
+    // each such rank gets the totals back, and the lowest of them (a min-reduced column)
+    // reports the pair.
+    std::vector<CellContact> mine;
+    PartialSums shared;
+    for (const auto &kv : tally) {
+      const auto ex = nextra ? extra.find(kv.first) : extra.end();
+      if (complete_pair(complete, kv.first)) {
+        if (!shared_only && kv.second.contacts > 0)
+          mine.push_back(make_contact(kv.first, kv.second,
+                                      ex == extra.end() ? nullptr : ex->second.data(), nextra));
+        continue;
+      }
+      auto &v = shared[kv.first];
       v.assign(width, 0.0);
       v[FCX] = kv.second.fc[0];
       v[FCY] = kv.second.fc[1];
@@ -75,43 +113,28 @@ namespace {
       v[FFY] = kv.second.ff[1];
       v[NCONTACT] = kv.second.contacts;
       v[RANK] = me;
+      if (ex != extra.end()) std::copy(ex->second.begin(), ex->second.end(), v.begin() + NFIXED);
     }
+    // caller columns of a pair this rank tallied no contact of
     for (const auto &kv : extra) {
-      auto &v = partials[kv.first];
-      if (v.empty()) {
-        v.assign(width, 0.0);
-        v[RANK] = me;
-      }
+      if (tally.find(kv.first) || complete_pair(complete, kv.first)) continue;
+      auto &v = shared[kv.first];
+      v.assign(width, 0.0);
+      v[RANK] = me;
       std::copy(kv.second.begin(), kv.second.end(), v.begin() + NFIXED);
-    }
-    // a pair with a cell complete here is complete here: only the others go to the owners
-    PartialSums totals, shared;
-    for (auto &kv : partials) {
-      const tagint a = static_cast<tagint>(kv.first >> 32),
-                   b = static_cast<tagint>(kv.first & 0xffffffffu);
-      (complete.find(a) == 1 || complete.find(b) == 1 ? totals : shared)[kv.first] =
-          std::move(kv.second);
     }
     std::vector<Combine> combine(width, Combine::sum);
     combine[RANK] = Combine::min;
-    for (auto &kv : reduce_by_key(lmp, shared, width, combine))
-      totals[kv.first] = std::move(kv.second);
-
-    std::vector<CellContact> mine;
-    for (const auto &kv : totals) {
+    for (const auto &kv : reduce_by_key(lmp, shared, width, combine)) {
       const auto &v = kv.second;
       if (v[RANK] != me || v[NCONTACT] == 0.0) continue;
-      CellContact c;
-      // the inverse of PairEpiCellContact::contact_key
-      c.a = static_cast<tagint>(kv.first >> 32);
-      c.b = static_cast<tagint>(kv.first & 0xffffffffu);
-      c.fc[0] = v[FCX];
-      c.fc[1] = v[FCY];
-      c.ff[0] = v[FFX];
-      c.ff[1] = v[FFY];
-      c.contacts = v[NCONTACT];
-      c.extra.assign(v.begin() + NFIXED, v.end());
-      mine.push_back(std::move(c));
+      PairEpiCellContact::ContactSum s;
+      s.fc[0] = v[FCX];
+      s.fc[1] = v[FCY];
+      s.ff[0] = v[FFX];
+      s.ff[1] = v[FFY];
+      s.contacts = static_cast<int>(v[NCONTACT]);
+      mine.push_back(make_contact(kv.first, s, v.data() + NFIXED, nextra));
     }
     std::sort(mine.begin(), mine.end(), [](const CellContact &p, const CellContact &q) {
       return p.a < q.a || (p.a == q.a && p.b < q.b);
@@ -139,28 +162,41 @@ std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
                                                                     const CellMap &cells,
                                                                     bigint step, const char *who)
 {
-  // every rank with a bead of a cell asks for its totals, so that every bead gets them;
-  // a cell complete here has every contact reported here (cell_contacts) and is summed here
+  // A cell complete here has every contact in this rank's tally and is summed here. Every
+  // rank with a bead of another cell asks for that cell's totals (so that every bead gets
+  // them), and adds what it saw of the cell's contacts, each pair counted on one rank.
   const IdIndex complete = complete_cells(lmp, who);
-  PartialSums partials;
-  for (const auto &kv : cells) partials[kv.first].assign(2, 0.0);
-  for (const auto &c : contacts_of(lmp, pair, step, who, {}, 0, complete)) {
-    const double f = std::hypot(c.fc[0], c.fc[1]);
-    for (const tagint id : {c.a, c.b}) {
-      auto &v = partials[id];
+  std::unordered_map<tagint, std::array<double, 2>> sums;
+  sums.reserve(cells.size());
+  PartialSums shared;
+  for (const auto &kv : cells)
+    if (complete.find(kv.first) == 1)
+      sums[kv.first] = {0.0, 0.0};
+    else
+      shared[kv.first].assign(2, 0.0);
+  const auto add = [&](tagint id, double f) {
+    if (complete.find(id) == 1) {
+      auto it = sums.find(id);
+      if (it == sums.end()) return;    // complete here, but in no group of `cells`
+      it->second[0] += f;
+      it->second[1] += 1.0;
+    } else {
+      auto &v = shared[id];
       if (v.empty()) v.assign(2, 0.0);
       v[0] += f;
       v[1] += 1.0;
     }
-  }
-  PartialSums shared;
-  std::unordered_map<tagint, std::array<double, 2>> sums;
-  for (auto &kv : partials) {
-    const tagint id = static_cast<tagint>(kv.first);
-    if (complete.find(id) == 1) {
-      if (cells.count(id)) sums[id] = {kv.second[0], kv.second[1]};
-    } else
-      shared[kv.first] = std::move(kv.second);
+  };
+  for (const auto &kv : pair.contact_tally(step, who))
+    if (kv.second.contacts > 0 && complete_pair(complete, kv.first)) {
+      const double f = std::hypot(kv.second.fc[0], kv.second.fc[1]);
+      add(static_cast<tagint>(kv.first >> 32), f);
+      add(static_cast<tagint>(kv.first & 0xffffffffu), f);
+    }
+  for (const auto &c : contacts_of(lmp, pair, step, who, {}, 0, complete, true)) {
+    const double f = std::hypot(c.fc[0], c.fc[1]);
+    add(c.a, f);
+    add(c.b, f);
   }
   for (const auto &kv : reduce_by_key(lmp, shared, 2))
     if (cells.count(kv.first)) sums[kv.first] = {kv.second[0], kv.second[1]};

@@ -70,7 +70,7 @@ void require_whole_cells(LAMMPS *lmp, RingTopology &ring, int igroup, const char
 
 CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
                   const std::function<double(int)> &pressure, int nextra,
-                  const std::function<void(int, double *)> &extra)
+                  const std::function<void(int, double *)> &extra, unsigned columns)
 {
   Atom *atom = lmp->atom;
   ring.update();
@@ -82,9 +82,11 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
 
   // dense per-slot sums (the slots of this rank's cells, see RingTopology::cells)
   std::vector<double> local(ncells * width, 0.0);
-  std::vector<char> present(ncells, 0), split(ncells, 0);
+  std::vector<char> split(ncells, 0);
+  std::vector<int> first(ncells, -1);    // the first owned bead of each slot
   std::vector<double> more(nextra);
-  const double *l0s = bond_rest_lengths(lmp);
+  const bool moments = columns & CELL_MOMENTS, strain = columns & CELL_STRAIN;
+  const double *l0s = strain ? bond_rest_lengths(lmp) : nullptr;
   const double *h = lmp->domain->h;
   const imageint *image = atom->image;
   for (int i = 0; i < nlocal; i++) {
@@ -92,7 +94,7 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
     const int in = ring.next(i), ip = ring.prev(i);
     const int slot = slots.slot[i];
     double *v = &local[static_cast<size_t>(slot) * width];
-    present[slot] = 1;
+    if (first[slot] < 0) first[slot] = i;
     // a neighbour owned elsewhere (map() prefers the owned copy) puts the cell on
     // several ranks; an owned neighbour is never elsewhere
     const auto elsewhere = [&](int j) {
@@ -105,20 +107,25 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
     double xu0, xu1;
     unwrapped_xy(x[i], image[i], h, xu0, xu1);
     const double dx = x[in][0] - x[i][0], dy = x[in][1] - x[i][1];
-    Ring::AreaIntegrals edge;
-    edge.add_edge({xu0, xu1}, {xu0 + dx, xu1 + dy});
     const double r = sqrt(dx * dx + dy * dy);
-    v[AREA] += edge.area;
+    if (moments) {
+      Ring::AreaIntegrals edge;
+      edge.add_edge({xu0, xu1}, {xu0 + dx, xu1 + dy});
+      v[AREA] += edge.area;
+      v[SX] += edge.sx;
+      v[SY] += edge.sy;
+      v[SXX] += edge.sxx;
+      v[SYY] += edge.syy;
+      v[SXY] += edge.sxy;
+    } else
+      v[AREA] += Ring::AreaIntegrals::edge_area({xu0, xu1}, {xu0 + dx, xu1 + dy});
     v[PERIMETER] += r;
-    v[SX] += edge.sx;
-    v[SY] += edge.sy;
-    v[SXX] += edge.sxx;
-    v[SYY] += edge.syy;
-    v[SXY] += edge.sxy;
     v[BEADS] += 1.0;
     if (pressure) v[PRESSURE] += pressure(i);
-    const double l0 = ring_bond_rest_length(lmp, l0s, i, atom->tag[in]);
-    v[STRAIN] += Ring::bond_strain(r, l0);
+    if (strain) {
+      const double l0 = ring_bond_rest_length(lmp, l0s, i, atom->tag[in]);
+      v[STRAIN] += Ring::bond_strain(r, l0);
+    }
     v[TYPE] += atom->type[i];    // all beads of a cell share its type
     if (nextra) {
       extra(i, more.data());
@@ -135,11 +142,12 @@ CellMap cell_sums(LAMMPS *lmp, RingTopology &ring, int groupbit,
   CellMap cells;
   cells.reserve(ncells);
   for (size_t c = 0; c < ncells; c++) {
-    if (!present[c]) continue;
+    if (first[c] < 0) continue;
     const double *v = &local[c * width];
     if (split[c]) v = totals.at(slots.id[c]).data();
     CellTotals &t = cells[slots.id[c]];
     t.slot = static_cast<int>(c);
+    t.bead = first[c];
     t.integrals = {v[AREA], v[SX], v[SY], v[SXX], v[SYY], v[SXY]};
     t.area = v[AREA];
     t.perimeter = v[PERIMETER];

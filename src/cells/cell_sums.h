@@ -24,6 +24,7 @@ struct CellTotals {
   double beads = 0.0, pressure_sum = 0.0, strain_sum = 0.0;
   int type = 0;
   int slot = -1;    // the cell's slot on this rank (RingTopology::cells)
+  int bead = -1;    // one of its owned beads (per-cell state is on every bead)
   std::vector<double> extra;
 
   double cx() const { return integrals.centroid().x; }
@@ -41,11 +42,18 @@ struct CellTotals {
 
 using CellMap = std::unordered_map<LAMMPS_NS::tagint, CellTotals>;
 
+// Optional columns of cell_sums: the area, perimeter, bead count and type are always
+// summed; the centroid and second moments (cx(), shape()) and the mean bond strain only
+// when asked for (the division check reads neither, and they are half a bead's work).
+enum CellColumns : unsigned { CELL_MOMENTS = 1u, CELL_STRAIN = 2u, CELL_ALL = 3u };
+
 // `pressure(i)` gives the cell pressure a bead carries (nullptr: 0); `extra(i, out)`
-// writes `nextra` more values per bead to be summed per cell.
+// writes `nextra` more values per bead to be summed per cell; `columns` the optional
+// columns (CellColumns) to sum, the others left 0.
 CellMap cell_sums(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int groupbit,
                   const std::function<double(int)> &pressure, int nextra = 0,
-                  const std::function<void(int, double *)> &extra = nullptr);
+                  const std::function<void(int, double *)> &extra = nullptr,
+                  unsigned columns = CELL_ALL);
 
 // Stops with an error naming `style` when group `igroup` holds part of a cell: cell
 // values are integrals over whole rings, and membership decides which cells are reported.

@@ -119,7 +119,7 @@ namespace Ring {
   void AreaIntegrals::add_edge(Vec2 a, Vec2 b)
   {
     const double w = cross(a, b);
-    area += 0.5 * w;
+    area += edge_area(a, b);
     sx += (a.x + b.x) * w / 6.0;
     sy += (a.y + b.y) * w / 6.0;
     sxx += (a.x * a.x + a.x * b.x + b.x * b.x) * w / 12.0;

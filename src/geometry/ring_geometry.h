@@ -125,6 +125,8 @@ namespace Ring {
     double area = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
     // adds the edge from a to b (the ring's next bead after a)
     void add_edge(Vec2 a, Vec2 b);
+    // the edge's share of the area alone (what add_edge adds to `area`)
+    static double edge_area(Vec2 a, Vec2 b) { return 0.5 * cross(a, b); }
     Vec2 centroid() const { return {sx / area, sy / area}; }
     // second moments about the centroid (parallel-axis shift), signed as the area
     Moments central_moments() const;

@@ -23,7 +23,10 @@ void PairEpiCellContactOMP::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
   const int inum = list->inum;
-  if (tally) thread_contacts.assign(nthreads, ContactMap());
+  if (tally) {
+    thread_contacts.resize(nthreads);    // cleared, their storage kept
+    for (auto &t : thread_contacts) t.clear();
+  }
 
 #if defined(_OPENMP)
 #pragma omp parallel default(shared)

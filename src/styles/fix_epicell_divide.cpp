@@ -506,39 +506,40 @@ void FixEpiCellDivide::pre_exchange()
 
 void FixEpiCellDivide::check_cells()
 {
+  bool aspect = false;
+  for (int t = 1; t <= atom->ntypes; t++) aspect = aspect || xdeath[t] > 0.0;
   ring->update();
-  const auto cells = EpiCell::cell_sums(lmp, *ring, groupbit, nullptr);
+  // the area, perimeter and bead count, and the moments only for a death by aspect ratio
+  const auto cells = EpiCell::cell_sums(lmp, *ring, groupbit, nullptr, 0, nullptr,
+                                        aspect ? unsigned(EpiCell::CELL_MOMENTS) : 0u);
   std::unordered_map<tagint, std::array<double, 2>> contact;
   if (any_pressure_death())
     contact = EpiCell::cell_contact_sums(lmp, *contact_pair, cells, update->ntimestep - 1, cmd);
 
   // every rank holding beads of a cell sees the same totals, so all make the same call
-  // (every bead of a cell carries its state)
+  // (every bead of a cell carries its state: one bead per cell is read)
   const EpiCell::RingTopology::Cells &slots = ring->cells();
-  const int nlocal = atom->nlocal;
-  std::vector<char> alive(slots.id.size(), 0);
-  std::vector<double> cell_dwell(slots.id.size(), 0.0);
-  for (int i = 0; i < nlocal; i++)
-    if (atom->mask[i] & groupbit) {
-      alive[slots.slot[i]] = state[i][ALIVE] != 0.0;
-      cell_dwell[slots.slot[i]] = state[i][DWELL];
-    }
   const double interval = nevery * update->dt;
   std::vector<tagint> dividing, dying;
   std::vector<double> new_dwell(slots.id.size(), -1.0);    // -1: unchanged
+  bool any_dwell = false;
   for (const auto &kv : cells) {
     const tagint cell = kv.first;
     const auto &c = kv.second;
-    if (!alive[c.slot]) continue;
+    if (state[c.bead][ALIVE] == 0.0) continue;
     const int t = c.type;
     bool dies = adeath[t] > 0.0 && c.area < adeath[t];
     if (pdeath[t] > 0.0 || xdeath[t] > 0.0) {
       // one dwell clock: the time the cell has been stressed by either measure
-      const bool pressed = pdeath[t] > 0.0 && contact[cell][0] / c.perimeter > pdeath[t];
+      const bool pressed = pdeath[t] > 0.0 && contact.at(cell)[0] / c.perimeter > pdeath[t];
       const bool deformed = xdeath[t] > 0.0 && c.shape().aspect > xdeath[t];
       const bool stressed = pressed || deformed;
-      const double d = stressed ? cell_dwell[c.slot] + interval : 0.0;
-      new_dwell[c.slot] = d;
+      const double was = state[c.bead][DWELL];
+      const double d = stressed ? was + interval : 0.0;
+      if (d != was) {
+        new_dwell[c.slot] = d;
+        any_dwell = true;
+      }
       if (stressed && d >= dwell[t]) dies = true;
     }
     if (dies)
@@ -546,8 +547,10 @@ void FixEpiCellDivide::check_cells()
     else if (c.area >= adiv[t])
       dividing.push_back(cell);
   }
-  for (int i = 0; i < nlocal; i++)
-    if (new_dwell[slots.slot[i]] >= 0.0) state[i][DWELL] = new_dwell[slots.slot[i]];
+  if (any_dwell)
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && new_dwell[slots.slot[i]] >= 0.0)
+        state[i][DWELL] = new_dwell[slots.slot[i]];
 
   kill(dying);
   pending_removal = remove_dead ? dying : std::vector<tagint>();
@@ -573,7 +576,7 @@ void FixEpiCellDivide::kill(const std::vector<tagint> &cells)
 {
   const EpiCell::IdIndex set = id_set(cells);
   bigint local = 0;
-  for (int i = 0; i < atom->nlocal; i++) {
+  for (int i = 0; !cells.empty() && i < atom->nlocal; i++) {
     if (set.find(atom->molecule[i]) < 0) continue;
     state[i][ALIVE] = 0.0;
     pressure->set_state(i, 0.0, false);
@@ -587,25 +590,26 @@ void FixEpiCellDivide::kill(const std::vector<tagint> &cells)
 void FixEpiCellDivide::remove_cells(const std::vector<tagint> &cells)
 {
   const EpiCell::IdIndex set = id_set(cells);
-  delete_local_if([&](int i) {
-    return set.find(atom->molecule[i]) >= 0;
-  });
+  std::vector<char> take(atom->nlocal);
+  for (int i = 0; i < atom->nlocal; i++) take[i] = set.find(atom->molecule[i]) >= 0;
+  delete_local_if(std::move(take));
   recount();
 }
 
-// Deletes the owned atoms for which take(i) holds, each after save(i) if given (LAMMPS's
-// idiom: the last owned atom is copied over the deleted one).
-void FixEpiCellDivide::delete_local_if(const std::function<bool(int)> &take,
-                                       const std::function<void(int)> &save)
+// Deletes the owned atoms i with take[i], each after save(i) if given (LAMMPS's idiom:
+// the last owned atom is copied over the deleted one, and its flag with it).
+void FixEpiCellDivide::delete_local_if(std::vector<char> take, const std::function<void(int)> &save)
 {
   int i = 0;
   while (i < atom->nlocal) {
-    if (!take(i)) {
+    if (!take[i]) {
       i++;
       continue;
     }
     if (save) save(i);
-    atom->avec->copy(atom->nlocal - 1, i, 1);
+    const int last = atom->nlocal - 1;
+    atom->avec->copy(last, i, 1);
+    take[i] = take[last];
     atom->nlocal--;
   }
 }
@@ -614,7 +618,7 @@ void FixEpiCellDivide::delete_local_if(const std::function<bool(int)> &take,
 // `order` the dividing cells sorted, `first_tag` the first tag of each one's daughter B
 // (after every tag in use), `cell_base` the molecule ID of the first daughter B.
 // Returns the number of divisions. Collective.
-int FixEpiCellDivide::number_divisions(const EpiCell::IdIndex &dividing, std::vector<tagint> &order,
+int FixEpiCellDivide::number_divisions(const std::vector<int> &beads, std::vector<tagint> &order,
                                        std::vector<tagint> &first_tag, tagint &cell_base)
 {
   // each dividing cell once (from the rank of its anchor bead), as (cell, bead count)
@@ -623,10 +627,9 @@ int FixEpiCellDivide::number_divisions(const EpiCell::IdIndex &dividing, std::ve
   for (int i = 0; i < atom->nlocal; i++) {
     maxtag = std::max(maxtag, atom->tag[i]);
     maxmol = std::max(maxmol, atom->molecule[i]);
-    const int beads = dividing.find(atom->molecule[i]);
-    if (beads >= 0 && ring->is_anchor(i)) {
+    if (beads[i] >= 0 && ring->is_anchor(i)) {
       mine.push_back(atom->molecule[i]);
-      mine.push_back(beads);
+      mine.push_back(beads[i]);
     }
   }
   tagint maxes[2] = {maxtag, maxmol}, maxes_all[2];
@@ -659,30 +662,28 @@ int FixEpiCellDivide::number_divisions(const EpiCell::IdIndex &dividing, std::ve
 
 // Takes the beads of the dividing cells out of this rank, addressed to rank
 // (cell % nprocs), which cuts them.
-void FixEpiCellDivide::take_out_mothers(const EpiCell::IdIndex &dividing,
-                                        std::vector<MotherBead> &out, std::vector<int> &procs)
+void FixEpiCellDivide::take_out_mothers(const std::vector<int> &beads, std::vector<MotherBead> &out,
+                                        std::vector<int> &procs)
 {
-  delete_local_if(
-      [&](int i) {
-        return dividing.find(atom->molecule[i]) >= 0;
-      },
-      [&](int i) {
-        MotherBead b;
-        b.tag = atom->tag[i];
-        b.cell = atom->molecule[i];
-        domain->unmap(atom->x[i], atom->image[i], b.x);
-        std::copy(atom->v[i], atom->v[i] + 3, b.v);
-        b.pressure_state[0] = pressure->pressure(i);
-        b.pressure_state[1] = pressure->growing(i) ? 1.0 : 0.0;
-        std::copy(state[i], state[i] + NLINEAGE, b.lineage);
-        b.type = atom->type[i];
-        b.bondtype = atom->num_bond[i] > 0 ? atom->bond_type[i][0] : atom->type[i];
-        b.mask = atom->mask[i];
-        b.levels = (atom->nspecial[i][1] > atom->nspecial[i][0]) +
-            (atom->nspecial[i][2] > atom->nspecial[i][1]);
-        out.push_back(b);
-        procs.push_back(static_cast<int>(b.cell % comm->nprocs));
-      });
+  std::vector<char> take(atom->nlocal);
+  for (int i = 0; i < atom->nlocal; i++) take[i] = beads[i] >= 0;
+  delete_local_if(std::move(take), [&](int i) {
+    MotherBead b;
+    b.tag = atom->tag[i];
+    b.cell = atom->molecule[i];
+    domain->unmap(atom->x[i], atom->image[i], b.x);
+    std::copy(atom->v[i], atom->v[i] + 3, b.v);
+    b.pressure_state[0] = pressure->pressure(i);
+    b.pressure_state[1] = pressure->growing(i) ? 1.0 : 0.0;
+    std::copy(state[i], state[i] + NLINEAGE, b.lineage);
+    b.type = atom->type[i];
+    b.bondtype = atom->num_bond[i] > 0 ? atom->bond_type[i][0] : atom->type[i];
+    b.mask = atom->mask[i];
+    b.levels = (atom->nspecial[i][1] > atom->nspecial[i][0]) +
+        (atom->nspecial[i][2] > atom->nspecial[i][1]);
+    out.push_back(b);
+    procs.push_back(static_cast<int>(b.cell % comm->nprocs));
+  });
 }
 
 // A daughter's (or a kept mother's) bead becomes an owned atom here, with its ring bond
@@ -719,19 +720,26 @@ void FixEpiCellDivide::insert_bead(DaughterBead &b)
 // `beads`: the cells to divide, with their bead counts (every rank holding a bead of one).
 void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
 {
-  EpiCell::IdIndex dividing(beads.size());
-  for (const auto &kv : beads) {
-    bool added;
-    dividing.find_or_add(kv.first, kv.second, added);
+  // per owned atom, its cell's bead count if the cell divides (-1: it does not), through
+  // the cells' slots: one lookup per cell, not per bead
+  ring->update();
+  const EpiCell::RingTopology::Cells &slots = ring->cells();
+  std::vector<int> slot_beads(slots.id.size(), -1);
+  for (size_t c = 0; c < slots.id.size(); c++) {
+    const auto it = beads.find(slots.id[c]);
+    if (it != beads.end()) slot_beads[c] = it->second;
   }
+  std::vector<int> bead_count(atom->nlocal);
+  for (int i = 0; i < atom->nlocal; i++) bead_count[i] = slot_beads[slots.slot[i]];
+
   std::vector<tagint> order, first_tag;
   tagint cell_base = 0;
-  const int ntotal = number_divisions(dividing, order, first_tag, cell_base);
+  const int ntotal = number_divisions(bead_count, order, first_tag, cell_base);
   if (ntotal == 0) return;
 
   std::vector<MotherBead> mothers;
   std::vector<int> procs;
-  take_out_mothers(dividing, mothers, procs);
+  take_out_mothers(bead_count, mothers, procs);
   DivisionJob job{settings, &order, &first_tag, cell_base, update->ntimestep,
                   pressure, domain, comm,       memory,    0};
   char *received = nullptr;

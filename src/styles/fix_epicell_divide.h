@@ -94,14 +94,13 @@ class FixEpiCellDivide : public FixEpiCellState {
   void kill(const std::vector<tagint> &cells);
   void remove_cells(const std::vector<tagint> &cells);
   void divide(const std::unordered_map<tagint, int> &beads);
-  // `dividing`: the dividing cells' molecule IDs, each with its bead count as its slot
-  int number_divisions(const EpiCell::IdIndex &dividing, std::vector<tagint> &order,
+  // `beads[i]`: for owned atom i, the bead count of its cell if the cell divides, else -1
+  int number_divisions(const std::vector<int> &beads, std::vector<tagint> &order,
                        std::vector<tagint> &first_tag, tagint &cell_base);
-  void take_out_mothers(const EpiCell::IdIndex &dividing, std::vector<MotherBead> &out,
+  void take_out_mothers(const std::vector<int> &beads, std::vector<MotherBead> &out,
                         std::vector<int> &procs);
   void insert_bead(DaughterBead &b);
-  void delete_local_if(const std::function<bool(int)> &take,
-                       const std::function<void(int)> &save = nullptr);
+  void delete_local_if(std::vector<char> take, const std::function<void(int)> &save = nullptr);
   void recount();
   bool any_pressure_death() const;
 };

@@ -158,7 +158,7 @@ void PairEpiCellContact::eval_loop(int from, int to, double **f, ContactMap *tal
   int **firstneigh = list->firstneigh;
   // the tally's last cell pair: a bead's contacts with one neighbour cell come in runs
   std::uint64_t last_key = ~std::uint64_t(0);
-  ContactSum *last = nullptr;
+  size_t last = 0;
 
   for (int ii = from; ii < to; ii++) {
     const int i = ilist[ii];
@@ -224,10 +224,10 @@ void PairEpiCellContact::eval_loop(int from, int to, double **f, ContactMap *tal
         const double s = moli < molecule[j] ? 1.0 : -1.0;
         const std::uint64_t key = contact_key(moli, molecule[j]);
         if (key != last_key) {
-          last = &(*tally)[key];    // references to map elements survive rehashing
+          last = tally->index(key);    // an index survives the table's growth
           last_key = key;
         }
-        ContactSum &c = *last;
+        ContactSum &c = tally->at(last);
         c.fc[0] += s * fx;
         c.fc[1] += s * fy;
         c.ff[0] += s * ffx;
@@ -629,5 +629,5 @@ void *PairEpiCellContact::extract(const char *str, int &dim)
 double PairEpiCellContact::memory_usage()
 {
   return Pair::memory_usage() + (double) nmax_tangent * 2 * sizeof(double) +
-      (double) contacts.size() * (sizeof(ContactSum) + 2 * sizeof(std::uint64_t));
+      contacts.memory_bytes();
 }

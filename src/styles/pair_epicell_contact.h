@@ -15,13 +15,14 @@ PairStyle(epicell/contact,PairEpiCellContact);
 #ifndef EPICELL_PAIR_CONTACT_H
 #define EPICELL_PAIR_CONTACT_H
 
+#include "cells/contact_tally.h"
+
 #include "pair.h"
 
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace EpiCell {
@@ -33,14 +34,10 @@ namespace LAMMPS_NS {
 
 class PairEpiCellContact : public Pair {
  public:
-  // Conservative (repulsion + adhesion) and friction force on the lower-ID cell of a pair
-  // from the other, summed over their bead contacts, keyed by contact_key(a, b).
-  struct ContactSum {
-    double fc[2] = {0.0, 0.0};
-    double ff[2] = {0.0, 0.0};
-    int contacts = 0;
-  };
-  using ContactMap = std::unordered_map<std::uint64_t, ContactSum>;
+  // Per cell pair, keyed by contact_key(a, b): the forces on the lower-ID cell from the
+  // other, summed over their bead contacts (cells/contact_tally.h).
+  using ContactSum = EpiCell::ContactSum;
+  using ContactMap = EpiCell::ContactTally;
 
   PairEpiCellContact(class LAMMPS *);
   ~PairEpiCellContact() override;

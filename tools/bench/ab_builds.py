@@ -7,8 +7,14 @@ the two builds alternates), on the confluent tissue of tools/bench/scale.py.
         [--size 1e3|1e4|1e5] [--rounds 5] [--steps 300] [--contact-steps 60] [--mu 200]
 
 Per run it prints the ordinary step (ms) with its Pair share, the contact output (ms per
-dump) and the output step in ordinary steps (every second step writes the dump:
-2 x mean - ordinary); at the end the median of each and new/old. A timing is a ratio
+dump) and, in ordinary steps: the output step (every second step writes the dump:
+2 x mean - ordinary); the same with the compute's values summed into thermo instead of
+written (`compute reduce`: the tally and the compute without LAMMPS's text formatting); a
+division check with the tally it reads on the step before (a check every 2 steps at the
+file's Adiv, where no cell divides: 1 + 2 x (mean - ordinary)); and a check step where
+~1% of the cells divide (Adiv at the 99th percentile of the areas, one check in a window of
+--window steps with thermo every step: its wall time over the window's median step, as
+scale.py); at the end the median of each and new/old. A timing is a ratio
 measured here, side by side: run nothing else meanwhile (other lmp processes are waited
 for, as in scale.py). One rank, OMP_NUM_THREADS=1.
 """
@@ -19,29 +25,61 @@ import sys
 import tempfile
 from pathlib import Path
 
+import numpy as np
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import scale  # noqa: E402  (the tissue, LAMMPS runner and log parser beside this script)
 
 
-def script(plugin, params, data, rep, mu, steps, contact_steps):
+def script(plugin, params, data, rep, mu, steps, contact_steps, adiv, window):
+    s0 = 5 + steps + 3 * contact_steps    # the step at which the division window starts
     return scale.header(plugin, params, data, rep, mu, 10 ** 9, extra=f"""thermo 1000
 run 5
 run {steps}
 dump contacts all local 2 contacts.dump c_contact[1] c_contact[2] c_contact[3] c_contact[4] c_contact[5] c_contact[8] c_contact[9]
 run {contact_steps}
+undump contacts
+compute sumf all reduce sum c_contact[4]
+thermo_style custom step atoms c_sumf
+thermo 2
+run {contact_steps}
+thermo_style one
+thermo 1000
+unfix div
+{scale.divide_fix(params, 2)}
+run {contact_steps}
+unfix div
+{scale.divide_fix(params, s0 + window // 2, adiv)}
+thermo_style custom step atoms cpu
+thermo_modify format float %.7f
+thermo 1
+run {window}
 """)
 
 
-def measure(lmp, plugin, args, data, work, name):
+def measure(lmp, plugin, args, data, work, name, adiv):
     text, _, _ = scale.lammps(lmp, script(plugin, args.params, data, scale.SIZES[args.size], args.mu,
-                                          args.steps, args.contact_steps), 1, work, name, rss=False)
+                                          args.steps, args.contact_steps, adiv, args.window),
+                              1, work, name, rss=False)
     runs = scale.parse_runs(text)
-    plain, dumped = runs[-2], runs[-1]
+    plain, dumped, reduced, checked, window = runs[-5:]
     ordinary = 1e3 * plain["loop"] / plain["steps"]
-    mean = 1e3 * dumped["loop"] / dumped["steps"]
+
+    def every_second(r):
+        """The cost of a step of r whose every second step is special, in ordinary steps."""
+        return (2 * 1e3 * r["loop"] / r["steps"] - ordinary) / ordinary
+
+    st, dt = window["thermo"]["Step"][1:], np.diff(window["thermo"]["CPU"])
+    at = np.isin(st, [window["thermo"]["Step"][0] + args.window // 2])
     return {"ordinary": ordinary, "pair": 1e3 * plain["Pair"] / plain["steps"],
             "output": 1e3 * dumped["Output"] / (dumped["steps"] // 2),
-            "output_steps": (2 * mean - ordinary) / ordinary}
+            "output_steps": every_second(dumped),
+            "compute_steps": every_second(reduced),
+            # a check every 2 steps: the check step and its tally step before it, less one
+            # ordinary step, is what a check adds
+            "check_steps": 1.0 + 2 * (1e3 * checked["loop"] / checked["steps"] - ordinary) / ordinary,
+            "division_steps": float(np.mean(dt[at]) / np.median(dt[~at])),
+            "divided": (window["atoms"] - checked["atoms"]) // scale.N_BEADS}
 
 
 def main(argv=None):
@@ -54,6 +92,7 @@ def main(argv=None):
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--steps", type=int, default=300, help="ordinary steps per run")
     ap.add_argument("--contact-steps", type=int, default=60, help="steps with a contact dump every 2")
+    ap.add_argument("--window", type=int, default=40, help="steps of the window with one division check")
     ap.add_argument("--mu", type=float, default=200.0)
     ap.add_argument("--equil", type=int, default=4000, help="relaxation steps of the base tissue")
     ap.add_argument("--wait", type=float, default=40.0, help="minutes to wait for other lmp processes")
@@ -67,20 +106,24 @@ def main(argv=None):
     for tag in ("old", "new"):    # private copies: a rebuild meanwhile changes nothing here
         builds[tag] = str(work / f"{tag}.so")
         shutil.copyfile(getattr(args, tag), builds[tag])
-    data, _ = scale.base_tissue(lmp, builds["old"], args.params, args.mu, args.equil)
+    data, areas = scale.base_tissue(lmp, builds["old"], args.params, args.mu, args.equil)
+    adiv = float(np.percentile(areas, 99))    # ~1% of the cells divide at the check (scale.py)
     scale.wait_for_idle(args.wait)
 
     results = {"old": [], "new": []}
     for r in range(args.rounds):
         for tag in (("old", "new") if r % 2 == 0 else ("new", "old")):
-            m = measure(lmp, builds[tag], args, data, work, f"{tag}{r}")
+            m = measure(lmp, builds[tag], args, data, work, f"{tag}{r}", adiv)
             results[tag].append(m)
             print(f"{tag} round {r + 1}: ordinary {m['ordinary']:.1f} ms/step (Pair {m['pair']:.1f}); "
-                  f"contact output {m['output']:.1f} ms per dump; output step {m['output_steps']:.2f} "
-                  "ordinary steps", flush=True)
+                  f"contact output {m['output']:.1f} ms per dump; in ordinary steps: output step "
+                  f"{m['output_steps']:.2f}, compute-only output step {m['compute_steps']:.2f}, check "
+                  f"{m['check_steps']:.2f}, division step {m['division_steps']:.2f} "
+                  f"({m['divided']} divisions)", flush=True)
     print(f"medians over {args.rounds} rounds ({args.size} cells, mu {args.mu:g}, 1 rank):")
     for key, unit in (("ordinary", "ms/step"), ("pair", "ms/step"), ("output", "ms per dump"),
-                      ("output_steps", "ordinary steps")):
+                      ("output_steps", "ordinary steps"), ("compute_steps", "ordinary steps"),
+                      ("check_steps", "ordinary steps"), ("division_steps", "ordinary steps")):
         old = statistics.median(m[key] for m in results["old"])
         new = statistics.median(m[key] for m in results["new"])
         ratios = [n[key] / o[key] for o, n in zip(results["old"], results["new"])]
