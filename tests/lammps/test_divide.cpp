@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <array>
 #include <map>
 #include <set>
 
@@ -232,6 +233,53 @@ TEST(Divide, ASqueezedCellDiesLosesItsPressureAndCollapses)
       expect_valid_rings(s);
     }
   }
+}
+
+// A check that removes dead cells and divides another on the same step: the removal
+// deletes atoms before the division looks its cells up (by the cells' slots, rebuilt for
+// the atoms that remain, and with the new IDs after the largest remaining), and the
+// division still cuts the right cell into valid rings that go on as cells.
+TEST(Divide, ARemovalAndADivisionOnOneCheckLeaveValidRings)
+{
+  std::map<bool, std::array<double, 2>> daughters;
+  for (bool remove : {false, true}) {
+    LammpsSession s;
+    tissue_box(s, 30.0, false);
+    // stiff, about 101 um^2 and held there by P = 100 (a free ring settles at 103.1):
+    // above its Adiv of 100
+    add_cell(s, 1, -8.0, 0.0, 5.7);
+    add_cell(s, 2, 8.0, 0.0);     // soft, about 50 um^2: below its Adeath of 55, dies
+    add_cell(s, 2, 0.0, 14.0);    // and another one
+    s.cmd("fix p all epicell/pressure type 1 100 type 2 20");
+    s.cmd(std::string("fix div all epicell/divide 100 pressure p type 1 100 0 0 0 type 2 1000 55 "
+                      "0 0") +
+          (remove ? " remove yes" : ""));
+    dynamics(s);
+    s.cmd("run 100 post no");    // one check, at step 100
+    EXPECT_DOUBLE_EQ(s.fix_value("div", 3), 1.0) << "one division";
+    EXPECT_DOUBLE_EQ(s.fix_value("div", 4), 2.0) << "two deaths";
+    EXPECT_EQ(s.lmp()->atom->natoms, (remove ? 2 : 4) * kBeads);
+    EXPECT_EQ(s.lmp()->atom->nbonds, (remove ? 2 : 4) * kBeads);
+    expect_valid_rings(s);
+    const auto r = rings(s);
+    ASSERT_EQ(r.size(), remove ? 2u : 4u);
+    // the stiff mother's area split between its two daughters, less the strip between the
+    // new membranes (the molecule IDs after the largest in use: with the soft cells
+    // removed, the new daughter's ID is 2)
+    const LAMMPS_NS::tagint b = remove ? 2 : 4;
+    daughters[remove] = {EpiCell::Ring::signed_area(r.at(1)), EpiCell::Ring::signed_area(r.at(b))};
+    EXPECT_GT(daughters[remove][0] + daughters[remove][1], 88.0);
+    EXPECT_LT(daughters[remove][0] + daughters[remove][1], 101.0);
+    auto *atom = s.lmp()->atom;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->molecule[i] == 1 || atom->molecule[i] == b) EXPECT_EQ(atom->type[i], 1);
+    s.cmd("run 2000 post no");    // and they go on as cells: no stale ring neighbours
+    SCOPED_TRACE("after 2000 more steps");
+    expect_valid_rings(s);
+  }
+  // the removal changes nothing in the division (the other cells are out of reach)
+  for (int d = 0; d < 2; d++)
+    EXPECT_NEAR(daughters[true][d], daughters[false][d], 1e-9 * daughters[false][d]) << d;
 }
 
 // A soft cell pressed by a stiff one between walls carries a contact force per unit
