@@ -720,17 +720,21 @@ void FixEpiCellDivide::insert_bead(DaughterBead &b)
 // `beads`: the cells to divide, with their bead counts (every rank holding a bead of one).
 void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
 {
-  // per owned atom, its cell's bead count if the cell divides (-1: it does not), through
-  // the cells' slots: one lookup per cell, not per bead
-  ring->update();
-  const EpiCell::RingTopology::Cells &slots = ring->cells();
-  std::vector<int> slot_beads(slots.id.size(), -1);
-  for (size_t c = 0; c < slots.id.size(); c++) {
-    const auto it = beads.find(slots.id[c]);
-    if (it != beads.end()) slot_beads[c] = it->second;
-  }
+  // per owned atom, its cell's bead count if the cell divides (-1: it does not), looked
+  // up once per run of beads of one cell (they lie together in memory). Not through the
+  // ring table: a removal on this step deleted atoms and took the ghosts out of the atom
+  // map, so the table cannot be rebuilt here.
   std::vector<int> bead_count(atom->nlocal);
-  for (int i = 0; i < atom->nlocal; i++) bead_count[i] = slot_beads[slots.slot[i]];
+  tagint last = -1;
+  int count = -1;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->molecule[i] != last) {
+      last = atom->molecule[i];
+      const auto it = beads.find(last);
+      count = it == beads.end() ? -1 : it->second;
+    }
+    bead_count[i] = count;
+  }
 
   std::vector<tagint> order, first_tag;
   tagint cell_base = 0;

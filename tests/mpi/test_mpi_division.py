@@ -171,3 +171,32 @@ def test_death_by_shape_kills_the_same_cells_on_1_and_4_ranks(run_lammps, tmp_pa
     s1, s4 = [read_sorted_dump(f / "state.dump") for f in runs.values()]
     for col in ("f_div[4]", "f_div[5]"):    # dwell clocks and alive flags
         assert np.array_equal(s1[col], s4[col]), col
+
+
+def test_a_removal_and_a_division_on_one_check_agree_on_1_2_and_4_ranks(run_lammps, tmp_path):
+    """With `remove yes`, the cells that die at a check are deleted before those that divide
+    at it are cut (both in the check's pre_exchange, after the ghosts left the atom map):
+    a lattice of cells across the periodic and processor boundaries where at the first check
+    every soft cell dies (below Adeath) and every stiff one divides (above Adiv) ends with
+    the same cells, IDs and positions on 1, 2 and 4 ranks."""
+    data = tmp_path / "lattice.data"
+    j, i = np.mgrid[0:4, 0:4]
+    # centres on the periodic boundary (-18) and on the processor cuts of 2 and 4 ranks (0)
+    centres = np.column_stack([(9.0 * i - 18.0).ravel(), (9.0 * j - 18.0).ravel()])
+    types = np.where((i + j).ravel() % 2 == 0, cells.STIFF, cells.SOFT)
+    lammpsio.write_data(data, centres, types, box=(-18.0, 18.0, -18.0, 18.0), wrap=True)
+    extra = ("fix div all epicell/divide 100 pressure p type 1 45.0 0 0 0 type 2 1000.0 60.0 0 0 "
+             "seed 17 remove yes")
+    runs = {n: run_lammps(growth_script(data, 1000, 0.5, 100, extra), n, f"remove{n}")
+            for n in (1, 2, 4)}
+    ref, counts = read_sorted_dump(runs[1] / "final.dump"), final_counts(runs[1])
+    # 8 stiff cells, each divided once at least; the 8 soft cells dead and removed
+    assert counts[2] >= 16 and counts[3] == 0, counts
+    assert counts[0] == 76 * counts[2] and counts[1] == counts[0]
+    assert np.all(ref["type"] == cells.STIFF), "only the stiff cells' daughters are left"
+    for n in (2, 4):
+        other, c = read_sorted_dump(runs[n] / "final.dump"), final_counts(runs[n])
+        assert c == counts, (n, c, counts)
+        assert np.array_equal(other["id"], ref["id"]) and np.array_equal(other["mol"], ref["mol"])
+        for col in ("xu", "yu"):
+            assert np.abs(other[col] - ref[col]).max() < 1e-6, (n, col)
