@@ -151,26 +151,49 @@ def test_a_tissue_grows_past_256_cells_without_losing_atoms_or_bonds(run_lammps,
         assert np.all(per_cell == 76), "every cell keeps exactly 76 beads"
 
 
-def test_death_by_shape_kills_the_same_cells_on_1_and_4_ranks(run_lammps, tmp_path):
-    """The shape rule (aspect above 2 for 1 us: newborn daughters are about that long) reads each cell's second moments summed
-    across ranks and keeps its dwell clock in per-bead state that migrates: the same cells
-    die at the same steps, with the same positions, on 1 and 4 ranks."""
+def expect_the_same_deaths_on_1_and_4_ranks(run_lammps, tmp_path, divide, rule):
+    """A soft cell grown from the box corner (four periodic images, four ranks) under the
+    death rule of `divide` (a fix epicell/divide line): some cells die and some live, the
+    same at the same steps, with the same positions, dwell clocks and alive flags, on 1
+    and 4 ranks."""
     data = tmp_path / "corner.data"
     lammpsio.write_data(data, np.array([[20.0, 20.0]]), np.array([cells.SOFT]),
                         box=(-20.0, 20.0, -20.0, 20.0), wrap=True)
-    extra = ("fix div all epicell/divide 100 pressure p type * 100.0 0 0 1.0 aspect * 2.0 seed 17\n"
+    extra = (f"{divide}\n"
              "dump s all custom 40000 state.dump id f_div[4] f_div[5]\n"
              "dump_modify s sort id format float %.17g")
-    runs = {n: run_lammps(growth_script(data, 40000, 0.5, 100, extra), n, f"shape{n}") for n in (1, 4)}
+    runs = {n: run_lammps(growth_script(data, 40000, 0.5, 100, extra), n, f"{rule}{n}")
+            for n in (1, 4)}
     (ref, counts), (other, c) = [(read_sorted_dump(f / "final.dump"), final_counts(f))
                                  for f in runs.values()]
-    assert counts[3] >= 1 and counts[2] >= 2, f"want deaths by shape and survivors ({counts})"
+    assert counts[3] >= 1 and counts[2] >= 2, f"want deaths by {rule} and survivors ({counts})"
     assert c == counts and np.array_equal(other["mol"], ref["mol"])
     for col in ("xu", "yu"):
         assert np.abs(other[col] - ref[col]).max() < 1e-6, col
     s1, s4 = [read_sorted_dump(f / "state.dump") for f in runs.values()]
     for col in ("f_div[4]", "f_div[5]"):    # dwell clocks and alive flags
         assert np.array_equal(s1[col], s4[col]), col
+
+
+def test_death_by_shape_kills_the_same_cells_on_1_and_4_ranks(run_lammps, tmp_path):
+    """The shape rule (aspect above 2 for 1 us: newborn daughters are about that long)
+    reads each cell's second moments summed across ranks and keeps its dwell clock in
+    per-bead state that migrates."""
+    expect_the_same_deaths_on_1_and_4_ranks(
+        run_lammps, tmp_path,
+        "fix div all epicell/divide 100 pressure p type * 100.0 0 0 1.0 aspect * 2.0 seed 17",
+        "shape")
+
+
+def test_death_by_contact_pressure_kills_the_same_cells_on_1_and_4_ranks(run_lammps, tmp_path):
+    """The pressure rule (above 10 nN/um for 2 us: the daughters pressed together at the
+    corner) reads each cell's contact forces from the pair style's tally of the step before
+    the check, for cells cut by processor and periodic boundaries through the reduction
+    over ranks."""
+    expect_the_same_deaths_on_1_and_4_ranks(
+        run_lammps, tmp_path,
+        "fix div all epicell/divide 100 pressure p type * 100.0 0 10.0 2.0 seed 17",
+        "pressure")
 
 
 def test_a_removal_and_a_division_on_one_check_agree_on_1_2_and_4_ranks(run_lammps, tmp_path):
@@ -200,27 +223,3 @@ def test_a_removal_and_a_division_on_one_check_agree_on_1_2_and_4_ranks(run_lamm
         assert np.array_equal(other["id"], ref["id"]) and np.array_equal(other["mol"], ref["mol"])
         for col in ("xu", "yu"):
             assert np.abs(other[col] - ref[col]).max() < 1e-6, (n, col)
-
-
-def test_death_by_contact_pressure_kills_the_same_cells_on_1_and_4_ranks(run_lammps, tmp_path):
-    """The pressure rule reads each cell's contact forces from the pair style's tally of the
-    step before the check, for a cell cut by processor and periodic boundaries (these grow
-    from the box corner) through the reduction over ranks: the same cells die at the same
-    steps, with the same positions and dwell clocks, on 1 and 4 ranks."""
-    data = tmp_path / "corner.data"
-    lammpsio.write_data(data, np.array([[20.0, 20.0]]), np.array([cells.SOFT]),
-                        box=(-20.0, 20.0, -20.0, 20.0), wrap=True)
-    # Pdeath 10 nN/um for 2 us: the daughters pressed together at the corner
-    extra = ("fix div all epicell/divide 100 pressure p type * 100.0 0 10.0 2.0 seed 17\n"
-             "dump s all custom 40000 state.dump id f_div[4] f_div[5]\n"
-             "dump_modify s sort id format float %.17g")
-    runs = {n: run_lammps(growth_script(data, 40000, 0.5, 100, extra), n, f"pdeath{n}") for n in (1, 4)}
-    (ref, counts), (other, c) = [(read_sorted_dump(f / "final.dump"), final_counts(f))
-                                 for f in runs.values()]
-    assert counts[3] >= 1 and counts[2] >= 2, f"want deaths by contact pressure and survivors ({counts})"
-    assert c == counts and np.array_equal(other["mol"], ref["mol"])
-    for col in ("xu", "yu"):
-        assert np.abs(other[col] - ref[col]).max() < 1e-6, col
-    s1, s4 = [read_sorted_dump(f / "state.dump") for f in runs.values()]
-    for col in ("f_div[4]", "f_div[5]"):    # dwell clocks and alive flags
-        assert np.array_equal(s1[col], s4[col]), col
