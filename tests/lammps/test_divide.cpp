@@ -361,11 +361,11 @@ TEST(Divide, AnElongatedCellDiesByTheShapeRuleAfterTheDwellTime)
 namespace {
 
 // Two runs of one growing tissue (index 0 and 1) made the same divisions, deaths and atoms
-// (counts) and ended at the same positions (end, by tag) to 1e-8 um; `what` names the
-// measured difference.
+// (counts) and ended at the same positions (end, by tag) to `tolerance` um; `what` names
+// the measured difference.
 void expect_same_tissue(std::map<int, std::array<double, 3>> &counts,
                         std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> &end,
-                        const std::string &what)
+                        const std::string &what, double tolerance = 1e-8)
 {
   EXPECT_GT(counts[0][0], 0.0) << "soft cells divided";
   EXPECT_EQ(counts[1], counts[0]);
@@ -374,7 +374,7 @@ void expect_same_tissue(std::map<int, std::array<double, 3>> &counts,
   for (const auto &kv : end[0])
     for (int d = 0; d < 2; d++)
       worst = std::max(worst, std::fabs(kv.second[d] - end[1].at(kv.first)[d]));
-  EXPECT_LT(measured(what, worst), 1e-8);
+  EXPECT_LT(measured(what, worst), tolerance);
 }
 
 }    // namespace
@@ -409,6 +409,51 @@ TEST(Divide, AtomSortingDoesNotChangeTheDivisions) {
       end[sorted][atom->tag[i]] = {atom->x[i][0], atom->x[i][1]};
   }
   expect_same_tissue(counts, end, "sorted vs unsorted position difference (um)");
+}
+
+// A run split in two makes the same divisions and deaths, also through the death rule's
+// dwell clocks and the contact tally it reads on the step before each check: split on the
+// step before a check (that step's tally comes from the second run's setup) or on an
+// ordinary step, a growing cluster under a low contact-pressure threshold divides and dies
+// as the run in one piece. Positions agree to 1e-6 um, not to round-off: the medium drag is
+// LAMMPS's fix viscous, whose setup evaluates -gamma v with the step's full velocity where
+// the running step used the half-step one (a jump of 3e-8 um one step after the split,
+// 1e-7 um later, measured with no death rule as well; the events do not move).
+TEST(Divide, ARunSplitInTwoMakesTheSameDivisionsAndDeaths)
+{
+  const auto grow = [](int split) {
+    LammpsSession s;
+    tissue_box(s, 40.0, true);
+    add_cell(s, 2, 0.0, 0.0);
+    for (int k = 0; k < 6; k++)
+      add_cell(s, 1 + k % 2, 8.3 * std::cos(k * M_PI / 3), 8.3 * std::sin(k * M_PI / 3));
+    s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
+    // death above 40 nN/um of contact pressure for 1 us (200 steps)
+    s.cmd("fix div all epicell/divide 100 pressure p type * 100 0 40 1.0 seed 4");
+    s.cmds({"fix nve all nve", "fix medium all epicell/medium file " + params + " stiff soft",
+            "fix 2d all enforce2d"});
+    if (split) {
+      s.cmd("run " + std::to_string(split) + " post no");
+      s.cmd("run 3000 upto post no");
+    } else {
+      s.cmd("run 3000 post no");
+    }
+    std::pair<std::array<double, 3>, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> out;
+    out.first = {s.fix_value("div", 3), s.fix_value("div", 4), double(s.lmp()->atom->natoms)};
+    auto *atom = s.lmp()->atom;
+    for (int i = 0; i < atom->nlocal; i++) out.second[atom->tag[i]] = {atom->x[i][0], atom->x[i][1]};
+    return out;
+  };
+  const auto whole = grow(0);
+  EXPECT_GT(whole.first[1], 0.0) << "cells died by contact pressure";
+  for (int split : {1599, 1537}) {
+    SCOPED_TRACE("split at step " + std::to_string(split));
+    const auto parts = grow(split);
+    std::map<int, std::array<double, 3>> counts{{0, whole.first}, {1, parts.first}};
+    std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> end{{0, whole.second},
+                                                                          {1, parts.second}};
+    expect_same_tissue(counts, end, "split vs whole run position difference (um)", 1e-6);
+  }
 }
 
 // The check sums each cell at the step's new positions, ghosts included: a ring bead
