@@ -377,6 +377,21 @@ void expect_same_tissue(std::map<int, std::array<double, 3>> &counts,
   EXPECT_LT(measured(what, worst), tolerance);
 }
 
+// A soft cell ringed by six stiff and soft ones in a periodic box, under the parameter
+// file's pressure and medium and the given fix epicell/divide command: a cluster that grows
+// and divides within a few thousand steps.
+void growing_cluster(LammpsSession &s, const std::string &divide)
+{
+  tissue_box(s, 40.0, true);
+  add_cell(s, 2, 0.0, 0.0);
+  for (int k = 0; k < 6; k++)
+    add_cell(s, 1 + k % 2, 8.3 * std::cos(k * M_PI / 3), 8.3 * std::sin(k * M_PI / 3));
+  s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
+  s.cmd(divide);
+  s.cmds({"fix nve all nve", "fix medium all epicell/medium file " + params + " stiff soft",
+          "fix 2d all enforce2d"});
+}
+
 }    // namespace
 
 // Atom sorting reorders the beads (the check's per-cell sums and state reads
@@ -389,18 +404,8 @@ TEST(Divide, AtomSortingDoesNotChangeTheDivisions) {
   std::map<int, std::array<double, 3>> counts; // divisions, deaths, atoms
   for (int sorted = 0; sorted < 2; sorted++) {
     LammpsSession s;
-    tissue_box(s, 40.0, true);
+    growing_cluster(s, "fix div all epicell/divide 100 pressure p file " + params + " stiff soft");
     s.cmd(sorted ? "atom_modify sort 100 2.0" : "atom_modify sort 0 0.0");
-    add_cell(s, 2, 0.0, 0.0);
-    for (int k = 0; k < 6; k++)
-      add_cell(s, 1 + k % 2, 8.3 * std::cos(k * M_PI / 3),
-               8.3 * std::sin(k * M_PI / 3));
-    s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
-    s.cmd("fix div all epicell/divide 100 pressure p file " + params +
-          " stiff soft");
-    s.cmds({"fix nve all nve",
-            "fix medium all epicell/medium file " + params + " stiff soft",
-            "fix 2d all enforce2d"});
     s.cmd("run 3000 post no");
     counts[sorted] = {s.fix_value("div", 3), s.fix_value("div", 4),
                       double(s.lmp()->atom->natoms)};
@@ -423,15 +428,8 @@ TEST(Divide, ARunSplitInTwoMakesTheSameDivisionsAndDeaths)
 {
   const auto grow = [](int split) {
     LammpsSession s;
-    tissue_box(s, 40.0, true);
-    add_cell(s, 2, 0.0, 0.0);
-    for (int k = 0; k < 6; k++)
-      add_cell(s, 1 + k % 2, 8.3 * std::cos(k * M_PI / 3), 8.3 * std::sin(k * M_PI / 3));
-    s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
     // death above 40 nN/um of contact pressure for 1 us (200 steps)
-    s.cmd("fix div all epicell/divide 100 pressure p type * 100 0 40 1.0 seed 4");
-    s.cmds({"fix nve all nve", "fix medium all epicell/medium file " + params + " stiff soft",
-            "fix 2d all enforce2d"});
+    growing_cluster(s, "fix div all epicell/divide 100 pressure p type * 100 0 40 1.0 seed 4");
     if (split) {
       s.cmd("run " + std::to_string(split) + " post no");
       s.cmd("run 3000 upto post no");
@@ -493,14 +491,7 @@ TEST(Divide, DisplaceAtomsBetweenRunsKeepsTheDivisions)
   std::map<int, std::array<double, 3>> counts;    // divisions, deaths, atoms
   for (int moved = 0; moved < 2; moved++) {
     LammpsSession s;
-    tissue_box(s, 40.0, true);
-    add_cell(s, 2, 0.0, 0.0);
-    for (int k = 0; k < 6; k++)
-      add_cell(s, 1 + k % 2, 8.3 * std::cos(k * M_PI / 3), 8.3 * std::sin(k * M_PI / 3));
-    s.cmd("fix p all epicell/pressure file " + params + " stiff soft");
-    s.cmd("fix div all epicell/divide 100 pressure p file " + params + " stiff soft");
-    s.cmds({"fix nve all nve", "fix medium all epicell/medium file " + params + " stiff soft",
-            "fix 2d all enforce2d"});
+    growing_cluster(s, "fix div all epicell/divide 100 pressure p file " + params + " stiff soft");
     s.cmd("run 1537 post no");
     if (moved) s.cmd("displace_atoms all move 30.0 0.0 0.0 units box");
     s.cmd("run 1463 post no");
