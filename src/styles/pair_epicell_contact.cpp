@@ -72,13 +72,16 @@ const PairEpiCellContact::ContactMap &PairEpiCellContact::contact_tally(bigint s
 }
 
 // Unit tangent of each owned bead's membrane, t_i ~ x_{i+1} - x_{i-1}, sent to ghosts.
+void PairEpiCellContact::grow_tangents()
+{
+  nmax_tangent = atom->nmax;
+  memory->destroy(tangent);
+  memory->create(tangent, nmax_tangent, 2, "pair:tangent");
+}
+
 void PairEpiCellContact::compute_tangents()
 {
-  if (atom->nmax > nmax_tangent) {
-    nmax_tangent = atom->nmax;
-    memory->destroy(tangent);
-    memory->create(tangent, nmax_tangent, 2, "pair:tangent");
-  }
+  if (atom->nmax > nmax_tangent) grow_tangents();
   ring->update();
   double **x = atom->x;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -156,7 +159,7 @@ void PairEpiCellContact::eval_loop(int from, int to, double **f, ContactMap *tal
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  // the tally's last cell pair: a bead's contacts with one neighbour cell come in runs
+  // the tally's last cell pair (tally_add)
   std::uint64_t last_key = ~std::uint64_t(0);
   size_t last = 0;
 
@@ -183,34 +186,19 @@ void PairEpiCellContact::eval_loop(int from, int to, double **f, ContactMap *tal
       const double r = sqrt(rsq);
       double energy = 0.0;
       double fpair = 0.0;
-      if (same_cell) {
-        const double d = rRi[jtype] - r;
-        fpair = kRi[jtype] * d;
-        energy = 0.5 * kRi[jtype] * d * d;
-      } else {
+      if (same_cell)
+        fpair = EpiCell::self_force_law(kRi[jtype], rRi[jtype], r, energy);
+      else
         fpair = contact_force(itype, jtype, r, energy);
-      }
       const double fr = r > 0.0 ? fpair / r : 0.0;
       const double fx = fr * delx, fy = fr * dely;
 
-      // friction along the shared tangent: the membranes of two facing CCW cells run
-      // antiparallel, so t is the mean of t_i and -t_j (of t_j if they run alike)
+      // friction along the shared tangent of the two membranes (styles/contact_law.h)
       double ffx = 0.0, ffy = 0.0;
       const double mu_ij = FRICTION ? mu[itype][jtype] : 0.0;
-      if (FRICTION && !same_cell && mu_ij > 0.0 && r < rA[itype][jtype]) {
-        const double sign =
-            tangent[i][0] * tangent[j][0] + tangent[i][1] * tangent[j][1] > 0.0 ? 1.0 : -1.0;
-        const double tx = tangent[i][0] + sign * tangent[j][0];
-        const double ty = tangent[i][1] + sign * tangent[j][1];
-        const double lensq = tx * tx + ty * ty;
-        if (lensq > 0.0) {
-          // F = -mu (v . t) t with t the unit tangent: (v . T) T / |T|^2 for T unnormalised
-          const double vt = (v[i][0] - v[j][0]) * tx + (v[i][1] - v[j][1]) * ty;
-          const double s = -mu_ij * vt / lensq;
-          ffx = s * tx;
-          ffy = s * ty;
-        }
-      }
+      if (FRICTION && !same_cell && mu_ij > 0.0 && r < rA[itype][jtype])
+        EpiCell::friction_law(tangent[i][0], tangent[i][1], tangent[j][0], tangent[j][1],
+                              v[i][0] - v[j][0], v[i][1] - v[j][1], mu_ij, ffx, ffy);
 
       fxi += fx + ffx;
       fyi += fy + ffy;
@@ -219,21 +207,8 @@ void PairEpiCellContact::eval_loop(int from, int to, double **f, ContactMap *tal
         f[j][1] -= fy + ffy;
       }
 
-      if (TALLY && !same_cell && (j < nlocal || newton_pair || tag[i] < tag[j])) {
-        // the force on the lower-ID cell
-        const double s = moli < molecule[j] ? 1.0 : -1.0;
-        const std::uint64_t key = contact_key(moli, molecule[j]);
-        if (key != last_key) {
-          last = tally->index(key);    // an index survives the table's growth
-          last_key = key;
-        }
-        ContactSum &c = tally->at(last);
-        c.fc[0] += s * fx;
-        c.fc[1] += s * fy;
-        c.ff[0] += s * ffx;
-        c.ff[1] += s * ffy;
-        c.contacts++;
-      }
+      if (TALLY && !same_cell && (j < nlocal || newton_pair || tag[i] < tag[j]))
+        tally_add(*tally, moli, molecule[j], fx, fy, ffx, ffy, last_key, last);
 
       if (EVFLAG)
         tally_pair(i, j, nlocal, newton_pair, eflag_either ? energy : 0.0, fx + ffx, fy + ffy, delx,
@@ -586,9 +561,7 @@ double PairEpiCellContact::single(int i, int j, int itype, int jtype, double rsq
       fforce = 0.0;
       return 0.0;
     }
-    const double d = rR[itype][jtype] - r;
-    fpair = kR[itype][jtype] * d;
-    energy = 0.5 * kR[itype][jtype] * d * d;
+    fpair = EpiCell::self_force_law(kR[itype][jtype], rR[itype][jtype], r, energy);
   } else {
     fpair = contact_force(itype, jtype, r, energy);
   }

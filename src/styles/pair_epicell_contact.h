@@ -16,6 +16,7 @@ PairStyle(epicell/contact,PairEpiCellContact);
 #define EPICELL_PAIR_CONTACT_H
 
 #include "cells/contact_tally.h"
+#include "styles/contact_law.h"
 
 #include "pair.h"
 
@@ -76,28 +77,32 @@ class PairEpiCellContact : public Pair {
   // if that evaluation was not tallied (nobody had asked for that step).
   const ContactMap &contact_tally(bigint step, const char *who) const;
   static std::uint64_t contact_key(tagint a, tagint b);
+  // Adds one bead pair's force on bead i (conservative f, friction ff) of cell moli from
+  // cell molj to the tally, as the force on the lower-ID cell. last_key / last cache the
+  // previous cell pair's entry: a bead's contacts with one neighbour cell come in runs.
+  static void tally_add(ContactMap &tally, tagint moli, tagint molj, double fx, double fy,
+                        double ffx, double ffy, std::uint64_t &last_key, size_t &last)
+  {
+    const double s = moli < molj ? 1.0 : -1.0;
+    const std::uint64_t key = contact_key(moli, molj);
+    if (key != last_key) {
+      last = tally.index(key);    // an index survives the table's growth
+      last_key = key;
+    }
+    ContactSum &c = tally.at(last);
+    c.fc[0] += s * fx;
+    c.fc[1] += s * fy;
+    c.ff[0] += s * ffx;
+    c.ff[1] += s * ffy;
+    c.contacts++;
+  }
 
   // Conservative force along r (positive pushes apart) and energy, for one type pair.
   double contact_force(int itype, int jtype, double r, double &energy) const
   {
-    const double rr = rR[itype][jtype], ra = rA[itype][jtype], ka = kA[itype][jtype];
-    if (r < rr) {
-      const double d = rr - r;
-      energy = 0.5 * kR[itype][jtype] * d * d - well[itype][jtype];
-      return kR[itype][jtype] * d;
-    }
-    if (r >= ra || ka == 0.0) {
-      energy = 0.0;
-      return 0.0;
-    }
-    if (r < rmid[itype][jtype]) {
-      const double d = r - rr;
-      energy = 0.5 * ka * d * d - well[itype][jtype];
-      return -ka * d;
-    }
-    const double d = ra - r;
-    energy = -0.5 * ka * d * d;
-    return -ka * d;
+    return EpiCell::contact_force_law(kR[itype][jtype], rR[itype][jtype], kA[itype][jtype],
+                                      rA[itype][jtype], rmid[itype][jtype], well[itype][jtype], r,
+                                      energy);
   }
 
  protected:
@@ -122,6 +127,8 @@ class PairEpiCellContact : public Pair {
   void set_masses_from_file(const EpiCell::ParamFile &params,
                             const std::vector<std::string> &names);
   void compute_tangents();
+  // (re)allocates `tangent` for atom->nmax beads (the KOKKOS variant: in a DualView)
+  virtual void grow_tangents();
   bool prepare_step();
   void eval(int from, int to, double **f, ContactMap *tally, void *ctx);
   // the loop of eval, its per-pair branches on energy/virial, tally and friction resolved

@@ -17,12 +17,16 @@
 
 namespace EpiCell::Test {
 
-LammpsSession::LammpsSession()
+LammpsSession::LammpsSession() : LammpsSession(std::vector<std::string>()) {}
+
+LammpsSession::LammpsSession(const std::vector<std::string> &switches)
 {
-  const char *args[] = {"epicell_test", "-log", "none", "-echo", "none", "-screen", "none",
-                        "-nocite"};
-  lmp_ = new LAMMPS_NS::LAMMPS(sizeof(args) / sizeof(args[0]), const_cast<char **>(args),
-                               MPI_COMM_WORLD);
+  std::vector<std::string> words = {"epicell_test", "-log", "none", "-echo", "none",
+                                    "-screen", "none", "-nocite"};
+  words.insert(words.end(), switches.begin(), switches.end());
+  std::vector<char *> args;
+  for (auto &w : words) args.push_back(&w[0]);
+  lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(args.size()), args.data(), MPI_COMM_WORLD);
   cmd(std::string("plugin load ") + EPICELL_PLUGIN);
 }
 

@@ -13,6 +13,9 @@ namespace EpiCell::Test {
 class LammpsSession {
  public:
   LammpsSession();
+  // With more command-line switches, e.g. {"-k", "on", "-sf", "kk"} (KOKKOS is enabled only
+  // from the command line).
+  explicit LammpsSession(const std::vector<std::string> &switches);
   ~LammpsSession();
   LammpsSession(const LammpsSession &) = delete;
   LammpsSession &operator=(const LammpsSession &) = delete;

@@ -1,0 +1,71 @@
+/* The force law of pair_style epicell/contact for one bead pair, shared by the plain style
+   (styles/pair_epicell_contact) and its KOKKOS variant (kokkos/pair_epicell_contact_kokkos),
+   so the two compute the same numbers from one definition. Pure functions of scalars; in a
+   KOKKOS build they are KOKKOS_INLINE_FUNCTIONs (include Kokkos before this header). */
+#ifndef EPICELL_CONTACT_LAW_H
+#define EPICELL_CONTACT_LAW_H
+
+#include <cmath>
+
+#ifdef KOKKOS_INLINE_FUNCTION
+#define EPICELL_INLINE KOKKOS_INLINE_FUNCTION
+#else
+#define EPICELL_INLINE inline
+#endif
+
+namespace EpiCell {
+
+// Conservative force along r between beads of different cells (positive pushes apart) and
+// its energy: repulsion (kR/2)(rR - r)^2 below rR, the adhesion tent of peak kA (rA - rR)/2
+// at rmid = (rR + rA)/2 up to rA; `well` = kA (rA - rR)^2 / 4 keeps U continuous at rR.
+EPICELL_INLINE double contact_force_law(double kr, double rr, double ka, double ra, double rmid,
+                                        double well, double r, double &energy)
+{
+  if (r < rr) {
+    const double d = rr - r;
+    energy = 0.5 * kr * d * d - well;
+    return kr * d;
+  }
+  if (r >= ra || ka == 0.0) {
+    energy = 0.0;
+    return 0.0;
+  }
+  if (r < rmid) {
+    const double d = r - rr;
+    energy = 0.5 * ka * d * d - well;
+    return -ka * d;
+  }
+  const double d = ra - r;
+  energy = -0.5 * ka * d * d;
+  return -ka * d;
+}
+
+// Repulsion between two beads of one cell (`self yes`): the repulsive branch alone.
+EPICELL_INLINE double self_force_law(double kr, double rr, double r, double &energy)
+{
+  const double d = rr - r;
+  energy = 0.5 * kr * d * d;
+  return kr * d;
+}
+
+// Friction F_i = -mu (v_ij . t) t along the shared tangent t of two membranes (unit
+// tangents ti, tj): facing membranes of two CCW cells run antiparallel, so t is the
+// normalised mean of ti and -tj (of tj if they run alike). (dvx, dvy) = v_i - v_j.
+EPICELL_INLINE void friction_law(double tix, double tiy, double tjx, double tjy, double dvx,
+                                 double dvy, double mu, double &ffx, double &ffy)
+{
+  const double sign = tix * tjx + tiy * tjy > 0.0 ? 1.0 : -1.0;
+  const double tx = tix + sign * tjx, ty = tiy + sign * tjy;
+  const double lensq = tx * tx + ty * ty;
+  ffx = ffy = 0.0;
+  if (lensq > 0.0) {
+    // (v . T) T / |T|^2 for the unnormalised T
+    const double s = -mu * (dvx * tx + dvy * ty) / lensq;
+    ffx = s * tx;
+    ffy = s * ty;
+  }
+}
+
+}    // namespace EpiCell
+
+#endif
