@@ -156,6 +156,47 @@ if(EPICELL_OMP)
   target_link_libraries(epicell2dplugin PRIVATE OpenMP::OpenMP_CXX)
 endif()
 message(STATUS "EpiCell2D /omp styles: ${EPICELL_OMP}")
+
+# The /kk styles (src/kokkos) build on LAMMPS's KOKKOS package: its headers, Kokkos (the
+# one the LAMMPS library links; tools/setup builds against Debian's, from Trilinos), and at
+# load time the KOKKOS classes in the LAMMPS library. auto (the default): on when that
+# library links a Kokkos core library, decided again at every configure, so a build folder
+# pointed at another LAMMPS follows it.
+set(EPICELL_KOKKOS auto CACHE STRING "Build the /kk styles: ON, OFF or auto (when LAMMPS has KOKKOS)")
+set_property(CACHE EPICELL_KOKKOS PROPERTY STRINGS auto ON OFF)
+set(EPICELL_HAVE_KOKKOS OFF)
+if(EPICELL_KOKKOS STREQUAL "auto")
+  find_program(EPICELL_READELF readelf)
+  set(_liblammps "${LAMMPS_PREFIX}/lib/liblammps.so")
+  if(EPICELL_READELF AND EXISTS "${_liblammps}" AND EXISTS "${LAMMPS_SOURCE_DIR}/KOKKOS/kokkos.h")
+    execute_process(COMMAND ${EPICELL_READELF} -d "${_liblammps}" OUTPUT_VARIABLE _lmp_dynamic
+      ERROR_QUIET)
+    if(_lmp_dynamic MATCHES "kokkoscore")
+      set(EPICELL_HAVE_KOKKOS ON)
+    endif()
+  endif()
+elseif(EPICELL_KOKKOS)
+  set(EPICELL_HAVE_KOKKOS ON)
+endif()
+if(EPICELL_HAVE_KOKKOS)
+  if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/KOKKOS/kokkos.h")
+    message(FATAL_ERROR "EPICELL_KOKKOS: no ${LAMMPS_SOURCE_DIR}/KOKKOS/kokkos.h")
+  endif()
+  if(EXISTS /usr/include/trilinos/Kokkos_Core.hpp)
+    # Debian's Kokkos (Trilinos): its own KokkosConfig.cmake points the target at a folder
+    # that does not exist; this defines the target with the real paths
+    include(tools/setup/debian-kokkos.cmake)
+  else()
+    find_package(Kokkos 3.4 REQUIRED CONFIG)
+  endif()
+  file(GLOB EPICELL_KOKKOS_SOURCES CONFIGURE_DEPENDS src/kokkos/*.cpp)
+  target_sources(epicell2dplugin PRIVATE ${EPICELL_KOKKOS_SOURCES})
+  target_include_directories(epicell2dplugin PRIVATE "${LAMMPS_SOURCE_DIR}/KOKKOS")
+  target_compile_definitions(epicell2dplugin PRIVATE EPICELL_HAVE_KOKKOS=1)
+  set_source_files_properties(${EPICELL_KOKKOS_SOURCES} PROPERTIES COMPILE_DEFINITIONS LMP_KOKKOS)
+  target_link_libraries(epicell2dplugin PRIVATE Kokkos::kokkos)
+endif()
+message(STATUS "EpiCell2D /kk styles: ${EPICELL_HAVE_KOKKOS} (EPICELL_KOKKOS ${EPICELL_KOKKOS})")
 set_target_properties(epicell2dplugin PROPERTIES PREFIX "" LINK_FLAGS "-rdynamic")
 
 install(TARGETS epicell2dplugin LIBRARY DESTINATION lib/epicell2d)

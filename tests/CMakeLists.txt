@@ -12,6 +12,13 @@ add_executable(test_unit unit/test_ring_geometry.cpp unit/test_param_file.cpp un
 target_link_libraries(test_unit PRIVATE epicell_core lammps_headers GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_unit DISCOVERY_TIMEOUT 30)
 
+# found again when the build folder is pointed at another LAMMPS (find_* cache their result)
+foreach(_var LAMMPS_LIBRARY LAMMPS_EXECUTABLE)
+  string(FIND "${${_var}}" "${LAMMPS_PREFIX}/" _at)
+  if(${_var} AND NOT _at EQUAL 0)
+    unset(${_var} CACHE)
+  endif()
+endforeach()
 find_library(LAMMPS_LIBRARY NAMES lammps HINTS "${LAMMPS_PREFIX}/lib" "${LAMMPS_PREFIX}/lib64"
   NO_DEFAULT_PATH)
 find_program(LAMMPS_EXECUTABLE NAMES lmp lmp_mpi lmp_serial HINTS "${LAMMPS_PREFIX}/bin"
@@ -28,6 +35,9 @@ if(LAMMPS_LIBRARY)
     EPICELL_POTENTIALS="${PROJECT_SOURCE_DIR}/potentials")
   if(EPICELL_OMP)
     target_compile_definitions(test_lammps PRIVATE EPICELL_HAVE_OMP=1)
+  endif()
+  if(EPICELL_HAVE_KOKKOS)
+    target_compile_definitions(test_lammps PRIVATE EPICELL_HAVE_KOKKOS=1)
   endif()
   add_dependencies(test_lammps epicell2dplugin)
   gtest_discover_tests(test_lammps DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -46,6 +56,7 @@ if(LAMMPS_EXECUTABLE)
     "EPICELL_PLUGIN=$<TARGET_FILE:epicell2dplugin>"
     "EPICELL_MPIRUN=${MPIEXEC_EXECUTABLE}"
     "EPICELL_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials"
+    "EPICELL_KOKKOS=$<BOOL:${EPICELL_HAVE_KOKKOS}>"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     "OMPI_MCA_rmaps_base_oversubscribe=1" "OMPI_MCA_mpi_yield_when_idle=1")
   # seconds per file, 1200 in all as when they were one test: the division tests grow

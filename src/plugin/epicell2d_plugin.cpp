@@ -19,6 +19,9 @@
 #include "omp/fix_epicell_pressure_omp.h"
 #include "omp/pair_epicell_contact_omp.h"
 #endif
+#ifdef EPICELL_HAVE_KOKKOS
+#include "kokkos/pair_epicell_contact_kokkos.h"
+#endif
 
 #include <cstdio>
 
@@ -99,6 +102,16 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
        factory2<FixEpiCellPressureOMP>()},
       {"fix", "epicell/medium/omp", "EpiCell2D medium friction, OpenMP threads", nullptr,
        factory2<FixEpiCellMediumOMP>()},
+#endif
+#ifdef EPICELL_HAVE_KOKKOS
+      // as LAMMPS names its KOKKOS styles: /kk runs in the default execution space,
+      // /kk/device and /kk/host in the named one (the same one without a GPU back end)
+      {"pair", "epicell/contact/kk", "EpiCell2D cell-cell contact, KOKKOS",
+       factory1<PairEpiCellContactKokkos<LMPDeviceType>>(), nullptr},
+      {"pair", "epicell/contact/kk/device", "EpiCell2D cell-cell contact, KOKKOS device",
+       factory1<PairEpiCellContactKokkos<LMPDeviceType>>(), nullptr},
+      {"pair", "epicell/contact/kk/host", "EpiCell2D cell-cell contact, KOKKOS host",
+       factory1<PairEpiCellContactKokkos<LMPHostType>>(), nullptr},
 #endif
   };
 

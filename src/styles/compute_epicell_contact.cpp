@@ -113,9 +113,12 @@ bool ComputeEpiCellContact::add_touch(double *set, double cell)
 // current since the last build: no list to build), a pair with a ghost on one rank only
 // under newton, on both without; the ghost's entries go back to its owner, where the sets
 // merge (a union, so a pair seen twice counts once). Collective; false when a bead
-// touches more than kTouch cells on some rank (the caller uses the full list).
+// touches more than kTouch cells on some rank, or the pair style is a KOKKOS one (the
+// caller uses the full list).
 bool ComputeEpiCellContact::touching_from_half_list()
 {
+  // a KOKKOS pair style holds its list on the device, and a full one: use the own list
+  if (pair->kokkosable) return false;
   if (atom->nmax > nmax_touch) {
     nmax_touch = atom->nmax;
     memory->destroy(touch);

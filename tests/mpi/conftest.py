@@ -83,17 +83,19 @@ def _need(var):
 
 @pytest.fixture
 def run_lammps(tmp_path):
-    """run_lammps(script_text, nprocs, name) -> folder with the run's outputs."""
+    """run_lammps(script_text, nprocs, name, switches=()) -> folder with the run's outputs;
+    switches: more lmp command-line switches (e.g. KOKKOS's -k on -sf kk)."""
     lmp = _need("EPICELL_LMP")
     plugin = _need("EPICELL_PLUGIN")
     mpirun = os.environ.get("EPICELL_MPIRUN", "mpirun")
 
-    def run(script, nprocs, name):
+    def run(script, nprocs, name, switches=()):
         folder = tmp_path / name
         folder.mkdir()
         (folder / "in.test").write_text(f"plugin load {plugin}\n" + script)
         cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs),
-               lmp, "-in", "in.test", "-log", "log.lammps", "-screen", "none", "-nocite"]
+               lmp, "-in", "in.test", "-log", "log.lammps", "-screen", "none", "-nocite",
+               *switches]
         res = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, timeout=600)
         if res.returncode != 0:
             log = (folder / "log.lammps").read_text() if (folder / "log.lammps").exists() else ""

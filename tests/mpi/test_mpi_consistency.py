@@ -43,25 +43,33 @@ def thermo_last(folder):
     return dict(zip(lines[header].split(), values))
 
 
-@pytest.mark.parametrize("steps", [0, 200])
-def test_forces_energies_and_trajectories_match_across_rank_counts(run_lammps, tissue, steps):
-    results = {}
-    for np_ in (1, 2, 4):
-        folder = run_lammps(tissue_script(tissue, steps), np_, f"np{np_}")
-        results[np_] = (read_sorted_dump(folder / "forces.dump"), thermo_last(folder))
-    ref, ref_thermo = results[1]
-    fscale = np.abs(np.concatenate([ref["fx"], ref["fy"]])).max()
+def expect_same_forces_positions_and_thermo(ref, other, label):
+    """Two runs' last frames (read_sorted_dump, thermo_last) agree to 1e-10: forces
+    against the largest force, positions against the tissue's 30 um, every energy and
+    pressure column against its own size."""
+    (ref_dump, ref_thermo), (dump, thermo) = ref, other
+    fscale = np.abs(np.concatenate([ref_dump["fx"], ref_dump["fy"]])).max()
     assert fscale > 1.0, "contacts and pressure should produce real forces"
     assert abs(ref_thermo["E_pair"]) > 1e-3, "cells should be in contact"
+    for c in ("fx", "fy"):
+        assert np.abs(dump[c] - ref_dump[c]).max() <= 1e-10 * fscale, (label, c)
+    for c in ("xu", "yu"):
+        assert np.abs(dump[c] - ref_dump[c]).max() <= 1e-10 * 30.0, (label, c)
+    for key in ("PotEng", "E_bond", "E_pair", "f_p", "Press", "Pxx", "Pyy", "Pxy"):
+        scale = max(abs(ref_thermo[key]), 1e-12)
+        assert abs(thermo[key] - ref_thermo[key]) <= 1e-10 * scale, (label, key)
+
+
+def last_frame(folder):
+    return read_sorted_dump(folder / "forces.dump"), thermo_last(folder)
+
+
+@pytest.mark.parametrize("steps", [0, 200])
+def test_forces_energies_and_trajectories_match_across_rank_counts(run_lammps, tissue, steps):
+    results = {np_: last_frame(run_lammps(tissue_script(tissue, steps), np_, f"np{np_}"))
+               for np_ in (1, 2, 4)}
     for np_ in (2, 4):
-        other, thermo = results[np_]
-        for c in ("fx", "fy"):
-            assert np.abs(other[c] - ref[c]).max() <= 1e-10 * fscale, (np_, c)
-        for c in ("xu", "yu"):
-            assert np.abs(other[c] - ref[c]).max() <= 1e-10 * 30.0, (np_, c)
-        for key in ("PotEng", "E_bond", "E_pair", "f_p", "Press", "Pxx", "Pyy", "Pxy"):
-            scale = max(abs(ref_thermo[key]), 1e-12)
-            assert abs(thermo[key] - ref_thermo[key]) <= 1e-10 * scale, (np_, key)
+        expect_same_forces_positions_and_thermo(results[1], results[np_], np_)
 
 
 def test_newton_off_matches_newton_on_in_parallel(run_lammps, tissue):

@@ -16,7 +16,11 @@ POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
 PARAMS = POTENTIALS / "epicell2d.params"
 
 
-def growth_script(data_file, steps, rate, nevery, extra="", law="ramp"):
+def growth_script(data_file, steps, rate, nevery, extra="", law="ramp", reserve=True):
+    """reserve=False leaves out read_data's extra/.../per/atom room, which LAMMPS 7 Jan 2022
+    cannot allocate under KOKKOS (-k on; doc/kokkos.md); the ring data files already hold
+    the 1 bond and 6 special neighbours per bead that divisions need."""
+    room = " extra/bond/per/atom 2 extra/special/per/atom 6" if reserve else ""
     return f"""
 units micro
 dimension 2
@@ -24,7 +28,7 @@ atom_style bond
 boundary p p p
 processors * * 1
 atom_modify map array
-read_data {data_file} extra/bond/per/atom 2 extra/special/per/atom 6
+read_data {data_file}{room}
 special_bonds lj 0.0 0.0 0.0
 mass * {cells.bead_mass(1000.0, 76)}
 bond_style epicell/membrane
@@ -151,18 +155,20 @@ def test_a_tissue_grows_past_256_cells_without_losing_atoms_or_bonds(run_lammps,
         assert np.all(per_cell == 76), "every cell keeps exactly 76 beads"
 
 
-def expect_the_same_deaths_on_1_and_4_ranks(run_lammps, tmp_path, divide, rule):
+def expect_the_same_deaths_on_1_and_4_ranks(run_lammps, tmp_path, divide, rule, switches_4=()):
     """A soft cell grown from the box corner (four periodic images, four ranks) under the
     death rule of `divide` (a fix epicell/divide line): some cells die and some live, the
     same at the same steps, with the same positions, dwell clocks and alive flags, on 1
-    and 4 ranks."""
+    and 4 ranks (the 4-rank run with the lmp switches `switches_4`, e.g. KOKKOS's)."""
     data = tmp_path / "corner.data"
     lammpsio.write_data(data, np.array([[20.0, 20.0]]), np.array([cells.SOFT]),
                         box=(-20.0, 20.0, -20.0, 20.0), wrap=True)
     extra = (f"{divide}\n"
              "dump s all custom 40000 state.dump id f_div[4] f_div[5]\n"
              "dump_modify s sort id format float %.17g")
-    runs = {n: run_lammps(growth_script(data, 40000, 0.5, 100, extra), n, f"{rule}{n}")
+    runs = {n: run_lammps(growth_script(data, 40000, 0.5, 100, extra,
+                                        reserve=not (n == 4 and switches_4)),
+                          n, f"{rule}{n}", switches_4 if n == 4 else ())
             for n in (1, 4)}
     (ref, counts), (other, c) = [(read_sorted_dump(f / "final.dump"), final_counts(f))
                                  for f in runs.values()]

@@ -12,6 +12,11 @@
 #                  machine's own, e.g. bookworm; 'trixie' brings LAMMPS 4 Feb 2025).
 #                  Its deb-src entry is added next to this machine's own suite.
 #   EPICELL_BUILD_JOBS  parallel build jobs (default: nproc); the build runs under nice.
+#   EPICELL_KOKKOS  1 (the default): LAMMPS with its KOKKOS package too, against Debian's
+#                  Kokkos 3.4.01 (libtrilinos-kokkos-dev, Serial back end), in
+#                  $EPICELL_CACHE/lammps-<debian version>-r<recipe>-kokkos; the plugin
+#                  built against it has the /kk styles (doc/kokkos.md). 0: without
+#                  KOKKOS, in .../lammps-<debian version>-r<recipe>.
 set -euo pipefail
 
 cache=${EPICELL_CACHE:-/var/cache/epicell2d}
@@ -20,7 +25,7 @@ print_prefix=0
 for a in "$@"; do
   case "$a" in
     --print-prefix) print_prefix=1 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown argument '$a' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -33,6 +38,11 @@ packages=(build-essential cmake dpkg-dev libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libpng-dev libjpeg-dev zlib1g-dev libfftw3-dev
   python3-numpy python3-scipy python3-matplotlib python3-pytest ffmpeg xz-utils
   python3-pip python3-setuptools python3-wheel python3-venv)
+kokkos=${EPICELL_KOKKOS:-1}
+case "$kokkos" in 0|1) ;; *) echo "setup.sh: EPICELL_KOKKOS must be 0 or 1, not '$kokkos'" >&2; exit 2 ;; esac
+# Debian ships Kokkos inside Trilinos: its KokkosConfig.cmake gives LAMMPS's EXTERNAL_KOKKOS
+# the Kokkos::kokkos target (version 3.4.01, the one LAMMPS 7 Jan 2022 asks for)
+[ "$kokkos" = 1 ] && packages+=(libtrilinos-kokkos-dev)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -179,7 +189,14 @@ version=$(apt-cache madison lammps 2>/dev/null \
 [ -n "$version" ] || { echo "setup.sh: no LAMMPS source package found for suite '$suite'; check the deb-src entry $src_list" >&2; exit 1; }
 # bump when the build recipe below changes, so that stale caches are not reused
 recipe=2
-prefix="$cache/lammps-$version-r$recipe"
+variant=
+kokkos_flags=()
+if [ "$kokkos" = 1 ]; then
+  variant=-kokkos
+  kokkos_flags=(-D PKG_KOKKOS=on -D EXTERNAL_KOKKOS=on
+    -D CMAKE_PROJECT_INCLUDE="$root/tools/setup/debian-kokkos.cmake")
+fi
+prefix="$cache/lammps-$version-r$recipe$variant"
 if [ -f "$prefix/.complete" ]; then
   log "reusing LAMMPS $version in $prefix"
   [ "$print_prefix" = 1 ] && echo "$prefix"
@@ -188,7 +205,7 @@ fi
 
 as_root mkdir -p "$cache"
 # one build per version at a time: a second setup.sh waits, then reuses the result
-exec 9>"$cache/.lock-$version"
+exec 9>"$cache/.lock-$version$variant"
 if ! flock -n 9; then
   log "another setup.sh is building LAMMPS $version: waiting for it"
   flock 9
@@ -200,8 +217,8 @@ if [ -f "$prefix/.complete" ]; then
 fi
 
 jobs=${EPICELL_BUILD_JOBS:-$(nproc)}
-log "building LAMMPS $version into $prefix (10-20 minutes on 2 cores, niced)"
-work="$cache/src-$version"
+log "building LAMMPS $version into $prefix (10-20 minutes on 2 cores, niced; KOKKOS: $kokkos)"
+work="$cache/src-$version$variant"
 rm -rf "$work"; mkdir -p "$work"
 # let apt's sandbox user write the download (else apt warns and downloads as root)
 if [ "$(id -u)" = 0 ] && getent passwd _apt >/dev/null; then chown _apt "$work"; fi
@@ -234,6 +251,7 @@ nice -n 10 cmake -S "$src/cmake" -B "$work/build" -G "Unix Makefiles" \
   -D LAMMPS_EXCEPTIONS=on -D LAMMPS_SIZES=smallbig \
   -D PKG_PLUGIN=on -D PKG_MOLECULE=on -D PKG_EXTRA-FIX=on -D PKG_OPENMP=on \
   -D WITH_PNG=on -D WITH_JPEG=on -D WITH_GZIP=on -D WITH_FFMPEG=on \
+  "${kokkos_flags[@]}" \
   -D CMAKE_CXX_FLAGS="-O2 -g1" >&2
 nice -n 10 cmake --build "$work/build" -j"$jobs" >&2
 cmake --install "$work/build" >&2
