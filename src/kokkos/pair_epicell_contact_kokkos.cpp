@@ -50,7 +50,9 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::init_styl
   const int n = atom->ntypes;
   k_coeff = Kokkos::DualView<EpiCellContactCoeffKK **, Kokkos::LayoutRight, DeviceType>(
       "pair:coeff", n + 1, n + 1);
-  // a full neighbour list on the device (or the host): every pair on both sides
+  // a half list with one host thread (`package kokkos neigh half`), else a full one: every
+  // pair on both sides, no atomics (neigh half/thread and the GPU back ends)
+  neighflag = lmp->kokkos->neighflag == HALF ? HALF : FULL;
   const bool host = std::is_same<DeviceType, LMPHostType>::value &&
       !std::is_same<DeviceType, LMPDeviceType>::value;
   const bool device = std::is_same<DeviceType, LMPDeviceType>::value;
@@ -58,13 +60,13 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::init_styl
   auto *request = neighbor->find_request(this);
   request->set_kokkos_host(host);
   request->set_kokkos_device(device);
-  request->enable_full();
+  if (neighflag == FULL) request->enable_full();
 #else
   NeighRequest *request = neighbor->requests[neighbor->nrequest - 1];
   request->kokkos_host = host;
   request->kokkos_device = device;
-  request->full = 1;
-  request->half = 0;
+  request->full = neighflag == FULL;
+  request->half = neighflag == HALF;
 #endif
 }
 
@@ -94,7 +96,7 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::grow_tang
 
 template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::compute(int eflag, int vflag)
 {
-  no_virial_fdotr_compute = 1;    // a full list: the ghosts carry no pair forces
+  no_virial_fdotr_compute = 1;    // the loop sums the virial (a full list: no ghost forces)
   ev_init(eflag, vflag, 0);
   if (eflag_atom) {
     memoryKK->destroy_kokkos(k_eatom, eatom);
@@ -123,9 +125,9 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::compute(i
 
   EV_FLOAT ev;
   if (evflag)
-    ev = any_friction ? run_loop<1, 1>(eflag) : run_loop<1, 0>(eflag);
+    ev = any_friction ? run_loop_list<1, 1>(eflag) : run_loop_list<1, 0>(eflag);
   else
-    ev = any_friction ? run_loop<0, 1>(0) : run_loop<0, 0>(0);
+    ev = any_friction ? run_loop_list<0, 1>(0) : run_loop_list<0, 0>(0);
 
   if (eflag_global) eng_vdwl += ev.evdwl;
   if (vflag_global)
@@ -143,10 +145,18 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::compute(i
 
 template <class DeviceType>
 template <int EVFLAG, int FRICTION>
+EV_FLOAT PairEpiCellContactKokkos<DeviceType>::run_loop_list(int eflag_on)
+{
+  return neighflag == HALF ? run_loop<EVFLAG, FRICTION, 1>(eflag_on)
+                           : run_loop<EVFLAG, FRICTION, 0>(eflag_on);
+}
+
+template <class DeviceType>
+template <int EVFLAG, int FRICTION, int HALF>
 EV_FLOAT PairEpiCellContactKokkos<DeviceType>::run_loop(int eflag_on)
 {
   auto *klist = static_cast<NeighListKokkos<DeviceType> *>(list);
-  EpiCellContactFunctorKK<DeviceType, EVFLAG, FRICTION> loop;
+  EpiCellContactFunctorKK<DeviceType, EVFLAG, FRICTION, HALF> loop;
   loop.x = atomKK->k_x.template view<DeviceType>();
   loop.v = atomKK->k_v.template view<DeviceType>();
   loop.f = atomKK->k_f.template view<DeviceType>();
@@ -160,6 +170,8 @@ EV_FLOAT PairEpiCellContactKokkos<DeviceType>::run_loop(int eflag_on)
   if (eflag_atom) loop.eatom = k_eatom.template view<DeviceType>();
   if (vflag_atom) loop.vatom = k_vatom.template view<DeviceType>();
   loop.self_repulsion = self_repulsion;
+  loop.nlocal = atom->nlocal;
+  loop.newton_pair = force->newton_pair;
   loop.eflag_global = eflag_on ? eflag_global : 0;
   loop.eflag_atom = eflag_on ? eflag_atom : 0;
   loop.vflag_global = vflag_global;
@@ -175,19 +187,27 @@ EV_FLOAT PairEpiCellContactKokkos<DeviceType>::run_loop(int eflag_on)
 }
 
 // The contact tally of this step's forces, on the host: the device loop's bead pairs
-// evaluated again by the same pair(), each bead pair once over all ranks (the full list
+// evaluated again by the same pair(), each bead pair once over all ranks (a full list
 // holds it on both sides, and across ranks on both owners: counted where the bead with
-// the lower ID is owned), as the force on the lower-ID cell (the plain style's convention).
+// the lower ID is owned; a half list as the plain style counts), as the force on the
+// lower-ID cell (the plain style's convention).
 template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::tally_on_host()
 {
-  if (any_friction)
-    tally_loop<1>();
-  else
-    tally_loop<0>();
+  if (neighflag == HALF) {
+    if (any_friction)
+      tally_loop<1, 1>();
+    else
+      tally_loop<0, 1>();
+  } else {
+    if (any_friction)
+      tally_loop<1, 0>();
+    else
+      tally_loop<0, 0>();
+  }
 }
 
 template <class DeviceType>
-template <int FRICTION>
+template <int FRICTION, int HALF>
 void PairEpiCellContactKokkos<DeviceType>::tally_loop()
 {
   auto *klist = static_cast<NeighListKokkos<DeviceType> *>(list);
@@ -200,7 +220,7 @@ void PairEpiCellContactKokkos<DeviceType>::tally_loop()
   Kokkos::deep_copy(ilist, klist->d_ilist);
   Kokkos::deep_copy(numneigh, klist->d_numneigh);
 
-  EpiCellContactFunctorKK<LMPHostType, 0, FRICTION> pairs;
+  EpiCellContactFunctorKK<LMPHostType, 0, FRICTION, HALF> pairs;
   pairs.x = atomKK->k_x.h_view;
   pairs.v = atomKK->k_v.h_view;
   pairs.type = atomKK->k_type.h_view;
@@ -211,13 +231,16 @@ void PairEpiCellContactKokkos<DeviceType>::tally_loop()
 
   const tagint *tag = atom->tag;
   const tagint *molecule = atom->molecule;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   std::uint64_t last_key = ~std::uint64_t(0);
   size_t last = 0;
   for (int ii = 0; ii < klist->inum; ii++) {
     const int i = ilist(ii);
     for (int jj = 0; jj < numneigh(i); jj++) {
       const int j = neighbors(i, jj) & NEIGHMASK;
-      if (tag[i] > tag[j]) continue;    // the pair's other side counts it
+      // each bead pair once over all ranks: on a full list where the lower bead ID is
+      // owned; on a half list as the plain style counts it
+      if (HALF ? !(j < nlocal || newton_pair || tag[i] < tag[j]) : tag[i] > tag[j]) continue;
       double fx, fy, ffx, ffy, energy, delx, dely;
       bool same_cell;
       if (!pairs.pair(i, j, fx, fy, ffx, ffy, energy, delx, dely, same_cell) || same_cell) continue;

@@ -6,7 +6,9 @@
    - the force loop (repulsion, adhesion, friction, energy and virial) runs in the KOKKOS
      execution space over a full neighbour list: each owned bead sums the forces of all its
      neighbours and writes only its own force, so no atomics are needed on any back end;
-     pair energy and virial take half of each pair from either side;
+     pair energy and virial take half of each pair from either side. With one host thread
+     (`package kokkos neigh half`, LAMMPS's default there) it runs over a half list instead,
+     writing both beads' forces, as the plain style does (half the pair work);
    - the membrane tangents that friction needs come from the ring topology on the host
      (as the plain style computes them, forward-communicated to ghosts), then are copied
      into a device view: a per-step transfer of 2 doubles per bead on a GPU, none on the
@@ -14,7 +16,7 @@
    - the cell-pair contact tally (compute epicell/contact, death by contact pressure) runs
      on the host on the steps it is read: the forces of those steps come from the device
      loop, the tally sums the same bead-pair forces again, each bead pair once over all
-     ranks (counted where the bead with the lower ID sits). */
+     ranks (on a full list counted where the bead with the lower ID sits). */
 #ifdef PAIR_CLASS
 // clang-format off
 // registered by the plugin (plugin/epicell2d_plugin.cpp): epicell/contact/kk, /kk/device, /kk/host
@@ -37,10 +39,11 @@ struct EpiCellContactCoeffKK {
   double kR, rR, kA, rA, mu, cutsq, well, rmid;
 };
 
-// The device loop over the full neighbour list: forces into f, energy and virial into the
-// reduction (EVFLAG) and per-atom arrays. pair() is the one bead-pair evaluation that the
-// host tally also calls, on host copies of the same views.
-template <class DeviceType, int EVFLAG, int FRICTION> struct EpiCellContactFunctorKK {
+// The device loop over the neighbour list (HALF: a half list, run by one thread; else a
+// full one): forces into f, energy and virial into the reduction (EVFLAG) and per-atom
+// arrays. pair() is the one bead-pair evaluation that the host tally also calls, on host
+// copies of the same views.
+template <class DeviceType, int EVFLAG, int FRICTION, int HALF> struct EpiCellContactFunctorKK {
   typedef DeviceType device_type;
   typedef ArrayTypes<DeviceType> AT;
   typedef EV_FLOAT value_type;
@@ -57,6 +60,7 @@ template <class DeviceType, int EVFLAG, int FRICTION> struct EpiCellContactFunct
   typename AT::t_efloat_1d eatom;
   typename AT::t_virial_array vatom;
   int self_repulsion = 0;
+  int nlocal = 0, newton_pair = 1;
   int eflag_global = 0, vflag_global = 0, eflag_atom = 0, vflag_atom = 0;
 
   // The force on i from j (conservative f, friction ff) and the pair energy; false when
@@ -102,20 +106,36 @@ template <class DeviceType, int EVFLAG, int FRICTION> struct EpiCellContactFunct
       const double tx = fx + ffx, ty = fy + ffy;
       fxi += tx;
       fyi += ty;
+      // a half list holds each pair once (j's share written here: one thread only, the
+      // kokkos package's `neigh half`), a full list on both sides (half from each)
+      const bool j_here = HALF && (newton_pair || j < nlocal);
+      if (j_here) {
+        f(j, 0) -= tx;
+        f(j, 1) -= ty;
+      }
       if (EVFLAG) {
-        // a full list holds each pair on both sides: half from each
-        if (eflag_global) ev.evdwl += 0.5 * energy;
-        if (eflag_atom) eatom(i) += 0.5 * energy;
-        const double v0 = 0.5 * delx * tx, v1 = 0.5 * dely * ty, v3 = 0.5 * delx * ty;
+        // Pair::ev_tally's shares: the whole pair when j's share is counted here too
+        const double share = j_here ? 1.0 : 0.5;
+        if (eflag_global) ev.evdwl += share * energy;
+        const double v0 = delx * tx, v1 = dely * ty, v3 = delx * ty;
         if (vflag_global) {
-          ev.v[0] += v0;
-          ev.v[1] += v1;
-          ev.v[3] += v3;
+          ev.v[0] += share * v0;
+          ev.v[1] += share * v1;
+          ev.v[3] += share * v3;
+        }
+        if (eflag_atom) {
+          eatom(i) += 0.5 * energy;
+          if (j_here) eatom(j) += 0.5 * energy;
         }
         if (vflag_atom) {
-          vatom(i, 0) += v0;
-          vatom(i, 1) += v1;
-          vatom(i, 3) += v3;
+          vatom(i, 0) += 0.5 * v0;
+          vatom(i, 1) += 0.5 * v1;
+          vatom(i, 3) += 0.5 * v3;
+          if (j_here) {
+            vatom(j, 0) += 0.5 * v0;
+            vatom(j, 1) += 0.5 * v1;
+            vatom(j, 3) += 0.5 * v3;
+          }
         }
       }
     }
@@ -149,9 +169,12 @@ template <class DeviceType> class PairEpiCellContactKokkos : public PairEpiCellC
   DAT::tdual_virial_array k_vatom;
 
   void grow_tangents() override;
-  template <int EVFLAG, int FRICTION> EV_FLOAT run_loop(int eflag_on);
+  // the kokkos package's neighbour setting: HALF (one thread, a half list) or else a full one
+  int neighflag = 0;
+  template <int EVFLAG, int FRICTION, int HALF> EV_FLOAT run_loop(int eflag_on);
+  template <int EVFLAG, int FRICTION> EV_FLOAT run_loop_list(int eflag_on);
   void tally_on_host();
-  template <int FRICTION> void tally_loop();
+  template <int FRICTION, int HALF> void tally_loop();
 };
 
 }    // namespace LAMMPS_NS

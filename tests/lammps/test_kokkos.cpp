@@ -10,47 +10,55 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 using namespace EpiCell::Test;
 
 #ifdef EPICELL_HAVE_KOKKOS
 
 namespace {
-const std::vector<std::string> kokkos_switches = {"-k", "on", "-sf", "kk"};
-}
+// the kokkos package's neighbour lists on one host thread: half (its default there: the
+// pair's half-list loop) and full (the loop a GPU runs)
+const std::map<std::string, std::vector<std::string>> kokkos_switches = {
+    {"half", {"-k", "on", "-sf", "kk"}},
+    {"full", {"-k", "on", "-sf", "kk", "-pk", "kokkos", "neigh", "full"}}};
+}    // namespace
 
 TEST(Kokkos, TheKkPairGivesThePlainForcesEnergyVirialAndContacts)
 {
-  Evaluation plain, kokkos;
+  Evaluation plain;
   {
     LammpsSession s;
     sliding_cluster(s);
     plain = evaluate_cluster(s, "plain");
   }
-  {
-    LammpsSession s(kokkos_switches);
+  for (const auto &list : kokkos_switches) {
+    SCOPED_TRACE(list.first + " neighbour list");
+    LammpsSession s(list.second);
     sliding_cluster(s);
-    kokkos = evaluate_cluster(s, "kokkos");
+    const Evaluation kokkos = evaluate_cluster(s, "kokkos_" + list.first);
     EXPECT_STREQ(s.lmp()->force->pair_style, "epicell/contact/kk");
     EXPECT_STREQ(s.lmp()->atom->atom_style, "bond/kk");
+    expect_same_evaluation(plain, kokkos, "kokkos_" + list.first);
   }
-  expect_same_evaluation(plain, kokkos, "kokkos");
 }
 
 TEST(Kokkos, AGrowingRunMakesTheSameDivisionsUnderKokkos)
 {
-  Growth plain, kokkos;
+  Growth plain;
   {
     LammpsSession s;
     sliding_cluster(s);
     plain = grow_cluster(s);
   }
-  {
-    LammpsSession s(kokkos_switches);
+  for (const auto &list : kokkos_switches) {
+    SCOPED_TRACE(list.first + " neighbour list");
+    LammpsSession s(list.second);
     sliding_cluster(s);
-    kokkos = grow_cluster(s);
+    const Growth kokkos = grow_cluster(s);
     EXPECT_STREQ(s.lmp()->modify->fix[s.lmp()->modify->find_fix("nve")]->style, "nve/kk");
+    expect_same_growth(plain, kokkos, "kokkos_" + list.first);
   }
-  expect_same_growth(plain, kokkos, "kokkos");
 }
 
 TEST(Kokkos, TheKkPairWithoutKokkosSaysHowToEnableIt)

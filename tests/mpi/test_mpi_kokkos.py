@@ -13,6 +13,9 @@ from test_mpi_consistency import (expect_same_forces_positions_and_thermo, last_
 from test_mpi_division import expect_the_same_deaths_on_1_and_4_ranks
 
 KOKKOS = ("-k", "on", "-sf", "kk")
+# the kokkos package's neighbour lists: half (its default on one host thread: the pair's
+# half-list loop) and full (the loop a GPU runs)
+LISTS = {"half": KOKKOS, "full": KOKKOS + ("-pk", "kokkos", "neigh", "full")}
 
 pytestmark = pytest.mark.skipif(os.environ.get("EPICELL_KOKKOS") != "1",
                                 reason="built without the /kk styles (EPICELL_KOKKOS off)")
@@ -23,20 +26,23 @@ def tissue(tmp_path_factory):
     return grid_tissue(tmp_path_factory.mktemp("tissue"))
 
 
-def test_kk_forces_energies_and_trajectories_match_the_plain_styles(run_lammps, tissue):
+@pytest.mark.parametrize("neigh", sorted(LISTS))
+def test_kk_forces_energies_and_trajectories_match_the_plain_styles(run_lammps, tissue, neigh):
     plain = last_frame(run_lammps(tissue_script(tissue, 200), 1, "plain"))
     for np_ in (1, 2, 4):
-        folder = run_lammps(tissue_script(tissue, 200), np_, f"kk{np_}", KOKKOS)
+        folder = run_lammps(tissue_script(tissue, 200), np_, f"kk{np_}", LISTS[neigh])
         # LAMMPS's neighbour-list summary names the styles that requested lists
         assert "pair epicell/contact/kk" in (folder / "log.lammps").read_text()
-        expect_same_forces_positions_and_thermo(plain, last_frame(folder), f"kk on {np_}")
+        expect_same_forces_positions_and_thermo(plain, last_frame(folder), f"kk {neigh} on {np_}")
 
 
-def test_kk_death_by_contact_pressure_kills_the_cells_the_plain_styles_kill(run_lammps, tmp_path):
+@pytest.mark.parametrize("neigh", sorted(LISTS))
+def test_kk_death_by_contact_pressure_kills_the_cells_the_plain_styles_kill(run_lammps, tmp_path,
+                                                                           neigh):
     """The rule reads each cell's contact forces from the tally: under KOKKOS on 4 ranks the
     same cells die at the same checks, with the same dwell clocks, as with the plain pair
     style on 1 rank."""
     expect_the_same_deaths_on_1_and_4_ranks(
         run_lammps, tmp_path,
         "fix div all epicell/divide 100 pressure p type * 100.0 0 10.0 2.0 seed 17",
-        "kkpressure", switches_4=KOKKOS)
+        f"kkpressure{neigh}", switches_4=LISTS[neigh])

@@ -182,9 +182,9 @@ def parse_runs(text):
     return runs
 
 
-def lammps(lmp, script, ranks, where, name, preload=None, rss=True):
-    """Run a LAMMPS input on `ranks` ranks in folder `where`; returns (log text, wall s,
-    peak RSS per rank in MB)."""
+def lammps(lmp, script, ranks, where, name, preload=None, rss=True, switches=()):
+    """Run a LAMMPS input on `ranks` ranks in folder `where` (more lmp command-line
+    `switches`, e.g. -k on -sf kk); returns (log text, wall s, peak RSS per rank in MB)."""
     where = Path(where)
     (where / f"{name}.in").write_text(script)
     log = where / f"{name}.log"
@@ -193,7 +193,7 @@ def lammps(lmp, script, ranks, where, name, preload=None, rss=True):
         cmd += ["--bind-to", "none"]
     if preload:
         cmd += ["-x", f"LD_PRELOAD={preload}", "-x", f"MPIBYTES_PREFIX={where / name}.mpi"]
-    inner = [lmp, "-in", f"{name}.in", "-log", str(log), "-screen", "none"]
+    inner = [lmp, "-in", f"{name}.in", "-log", str(log), "-screen", "none", *switches]
     if rss:
         inner = ["sh", "-c", f'exec /usr/bin/time -f %M -o {where / name}.rss.$OMPI_COMM_WORLD_RANK "$0" "$@"',
                  *inner]
