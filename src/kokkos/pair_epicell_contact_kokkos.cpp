@@ -48,7 +48,7 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::init_styl
 {
   PairEpiCellContact::init_style();
   const int n = atom->ntypes;
-  k_coeff = Kokkos::DualView<EpiCellContactCoeffKK **, Kokkos::LayoutRight, DeviceType>(
+  k_coeff = Kokkos::DualView<EpiCell::ContactCoeff **, Kokkos::LayoutRight, DeviceType>(
       "pair:coeff", n + 1, n + 1);
   // a half list with one host thread (`package kokkos neigh half`), else a full one: every
   // pair on both sides, no atomics (neigh half/thread and the GPU back ends)
@@ -73,16 +73,7 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::init_styl
 template <class DeviceType> double PairEpiCellContactKokkos<DeviceType>::init_one(int i, int j)
 {
   const double cutone = PairEpiCellContact::init_one(i, j);
-  EpiCellContactCoeffKK c;
-  c.kR = kR[i][j];
-  c.rR = rR[i][j];
-  c.kA = kA[i][j];
-  c.rA = rA[i][j];
-  c.mu = mu[i][j];
-  c.cutsq = cutone * cutone;
-  c.well = well[i][j];
-  c.rmid = rmid[i][j];
-  k_coeff.h_view(i, j) = k_coeff.h_view(j, i) = c;
+  k_coeff.h_view(i, j) = k_coeff.h_view(j, i) = pair_coeffs(i, j);
   k_coeff.template modify<LMPHostType>();
   return cutone;
 }

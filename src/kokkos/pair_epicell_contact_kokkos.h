@@ -34,11 +34,6 @@
 
 namespace LAMMPS_NS {
 
-// One type pair's coefficients, as the device loop reads them.
-struct EpiCellContactCoeffKK {
-  double kR, rR, kA, rA, mu, cutsq, well, rmid;
-};
-
 // The device loop over the neighbour list (HALF: a half list, run by one thread; else a
 // full one): forces into f, energy and virial into the reduction (EVFLAG) and per-atom
 // arrays. pair() is the one bead-pair evaluation that the host tally also calls, on host
@@ -54,7 +49,7 @@ template <class DeviceType, int EVFLAG, int FRICTION, int HALF> struct EpiCellCo
   typename AT::t_int_1d_randomread type;
   typename AT::t_tagint_1d_randomread molecule;
   typename AT::t_ffloat_2d tangent;
-  Kokkos::View<EpiCellContactCoeffKK **, Kokkos::LayoutRight, DeviceType> coeff;
+  Kokkos::View<EpiCell::ContactCoeff **, Kokkos::LayoutRight, DeviceType> coeff;
   typename AT::t_neighbors_2d neighbors;
   typename AT::t_int_1d ilist, numneigh;
   typename AT::t_efloat_1d eatom;
@@ -70,7 +65,7 @@ template <class DeviceType, int EVFLAG, int FRICTION, int HALF> struct EpiCellCo
             double &delx, double &dely, bool &same_cell) const
   {
     const int itype = type(i), jtype = type(j);
-    const EpiCellContactCoeffKK &c = coeff(itype, jtype);
+    const EpiCell::ContactCoeff &c = coeff(itype, jtype);
     delx = x(i, 0) - x(j, 0);
     dely = x(i, 1) - x(j, 1);
     const double rsq = delx * delx + dely * dely;
@@ -79,9 +74,8 @@ template <class DeviceType, int EVFLAG, int FRICTION, int HALF> struct EpiCellCo
     if (same_cell && (!self_repulsion || rsq >= c.rR * c.rR)) return false;
     const double r = sqrt(rsq);
     energy = 0.0;
-    const double fpair = same_cell
-        ? EpiCell::self_force_law(c.kR, c.rR, r, energy)
-        : EpiCell::contact_force_law(c.kR, c.rR, c.kA, c.rA, c.rmid, c.well, r, energy);
+    const double fpair = same_cell ? EpiCell::self_force_law(c, r, energy)
+                                   : EpiCell::contact_force_law(c, r, energy);
     const double fr = r > 0.0 ? fpair / r : 0.0;
     fx = fr * delx;
     fy = fr * dely;
@@ -163,7 +157,7 @@ template <class DeviceType> class PairEpiCellContactKokkos : public PairEpiCellC
   double init_one(int, int) override;
 
  protected:
-  Kokkos::DualView<EpiCellContactCoeffKK **, Kokkos::LayoutRight, DeviceType> k_coeff;
+  Kokkos::DualView<EpiCell::ContactCoeff **, Kokkos::LayoutRight, DeviceType> k_coeff;
   DAT::tdual_ffloat_2d k_tangent;
   DAT::tdual_efloat_1d k_eatom;
   DAT::tdual_virial_array k_vatom;

@@ -1,7 +1,8 @@
 /* The force law of pair_style epicell/contact for one bead pair, shared by the plain style
    (styles/pair_epicell_contact) and its KOKKOS variant (kokkos/pair_epicell_contact_kokkos),
-   so the two compute the same numbers from one definition. Pure functions of scalars; in a
-   KOKKOS build they are KOKKOS_INLINE_FUNCTIONs (include Kokkos before this header). */
+   so the two compute the same numbers from one definition. Pure functions of a type pair's
+   coefficients and scalars; in a KOKKOS build they are KOKKOS_INLINE_FUNCTIONs (include
+   Kokkos before this header). */
 #ifndef EPICELL_CONTACT_LAW_H
 #define EPICELL_CONTACT_LAW_H
 
@@ -15,37 +16,43 @@
 
 namespace EpiCell {
 
+// One type pair's coefficients, in one cache line (the loops read them per bead pair):
+// kR, rR repulsion; kA, rA adhesion; mu friction; cutsq the pair cutoff squared; `well` =
+// kA (rA - rR)^2 / 4, which keeps U continuous at rR; rmid = (rR + rA) / 2, the tent's peak.
+struct ContactCoeff {
+  double kR = 0.0, rR = 0.0, kA = 0.0, rA = 0.0, mu = 0.0, cutsq = 0.0, well = 0.0, rmid = 0.0;
+};
+
 // Conservative force along r between beads of different cells (positive pushes apart) and
 // its energy: repulsion (kR/2)(rR - r)^2 below rR, the adhesion tent of peak kA (rA - rR)/2
-// at rmid = (rR + rA)/2 up to rA; `well` = kA (rA - rR)^2 / 4 keeps U continuous at rR.
-EPICELL_INLINE double contact_force_law(double kr, double rr, double ka, double ra, double rmid,
-                                        double well, double r, double &energy)
+// at rmid up to rA, zero beyond.
+EPICELL_INLINE double contact_force_law(const ContactCoeff &c, double r, double &energy)
 {
-  if (r < rr) {
-    const double d = rr - r;
-    energy = 0.5 * kr * d * d - well;
-    return kr * d;
+  if (r < c.rR) {
+    const double d = c.rR - r;
+    energy = 0.5 * c.kR * d * d - c.well;
+    return c.kR * d;
   }
-  if (r >= ra || ka == 0.0) {
+  if (r >= c.rA || c.kA == 0.0) {
     energy = 0.0;
     return 0.0;
   }
-  if (r < rmid) {
-    const double d = r - rr;
-    energy = 0.5 * ka * d * d - well;
-    return -ka * d;
+  if (r < c.rmid) {
+    const double d = r - c.rR;
+    energy = 0.5 * c.kA * d * d - c.well;
+    return -c.kA * d;
   }
-  const double d = ra - r;
-  energy = -0.5 * ka * d * d;
-  return -ka * d;
+  const double d = c.rA - r;
+  energy = -0.5 * c.kA * d * d;
+  return -c.kA * d;
 }
 
 // Repulsion between two beads of one cell (`self yes`): the repulsive branch alone.
-EPICELL_INLINE double self_force_law(double kr, double rr, double r, double &energy)
+EPICELL_INLINE double self_force_law(const ContactCoeff &c, double r, double &energy)
 {
-  const double d = rr - r;
-  energy = 0.5 * kr * d * d;
-  return kr * d;
+  const double d = c.rR - r;
+  energy = 0.5 * c.kR * d * d;
+  return c.kR * d;
 }
 
 // Friction F_i = -mu (v_ij . t) t along the shared tangent t of two membranes (unit

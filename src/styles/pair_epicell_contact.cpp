@@ -168,7 +168,7 @@ void PairEpiCellContact::eval_loop(int from, int to, double **f, ContactMap *tal
     const int itype = type[i];
     const tagint moli = molecule[i];
     const double xi = x[i][0], yi = x[i][1];
-    const double *cutsqi = cutsq[itype], *rRi = rR[itype], *kRi = kR[itype];
+    const EpiCell::ContactCoeff *coeffi = &coeffs[(size_t) itype * coeff_stride];
     int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double fxi = 0.0, fyi = 0.0;
@@ -178,27 +178,27 @@ void PairEpiCellContact::eval_loop(int from, int to, double **f, ContactMap *tal
       const int jtype = type[j];
       const double delx = xi - x[j][0], dely = yi - x[j][1];
       const double rsq = delx * delx + dely * dely;
-      if (rsq >= cutsqi[jtype]) continue;
+      const EpiCell::ContactCoeff &c = coeffi[jtype];
+      if (rsq >= c.cutsq) continue;
 
       const bool same_cell = moli == molecule[j];
-      if (same_cell && (!self_repulsion || rsq >= rRi[jtype] * rRi[jtype])) continue;
+      if (same_cell && (!self_repulsion || rsq >= c.rR * c.rR)) continue;
 
       const double r = sqrt(rsq);
       double energy = 0.0;
       double fpair = 0.0;
       if (same_cell)
-        fpair = EpiCell::self_force_law(kRi[jtype], rRi[jtype], r, energy);
+        fpair = EpiCell::self_force_law(c, r, energy);
       else
-        fpair = contact_force(itype, jtype, r, energy);
+        fpair = EpiCell::contact_force_law(c, r, energy);
       const double fr = r > 0.0 ? fpair / r : 0.0;
       const double fx = fr * delx, fy = fr * dely;
 
       // friction along the shared tangent of the two membranes (styles/contact_law.h)
       double ffx = 0.0, ffy = 0.0;
-      const double mu_ij = FRICTION ? mu[itype][jtype] : 0.0;
-      if (FRICTION && !same_cell && mu_ij > 0.0 && r < rA[itype][jtype])
+      if (FRICTION && !same_cell && c.mu > 0.0 && r < c.rA)
         EpiCell::friction_law(tangent[i][0], tangent[i][1], tangent[j][0], tangent[j][1],
-                              v[i][0] - v[j][0], v[i][1] - v[j][1], mu_ij, ffx, ffy);
+                              v[i][0] - v[j][0], v[i][1] - v[j][1], c.mu, ffx, ffy);
 
       fxi += fx + ffx;
       fyi += fy + ffy;
@@ -485,6 +485,21 @@ double PairEpiCellContact::init_one(int i, int j)
   rA[j][i] = rA[i][j];
   mu[j][i] = mu[i][j];
   cut[j][i] = cut[i][j];
+  const int n = atom->ntypes;
+  if (coeff_stride != n + 1) {
+    coeff_stride = n + 1;
+    coeffs.assign((size_t) coeff_stride * coeff_stride, EpiCell::ContactCoeff());
+  }
+  EpiCell::ContactCoeff c;
+  c.kR = kR[i][j];
+  c.rR = rR[i][j];
+  c.kA = kA[i][j];
+  c.rA = rA[i][j];
+  c.mu = mu[i][j];
+  c.cutsq = cut[i][j] * cut[i][j];
+  c.well = well[i][j];
+  c.rmid = rmid[i][j];
+  coeffs[(size_t) i * coeff_stride + j] = coeffs[(size_t) j * coeff_stride + i] = c;
   return cut[i][j];
 }
 
@@ -561,7 +576,7 @@ double PairEpiCellContact::single(int i, int j, int itype, int jtype, double rsq
       fforce = 0.0;
       return 0.0;
     }
-    fpair = EpiCell::self_force_law(kR[itype][jtype], rR[itype][jtype], r, energy);
+    fpair = EpiCell::self_force_law(pair_coeffs(itype, jtype), r, energy);
   } else {
     fpair = contact_force(itype, jtype, r, energy);
   }

@@ -98,11 +98,14 @@ class PairEpiCellContact : public Pair {
   }
 
   // Conservative force along r (positive pushes apart) and energy, for one type pair.
+  // (After init: the coefficients of every type pair are set in init_one.)
   double contact_force(int itype, int jtype, double r, double &energy) const
   {
-    return EpiCell::contact_force_law(kR[itype][jtype], rR[itype][jtype], kA[itype][jtype],
-                                      rA[itype][jtype], rmid[itype][jtype], well[itype][jtype], r,
-                                      energy);
+    return EpiCell::contact_force_law(pair_coeffs(itype, jtype), r, energy);
+  }
+  const EpiCell::ContactCoeff &pair_coeffs(int itype, int jtype) const
+  {
+    return coeffs[(size_t) itype * coeff_stride + jtype];
   }
 
  protected:
@@ -112,6 +115,10 @@ class PairEpiCellContact : public Pair {
   // adhesion well depth kA (rA - rR)^2 / 4 (U continuous at rR, zero from rA on) and the
   // tent's midpoint (rR + rA) / 2, set in init_one
   double **well, **rmid;
+  // every type pair's coefficients as the loops read them, row itype of coeff_stride
+  // (ntypes + 1) entries, filled in init_one
+  std::vector<EpiCell::ContactCoeff> coeffs;
+  int coeff_stride = 0;
   int self_repulsion;
   bool any_friction;
   std::map<const void *, TallyWhen> tally_requesters;
