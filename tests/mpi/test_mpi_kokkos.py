@@ -26,14 +26,18 @@ def tissue(tmp_path_factory):
     return grid_tissue(tmp_path_factory.mktemp("tissue"))
 
 
-@pytest.mark.parametrize("neigh", sorted(LISTS))
-def test_kk_forces_energies_and_trajectories_match_the_plain_styles(run_lammps, tissue, neigh):
+@pytest.mark.parametrize("neigh,newton", [("half", "on"), ("full", "on"), ("half", "off")])
+def test_kk_forces_energies_and_trajectories_match_the_plain_styles(run_lammps, tissue, neigh,
+                                                                    newton):
+    """newton off: the half list holds the pairs with ghosts on both ranks, each writing
+    only its own bead's force and counting half of the pair's energy and virial."""
     plain = last_frame(run_lammps(tissue_script(tissue, 200), 1, "plain"))
     for np_ in (1, 2, 4):
-        folder = run_lammps(tissue_script(tissue, 200), np_, f"kk{np_}", LISTS[neigh])
+        folder = run_lammps(tissue_script(tissue, 200, newton), np_, f"kk{np_}", LISTS[neigh])
         # LAMMPS's neighbour-list summary names the styles that requested lists
         assert "pair epicell/contact/kk" in (folder / "log.lammps").read_text()
-        expect_same_forces_positions_and_thermo(plain, last_frame(folder), f"kk {neigh} on {np_}")
+        expect_same_forces_positions_and_thermo(plain, last_frame(folder),
+                                                f"kk {neigh}, newton {newton}, {np_} ranks")
 
 
 @pytest.mark.parametrize("neigh", sorted(LISTS))
