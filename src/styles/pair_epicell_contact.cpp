@@ -71,7 +71,6 @@ const PairEpiCellContact::ContactMap &PairEpiCellContact::contact_tally(bigint s
   return contacts;
 }
 
-// Unit tangent of each owned bead's membrane, t_i ~ x_{i+1} - x_{i-1}, sent to ghosts.
 void PairEpiCellContact::grow_tangents()
 {
   nmax_tangent = atom->nmax;
@@ -79,6 +78,7 @@ void PairEpiCellContact::grow_tangents()
   memory->create(tangent, nmax_tangent, 2, "pair:tangent");
 }
 
+// Unit tangent of each owned bead's membrane, t_i ~ x_{i+1} - x_{i-1}, sent to ghosts.
 void PairEpiCellContact::compute_tangents()
 {
   if (atom->nmax > nmax_tangent) grow_tangents();

@@ -59,6 +59,8 @@ inline AtomState state_by_tag(LammpsSession &s)
 
 struct Evaluation {
   AtomState atoms;
+  // per bead: the pair style's energy and virial xx, yy, xy (compute pe/atom, stress/atom)
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> per_atom;
   double pe = 0.0, press = 0.0;
   // compute epicell/contact rows: (cell1, cell2) -> contacts, F_conservative x y, F_friction x y
   std::map<std::pair<int, int>, std::vector<double>> contacts;
@@ -69,8 +71,13 @@ inline Evaluation evaluate_cluster(LammpsSession &s, const std::string &name)
 {
   Evaluation e;
   s.cmd("compute contact all epicell/contact");
+  s.cmd("compute pe_atom all pe/atom pair");
+  s.cmd("compute stress_atom all stress/atom NULL pair");
   // a dump schedules the tally of the evaluation at step 0
   s.cmd("dump d all local 100 " + scratch_path(name + ".dump") + " c_contact[1] c_contact[2]");
+  // a dump of the per-atom computes schedules their energy and virial tallies
+  s.cmd("dump a all custom 100 " + scratch_path(name + ".atoms") +
+        " id c_pe_atom c_stress_atom[1] c_stress_atom[2] c_stress_atom[4]");
   s.cmd("run 0 post no");
   auto *c = EpiCell::find_compute(s.lmp()->modify, "contact");
   if (!c) throw std::runtime_error("no compute contact");
@@ -80,6 +87,13 @@ inline Evaluation evaluate_cluster(LammpsSession &s, const std::string &name)
     e.contacts[{int(row[0]), int(row[1])}] = std::vector<double>(row + 2, row + c->size_local_cols);
   }
   s.cmd("undump d");
+  s.cmd("undump a");
+  auto *pe = EpiCell::find_compute(s.lmp()->modify, "pe_atom");
+  auto *stress = EpiCell::find_compute(s.lmp()->modify, "stress_atom");
+  if (!pe || !stress) throw std::runtime_error("no per-atom computes");
+  for (int i = 0; i < s.lmp()->atom->nlocal; i++)
+    e.per_atom[s.lmp()->atom->tag[i]] = {pe->vector_atom[i], stress->array_atom[i][0],
+                                         stress->array_atom[i][1], stress->array_atom[i][3]};
   e.atoms = state_by_tag(s);
   e.pe = s.thermo("pe");
   e.press = s.thermo("press");
@@ -99,6 +113,21 @@ inline void expect_same_evaluation(const Evaluation &plain, const Evaluation &va
   EXPECT_LT(measured(name + "_force_difference", worst / fmax), 1e-12);
   EXPECT_NEAR(variant.pe, plain.pe, 1e-10 * std::fabs(plain.pe));
   EXPECT_NEAR(variant.press, plain.press, 1e-10 * std::fabs(plain.press));
+  // per bead: the energy and virial shares (ghost shares summed back to their owners)
+  double emax = 0.0, vmax = 0.0, eworst = 0.0, vworst = 0.0;
+  for (const auto &kv : plain.per_atom) {
+    const auto &mine = variant.per_atom.at(kv.first);
+    emax = std::max(emax, std::fabs(kv.second[0]));
+    eworst = std::max(eworst, std::fabs(mine[0] - kv.second[0]));
+    for (int k = 1; k < 4; k++) {
+      vmax = std::max(vmax, std::fabs(kv.second[k]));
+      vworst = std::max(vworst, std::fabs(mine[k] - kv.second[k]));
+    }
+  }
+  ASSERT_GT(emax, 0.0);
+  ASSERT_GT(vmax, 0.0);
+  EXPECT_LT(measured(name + "_per_atom_energy_difference", eworst / emax), 1e-10);
+  EXPECT_LT(measured(name + "_per_atom_virial_difference", vworst / vmax), 1e-10);
   // the same cell pairs in contact, each with the same bead contacts and force sums
   ASSERT_GE(plain.contacts.size(), 6u) << "the ring of six touches the centre cell";
   ASSERT_EQ(variant.contacts.size(), plain.contacts.size());
