@@ -175,3 +175,12 @@ def test_the_tail_reason_places_the_share_between_the_gaussian_and_the_exponenti
     assert "nearer the Gaussian" in validation.tail_shape(0.034)
     assert "nearer the exponential" in validation.tail_shape(0.045)
     assert "exponential's 5% or more" in validation.tail_shape(0.06)
+
+
+def test_load_classes_give_the_median_area_of_the_living_cells_of_a_type_per_load():
+    run = {"alive": np.array([1, 1, 1, 1, 1, 0, 1]), "type": np.array([2, 2, 2, 2, 2, 2, 1]),
+           "cp": np.array([70.0, 80.0, 82.0, 90.0, 99.0, 80.0, 80.0]),
+           "area": np.array([95.0, 70.0, 74.0, 50.0, 40.0, 5.0, 60.0])}
+    # the dead soft cell and the stiff cell are left out; each class with its count
+    assert validation.load_classes(run) == [(0.0, 76.0, 1, 95.0), (76.0, 85.0, 2, 72.0),
+                                            (85.0, 95.0, 1, 50.0), (95.0, np.inf, 1, 40.0)]

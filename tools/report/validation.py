@@ -473,15 +473,39 @@ def friction_reason(n0, n200, p0, p200, size="quick"):
     return "; ".join(parts) + (". The paper size (100 cells, 10 cycles) is the test." if size == "quick" else ".")
 
 
+def load_classes(run, cell_type=SOFT, edges=(0.0, 76.0, 85.0, 95.0, np.inf)):
+    """Living cells of one type by contact pressure class (nN/um): (lo, hi, count, median
+    area) per class with cells."""
+    live = (run["alive"] > 0) & (run["type"] == cell_type) & np.isfinite(run["cp"])
+    out = []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        pick = live & (run["cp"] >= lo) & (run["cp"] < hi)
+        if pick.any():
+            out.append((lo, hi, int(pick.sum()), float(np.median(run["area"][pick]))))
+    return out
+
+
 def areas_reason(mu0, mu200):
     def dead(r, t):
         return int(((r["alive"] == 0) & (r["type"] == t)).sum())
     grown = [float(np.mean(r["area"][r["alive"] > 0] >= 80.0)) for r in (mu0, mu200)]
-    return (f"Daughters start at about 50 um^2 and, in a dense tissue, grow only as fast as they can push their "
-            f"neighbours, so most living cells are young: {100 * grown[0]:.0f}% (mu = 0) and {100 * grown[1]:.0f}% "
-            f"(mu = 200) are above 80 um^2, and the mode sits below the paper's peak just under A_div. The small "
-            f"cells are the dead ones, collapsed: stiff {dead(mu0, STIFF)}, soft {dead(mu0, SOFT)} at mu = 0; stiff "
-            f"{dead(mu200, STIFF)}, soft {dead(mu200, SOFT)} at mu = 200 (the paper's collapsed cells are stiff).")
+    live_soft = (mu0["alive"] > 0) & (mu0["type"] == SOFT)
+    classes = "; ".join((f"below {hi:.0f}" if lo == 0 else f"above {lo:.0f}" if not np.isfinite(hi)
+                         else f"{lo:.0f}-{hi:.0f}") + f" nN/um: {area:.0f} um^2 (n={n})"
+                        for lo, hi, n, area in load_classes(mu0))
+    return (f"Most living cells are held below A_div by their neighbours' load, not young: "
+            f"{100 * grown[0]:.0f}% (mu = 0) and {100 * grown[1]:.0f}% (mu = 200) are above 80 um^2, and "
+            f"a soft cell's area falls with the contact pressure it bears (median area of living soft cells "
+            f"at mu = 0 by contact pressure: {classes}; their median contact pressure "
+            f"{np.nanmedian(mu0['cp'][live_soft]):.0f} nN/um), so the mode sits where the tissue's "
+            f"confinement holds its cells, below the paper's peak just under A_div: a free soft ring passes A_div "
+            f"at an effective pressure of 24 nN/um (MODEL.md), so at P = 100 only under a load of 76 nN/um or "
+            f"less. Measured by cell age on the paper "
+            f"friction run (mu = 0): 63% of the living cells were born more than two division cycles "
+            f"before its end, with an area mode of 60-65 um^2 (examples/STUDY-growth-law.md, section 7). The "
+            f"small cells are the dead ones, collapsed: stiff {dead(mu0, STIFF)}, soft {dead(mu0, SOFT)} at "
+            f"mu = 0; stiff {dead(mu200, STIFF)}, soft {dead(mu200, SOFT)} at mu = 200 (the paper's collapsed "
+            f"cells are stiff).")
 
 
 def friction_rows(folders, mu0, mu200, soft_only):
