@@ -1,8 +1,9 @@
 """pair_style epicell/contact/kk (LAMMPS run with -k on -sf kk: the KOKKOS atom style,
 integrator and enforce2d next to the plugin's host styles) on 1, 2 and 4 MPI ranks
 against the plain styles on 1 rank: forces, energies, pressures and trajectories to
-1e-10, and the cell-pair contact tally across ranks (its full neighbour list counts each
-bead pair once, where the lower bead ID is owned) through death by contact pressure."""
+1e-10, with the kokkos package's half list (newton on and off) and full list, and the
+cell-pair contact tally across ranks (a full list counts each bead pair once, where the
+lower bead ID is owned) through death by contact pressure."""
 import os
 
 import pytest
