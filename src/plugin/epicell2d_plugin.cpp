@@ -20,6 +20,7 @@
 #include "omp/pair_epicell_contact_omp.h"
 #endif
 #ifdef EPICELL_HAVE_KOKKOS
+#include "kokkos/fix_epicell_medium_kokkos.h"
 #include "kokkos/pair_epicell_contact_kokkos.h"
 #endif
 
@@ -112,6 +113,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
        factory1<PairEpiCellContactKokkos<LMPDeviceType>>(), nullptr},
       {"pair", "epicell/contact/kk/host", "EpiCell2D cell-cell contact, KOKKOS host",
        factory1<PairEpiCellContactKokkos<LMPHostType>>(), nullptr},
+      {"fix", "epicell/medium/kk", "EpiCell2D medium friction, KOKKOS", nullptr,
+       factory2<FixEpiCellMediumKokkos<LMPDeviceType>>()},
+      {"fix", "epicell/medium/kk/device", "EpiCell2D medium friction, KOKKOS device", nullptr,
+       factory2<FixEpiCellMediumKokkos<LMPDeviceType>>()},
+      {"fix", "epicell/medium/kk/host", "EpiCell2D medium friction, KOKKOS host", nullptr,
+       factory2<FixEpiCellMediumKokkos<LMPHostType>>()},
 #endif
   };
 

@@ -1,7 +1,7 @@
-// pair_style epicell/contact/kk (KOKKOS, LAMMPS run with -k on -sf kk) against the plain
-// styles: forces, energy, pressure and contact tallies to round-off, and the same divisions
-// and trajectory over a growing run in which the KOKKOS atom style, integrator and
-// enforce2d run next to the host fixes of the plugin.
+// pair_style epicell/contact/kk and fix epicell/medium/kk (KOKKOS, LAMMPS run with -k on -sf
+// kk) against the plain styles: forces, energy, pressure and contact tallies to round-off,
+// and the same divisions and trajectory over a growing run in which the KOKKOS atom style,
+// integrator and enforce2d run next to the host fixes of the plugin.
 #include "variant_compare.h"
 
 #include "fix.h"
@@ -57,15 +57,18 @@ TEST(Kokkos, AGrowingRunMakesTheSameDivisionsUnderKokkos)
     sliding_cluster(s);
     const Growth kokkos = grow_cluster(s);
     EXPECT_STREQ(s.lmp()->modify->fix[s.lmp()->modify->find_fix("nve")]->style, "nve/kk");
+    EXPECT_STREQ(s.lmp()->modify->fix[s.lmp()->modify->find_fix("medium")]->style,
+                 "epicell/medium/kk");
     expect_same_growth(plain, kokkos, "kokkos_" + list.first);
   }
 }
 
-TEST(Kokkos, TheKkPairWithoutKokkosSaysHowToEnableIt)
+TEST(Kokkos, TheKkStylesWithoutKokkosSayHowToEnableIt)
 {
   LammpsSession s;
   s.cmds(box_commands(20.0, 1, true));
   expect_error(s, "pair_style epicell/contact/kk", {"KOKKOS is not enabled", "-k on"});
+  expect_error(s, "fix m all epicell/medium/kk type * 100.0", {"KOKKOS is not enabled", "-k on"});
 }
 
 #else
