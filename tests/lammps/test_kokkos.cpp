@@ -63,6 +63,43 @@ TEST(Kokkos, AGrowingRunMakesTheSameDivisionsUnderKokkos)
   }
 }
 
+// The paths a run takes through the /kk styles besides a plain run: a second setup (the
+// run split in two), displace_atoms between the parts (every bead moved by one box period,
+// so across the periodic boundary and back to its wrapped place), and atom sorting every
+// 100 steps. Each gives the plain styles' run in one piece: the same divisions, positions
+// to 1e-6 um when split (fix viscous's setup drag uses the full-step velocity: the jump
+// Divide.ARunSplitInTwoMakesTheSameDivisionsAndDeaths measures for the plain styles) and
+// to round-off when sorted.
+TEST(Kokkos, SplitRunsDisplaceAtomsAndSortingGiveThePlainRun)
+{
+  Growth plain;
+  {
+    LammpsSession s;
+    sliding_cluster(s);
+    plain = grow_cluster(s);
+  }
+  const auto nothing = [](LammpsSession &) {};
+  const auto displace = [](LammpsSession &s) {
+    s.cmd("displace_atoms all move 80.0 0.0 0.0 units box");
+  };
+  {
+    LammpsSession s(kokkos_switches.at("half"));
+    sliding_cluster(s);
+    expect_same_growth(plain, grow_cluster(s, nothing), "kokkos_split", 1e-6);
+  }
+  {
+    LammpsSession s(kokkos_switches.at("half"));
+    sliding_cluster(s);
+    expect_same_growth(plain, grow_cluster(s, displace), "kokkos_displace", 1e-6);
+  }
+  {
+    LammpsSession s(kokkos_switches.at("half"));
+    sliding_cluster(s);
+    s.cmd("atom_modify sort 100 2.0");
+    expect_same_growth(plain, grow_cluster(s), "kokkos_sorted");
+  }
+}
+
 TEST(Kokkos, TheKkStylesWithoutKokkosSayHowToEnableIt)
 {
   LammpsSession s;

@@ -14,6 +14,7 @@
 #include "update.h"
 
 #include <array>
+#include <functional>
 #include <map>
 #include <utility>
 
@@ -145,17 +146,27 @@ struct Growth {
   AtomState atoms;
 };
 
-// sliding_cluster grown for 3000 steps with divisions every 100 and the medium's drag.
-inline Growth grow_cluster(LammpsSession &s)
+// sliding_cluster grown for 3000 steps with divisions every 100 and the medium's drag;
+// with `between`, the run is split at step 1537 (not a check, sort or output step) and
+// `between` runs there.
+inline Growth grow_cluster(LammpsSession &s,
+                           const std::function<void(LammpsSession &)> &between = nullptr)
 {
   const std::string params = variant_params();
   s.cmd("fix div all epicell/divide 100 pressure p file " + params + " stiff soft");
   s.cmds({"fix nve all nve", "fix medium all epicell/medium file " + params + " stiff soft"});
-  s.cmd("run 3000 post no");
+  if (between) {
+    s.cmd("run 1537 post no");
+    between(s);
+    s.cmd("run 3000 upto post no");
+  } else {
+    s.cmd("run 3000 post no");
+  }
   return {s.fix_value("div", 3), state_by_tag(s)};
 }
 
-inline void expect_same_growth(const Growth &plain, const Growth &variant, const std::string &name)
+inline void expect_same_growth(const Growth &plain, const Growth &variant, const std::string &name,
+                               double tolerance_um = 1e-8)
 {
   EXPECT_GT(plain.divisions, 0.0) << "soft cells divided";
   EXPECT_EQ(variant.divisions, plain.divisions);
@@ -164,7 +175,7 @@ inline void expect_same_growth(const Growth &plain, const Growth &variant, const
   for (const auto &kv : plain.atoms)
     for (int d = 2; d < 4; d++)
       worst = std::max(worst, std::fabs(kv.second[d] - variant.atoms.at(kv.first)[d]));
-  EXPECT_LT(measured(name + "_position_difference_um", worst), 1e-8);
+  EXPECT_LT(measured(name + "_position_difference_um", worst), tolerance_um);
 }
 
 }    // namespace EpiCell::Test
