@@ -28,6 +28,7 @@ PairEpiCellContactKokkos<DeviceType>::PairEpiCellContactKokkos(LAMMPS *lmp) :
                "styles), or use pair_style epicell/contact",
                kk_cmd);
   respa_enable = 0;
+  no_virial_fdotr_compute = 1;    // the loop sums the virial (a full list: no ghost forces)
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
@@ -87,7 +88,6 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::grow_tang
 
 template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::compute(int eflag, int vflag)
 {
-  no_virial_fdotr_compute = 1;    // the loop sums the virial (a full list: no ghost forces)
   ev_init(eflag, vflag, 0);
   if (eflag_atom) {
     memoryKK->destroy_kokkos(k_eatom, eatom);
@@ -116,9 +116,9 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::compute(i
 
   EV_FLOAT ev;
   if (evflag)
-    ev = any_friction ? run_loop_list<1, 1>(eflag) : run_loop_list<1, 0>(eflag);
+    ev = any_friction ? run_loop_list<1, 1>() : run_loop_list<1, 0>();
   else
-    ev = any_friction ? run_loop_list<0, 1>(0) : run_loop_list<0, 0>(0);
+    ev = any_friction ? run_loop_list<0, 1>() : run_loop_list<0, 0>();
 
   if (eflag_global) eng_vdwl += ev.evdwl;
   if (vflag_global)
@@ -136,15 +136,14 @@ template <class DeviceType> void PairEpiCellContactKokkos<DeviceType>::compute(i
 
 template <class DeviceType>
 template <int EVFLAG, int FRICTION>
-EV_FLOAT PairEpiCellContactKokkos<DeviceType>::run_loop_list(int eflag_on)
+EV_FLOAT PairEpiCellContactKokkos<DeviceType>::run_loop_list()
 {
-  return neighflag == HALF ? run_loop<EVFLAG, FRICTION, 1>(eflag_on)
-                           : run_loop<EVFLAG, FRICTION, 0>(eflag_on);
+  return neighflag == HALF ? run_loop<EVFLAG, FRICTION, 1>() : run_loop<EVFLAG, FRICTION, 0>();
 }
 
 template <class DeviceType>
 template <int EVFLAG, int FRICTION, int HALF>
-EV_FLOAT PairEpiCellContactKokkos<DeviceType>::run_loop(int eflag_on)
+EV_FLOAT PairEpiCellContactKokkos<DeviceType>::run_loop()
 {
   auto *klist = static_cast<NeighListKokkos<DeviceType> *>(list);
   EpiCellContactFunctorKK<DeviceType, EVFLAG, FRICTION, HALF> loop;
@@ -163,8 +162,8 @@ EV_FLOAT PairEpiCellContactKokkos<DeviceType>::run_loop(int eflag_on)
   loop.self_repulsion = self_repulsion;
   loop.nlocal = atom->nlocal;
   loop.newton_pair = force->newton_pair;
-  loop.eflag_global = eflag_on ? eflag_global : 0;
-  loop.eflag_atom = eflag_on ? eflag_atom : 0;
+  loop.eflag_global = eflag_global;
+  loop.eflag_atom = eflag_atom;
   loop.vflag_global = vflag_global;
   loop.vflag_atom = vflag_atom;
 

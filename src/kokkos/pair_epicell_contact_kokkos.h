@@ -165,8 +165,8 @@ template <class DeviceType> class PairEpiCellContactKokkos : public PairEpiCellC
   void grow_tangents() override;
   // the kokkos package's neighbour setting: HALF (one thread, a half list) or else a full one
   int neighflag = 0;
-  template <int EVFLAG, int FRICTION, int HALF> EV_FLOAT run_loop(int eflag_on);
-  template <int EVFLAG, int FRICTION> EV_FLOAT run_loop_list(int eflag_on);
+  template <int EVFLAG, int FRICTION, int HALF> EV_FLOAT run_loop();
+  template <int EVFLAG, int FRICTION> EV_FLOAT run_loop_list();
   void tally_on_host();
   template <int FRICTION, int HALF> void tally_loop();
 };
