@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs one scene of the paper and draws its pictures.
 #   examples/run.sh SCENE [quick|paper] [ranks]
-#   SCENE: single-cell two-cells mixture friction tumour
+#   SCENE: single-cell two-cells mixture friction tumour interface
 #   EPICELL_VARS  more LAMMPS variables for every run, e.g. "-var law constant -var cycle 200"
 #   EPICELL_OUT   output folder instead of examples/SCENE/out/SIZE
 #   EPICELL_LMP, EPICELL_PLUGIN   a LAMMPS binary and plugin instead of the bundled build
@@ -137,7 +137,7 @@ case "$scene" in
     (cd soft-only && fresh && lammps "$here/friction/in.friction" -var tissue soft -var mu 0 \
       -log log.lammps && tissue_pictures soft-only)
     ;;
-  tumour)      # quick: 61 cells (4 soft), 5 cycles; paper: 331 (7 soft), 6 (in.tumour)
+  tumour)      # quick: 61 cells (4 soft), 15 cycles; paper: 331 (7 soft), 70 (in.tumour)
     # the strain close-up (Fig. 7): the tumour and the first matrix rows around it
     zoom=25; [ "$size" = paper ] && zoom=45
     for mu in 0 200; do
@@ -152,6 +152,16 @@ case "$scene" in
         analyse orientation beads.dump.gz --type 2 -o "mu$mu-orientation.png")
     done
     ;;
-  *) echo "unknown scene '$scene' (single-cell two-cells mixture friction tumour)" >&2; exit 2 ;;
+  interface)   # quick: 9 x 8 cells (2 soft rows), 15 cycles; paper: 18 x 16 (4), 30 (in.interface)
+    for mu in 0 200; do
+      mkdir -p "mu$mu"
+      (cd "mu$mu" && fresh && lammps "$here/interface/in.interface" -var mu $mu -log log.lammps &&
+        tissue_pictures "mu$mu" &&
+        analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
+          --label 'membrane strain' -o "mu$mu-strain.png" > /dev/null &&
+        analyse orientation beads.dump.gz --type 2 -o "mu$mu-orientation.png")
+    done
+    ;;
+  *) echo "unknown scene '$scene' (single-cell two-cells mixture friction tumour interface)" >&2; exit 2 ;;
 esac
 echo "[$scene/$size] done: $(find "$out" -name "*.png" | wc -l) pictures in $out" >&2

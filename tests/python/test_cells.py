@@ -272,6 +272,40 @@ def test_cluster_tumour_is_nearest_the_centre(tmp_path, count, tumour):
     assert_data_consistent(lammpsio.read_data(path))
 
 
+@pytest.mark.parametrize("columns,rows,band", [(12, 8, 2), (5, 6, 6), (4, 3, 1)])
+def test_band_is_the_middle_rows_and_closes_across_the_period(columns, rows, band):
+    center = np.array([1.0, -2.0])
+    centres, types = cells.place_band(columns, rows, band, R0, min_gap=GAP, center=center)
+    spacing = 2 * R0 + GAP
+    assert len(centres) == columns * rows
+    assert np.allclose(centres.mean(axis=0), center) or rows % 2
+    # nearest neighbours one spacing apart, also across the period along x (width
+    # columns spacings): the lattice closes on itself, no gap and no overlap at the seam
+    period = (columns * spacing, 1e6)
+    assert cells.min_distance(centres, period) == pytest.approx(spacing)
+    dx = np.abs(centres[:, None, 0] - centres[None, :, 0])
+    seam = np.minimum(dx, period[0] - dx)
+    dist = np.hypot(seam, centres[:, None, 1] - centres[None, :, 1])
+    touching = np.isclose(dist, spacing)
+    same_row = np.isclose(centres[:, None, 1], centres[None, :, 1])
+    if columns >= 3:    # every cell, the ones at the seam too, has both row neighbours
+        assert np.all(np.sum(touching & same_row, axis=1) == 2)
+    if rows >= 3:       # and, inside the patch, six neighbours in all
+        middle = np.abs(centres[:, 1] - center[1]) < 0.5 * (rows - 2) * 0.5 * np.sqrt(3.0) * spacing
+        assert np.all(np.sum(touching[middle], axis=1) == 6)
+    soft = types == cells.SOFT
+    assert np.count_nonzero(soft) == columns * band
+    y = np.round(centres[:, 1] - center[1], 9)
+    if 0 < band < rows:    # the soft rows are the middle ones: |y| below every stiff row's
+        assert np.abs(y[soft]).max() < np.abs(y[~soft]).min()
+        assert np.count_nonzero(~soft & (y > 0)) == np.count_nonzero(~soft & (y < 0))
+
+
+def test_band_that_leaves_uneven_sides_is_refused():
+    with pytest.raises(ValueError, match="rows - band even"):
+        cells.place_band(6, 8, 3, R0)
+
+
 def test_pair_separation():
     centres = cells.place_pair(8.3, center=(1.0, 1.0))
     assert np.allclose(centres, [[-3.15, 1.0], [5.15, 1.0]])

@@ -24,7 +24,7 @@ def test_make_script_rewrites_the_committed_data(tmp_path):
     subprocess.run(["bash", str(EXAMPLES / "data" / "make.sh"), str(tmp_path)], check=True, timeout=600)
     made = sorted(p.name for p in tmp_path.glob("*.data.gz"))
     committed = sorted(p.name for p in (EXAMPLES / "data").glob("*.data.gz"))
-    assert made == committed and len(made) == 6
+    assert made == committed and len(made) == 8
     for name in made:
         assert gzip.decompress((tmp_path / name).read_bytes()) == \
             gzip.decompress((EXAMPLES / "data" / name).read_bytes()), name
@@ -42,7 +42,7 @@ def run_scene(tmp_path, script, *args):
         (tree / "potentials").symlink_to(ROOT / "potentials")
         for shared in ("common", "data"):
             (tree / "examples" / shared).symlink_to(EXAMPLES / shared)
-        for folder in ("mixture", "friction", "tumour"):
+        for folder in ("mixture", "friction", "tumour", "interface"):
             (tree / "examples" / folder).mkdir()
             for source in (EXAMPLES / folder).glob("in.*"):
                 shutil.copy(source, tree / "examples" / folder / source.name)
@@ -69,6 +69,8 @@ SCENES = [
     ("friction/in.friction", ["-var", "tissue", "soft", "-var", "mu", "0"], "paper", 10, 0, 100),
     ("tumour/in.tumour", ["-var", "mu", "0"], "quick", 15, 57, 4),
     ("tumour/in.tumour", ["-var", "mu", "200"], "paper", 70, 324, 7),
+    ("interface/in.interface", ["-var", "mu", "0"], "quick", 15, 54, 18),
+    ("interface/in.interface", ["-var", "mu", "200"], "paper", 30, 216, 72),
 ]
 
 
@@ -94,6 +96,13 @@ def test_unknown_size_is_refused(tmp_path):
     assert result.returncode != 0
     assert "in.tumour: -var size huge is not a scene size (use -var size quick or -var size paper)" in log
     assert "read_data" not in log.split("is not a scene size")[1]   # stopped before reading cells
+
+
+def test_interface_ends_other_than_periodic_or_open_are_refused(tmp_path):
+    result, log = run_scene(tmp_path, "interface/in.interface", "-var", "ends", "closed")
+    assert result.returncode != 0
+    assert "in.interface: -var ends closed: use periodic or open" in log
+    assert "read_data" not in log.split("use periodic or open")[1]
 
 
 @pytest.mark.parametrize("fidelity, dt, check", [("paper", 0.005, 200), ("fast", 0.01, 100),

@@ -174,6 +174,30 @@ def place_cluster(count, radius, tumour, min_gap=0.5, center=(0.0, 0.0), swap_ty
     return centres, types
 
 
+def place_band(columns, rows, band, radius, min_gap=0.5, center=(0.0, 0.0)):
+    """Rectangular patch of ``rows`` rows of ``columns`` cells on a triangular
+    lattice of spacing ``2*radius + min_gap`` (odd rows shifted by half a
+    spacing), centred on ``center``, whose ``band`` middle rows are SOFT and
+    the rest STIFF: two straight stiff/soft interfaces along x. The patch is
+    ``columns`` spacings wide, so in a box of that width, periodic along x, the
+    lattice closes on itself (rows of an even count keep the shift consistent
+    across y as well). Returns (centres, types) in row order.
+    """
+    if columns < 1 or rows < 1:
+        raise ValueError(f"place_band: {columns} columns and {rows} rows: both must be at least 1")
+    if not 0 <= band <= rows or (rows - band) % 2:
+        raise ValueError(f"place_band: a band of {band} rows in {rows}: the band must fit and "
+                         "leave as many stiff rows on each side (rows - band even)")
+    spacing = 2.0 * radius + min_gap
+    j, i = np.divmod(np.arange(columns * rows), columns)
+    x = (i + 0.5 * (j % 2) - 0.5 * (columns - 0.5)) * spacing
+    y = (j - 0.5 * (rows - 1)) * 0.5 * np.sqrt(3.0) * spacing
+    centres = np.column_stack([x, y]) + np.asarray(center, float)
+    first = (rows - band) // 2
+    types = np.where((j >= first) & (j < first + band), SOFT, STIFF)
+    return centres, types
+
+
 def place_pair(separation, center=(0.0, 0.0)):
     """Centres of two cells side by side along x, ``separation`` apart."""
     center = np.asarray(center, float)

@@ -62,9 +62,13 @@ def build_parser():
     add_ring_options(data)
     # the data parser itself travels along so that option errors print its usage
     data.set_defaults(run=run_data, subparser=data)
-    data.add_argument("--layout", choices=["single", "random", "cluster", "pair"], default="single",
+    data.add_argument("--layout", choices=["single", "random", "cluster", "band", "pair"],
+                      default="single",
                       help="single: one cell at the centre; random: --count cells at random in --region; "
                            "cluster: hexagonal patch of --count cells with a --cluster tumour; "
+                           "band: --rows rows of --columns cells, the --band middle rows soft (straight "
+                           "stiff/soft interfaces along x; with --wrap and a box --columns spacings wide, "
+                           "periodic along x); "
                            "pair: two cells --separation apart along x (default: single)")
     data.add_argument("--count", type=int, help="number of cells (random, cluster)")
     data.add_argument("--fraction-soft", type=float, default=0.5,
@@ -72,9 +76,12 @@ def build_parser():
     data.add_argument("--region", type=region,
                       help="random: disc:R (disc of radius R µm on the centre) or box (the whole --box)")
     data.add_argument("--min-gap", type=float, default=0.5,
-                      help="random, cluster: gap in µm between neighbouring rest circles (default: 0.5)")
+                      help="random, cluster, band: gap in µm between neighbouring rest circles (default: 0.5)")
     data.add_argument("--cluster", type=int, metavar="K",
                       help="cluster: the K cells nearest the centre are type 2 (tumour), the rest type 1")
+    data.add_argument("--columns", type=int, help="band: cells per row")
+    data.add_argument("--rows", type=int, help="band: rows of cells")
+    data.add_argument("--band", type=int, help="band: soft rows in the middle (rows - band even)")
     data.add_argument("--swap-types", action="store_true", help="cluster: tumour type 1 in a type 2 matrix")
     data.add_argument("--separation", type=float, help="pair: centre distance in µm")
     data.add_argument("--types", type=int, nargs="+", default=[1], metavar="T",
@@ -106,7 +113,8 @@ def run_molecule(args, source):
 
 def layout(args, parser, center, rng):
     """Centres and types of the cells the options ask for."""
-    needs = {"random": ("count", "region"), "cluster": ("count", "cluster"), "pair": ("separation",)}
+    needs = {"random": ("count", "region"), "cluster": ("count", "cluster"),
+             "band": ("columns", "rows", "band"), "pair": ("separation",)}
     missing = [f"--{name}" for name in needs.get(args.layout, ()) if getattr(args, name) is None]
     if missing:
         parser.error(f"--layout {args.layout} needs {' and '.join(missing)}")
@@ -121,6 +129,9 @@ def layout(args, parser, center, rng):
     if args.layout == "cluster":
         return cells.place_cluster(args.count, args.radius, args.cluster, min_gap=args.min_gap,
                                    center=center, swap_types=args.swap_types)
+    if args.layout == "band":
+        return cells.place_band(args.columns, args.rows, args.band, args.radius, min_gap=args.min_gap,
+                                center=center)
     centres = cells.place_pair(args.separation, center) if args.layout == "pair" else center[None, :]
     if len(args.types) not in (1, len(centres)):
         parser.error(f"--types takes 1 or {len(centres)} values for --layout {args.layout}")
@@ -139,7 +150,7 @@ def run_data(args, source):
     centres, types = layout(args, parser, center, rng)
     box = args.box if args.box is not None else cells.enclosing_box(centres, args.radius, args.margin, center)
     box_text = " ".join(f"{b:g}" for b in box)
-    if args.wrap and args.layout in ("random", "cluster"):
+    if args.wrap and args.layout in ("random", "cluster", "band"):
         period = (box[1] - box[0], box[3] - box[2])
         if cells.min_distance(centres, period) < 2.0 * args.radius + args.min_gap - 1e-9:
             parser.error(f"cells overlap their periodic images in box {box_text}: enlarge --box")
