@@ -102,6 +102,27 @@ tissue_pictures() {    # $1: tag for file names
     --time-column v_time --time-label 'time (us)' -o "$1-growth.png" > /dev/null
 }
 
+strain_picture() {    # FILE [snapshot options]: membranes coloured by strain
+  local file=$1; shift
+  analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
+    --label 'membrane strain' "$@" -o "$file" > /dev/null
+}
+
+# A scene of soft cells against stiff ones (tumour, interface) at mu = 0 and 200: the tissue
+# pictures, the membranes by strain (and a close-up of +-ZOOM um when ZOOM > 0) and the soft
+# cells' orientation to the interface.
+stiff_soft_scene() {    # SCRIPT ZOOM
+  local script=$1 zoom=$2 mu
+  for mu in 0 200; do
+    mkdir -p "mu$mu"
+    (cd "mu$mu" && fresh && lammps "$script" -var mu $mu -log log.lammps &&
+      tissue_pictures "mu$mu" && strain_picture "mu$mu-strain.png" &&
+      { [ "$zoom" = 0 ] ||
+        strain_picture "mu$mu-strain-closeup.png" --limits -$zoom $zoom -$zoom $zoom; } &&
+      analyse orientation beads.dump.gz --type 2 -o "mu$mu-orientation.png")
+  done
+}
+
 case "$scene" in
   single-cell)
     for kind in stiff soft; do
@@ -140,27 +161,10 @@ case "$scene" in
   tumour)      # quick: 61 cells (4 soft), 15 cycles; paper: 331 (7 soft), 70 (in.tumour)
     # the strain close-up (Fig. 7): the tumour and the first matrix rows around it
     zoom=25; [ "$size" = paper ] && zoom=45
-    for mu in 0 200; do
-      mkdir -p "mu$mu"
-      (cd "mu$mu" && fresh && lammps "$here/tumour/in.tumour" -var mu $mu -log log.lammps &&
-        tissue_pictures "mu$mu" &&
-        analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
-          --label 'membrane strain' -o "mu$mu-strain.png" > /dev/null &&
-        analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
-          --limits -$zoom $zoom -$zoom $zoom --label 'membrane strain' \
-          -o "mu$mu-strain-closeup.png" > /dev/null &&
-        analyse orientation beads.dump.gz --type 2 -o "mu$mu-orientation.png")
-    done
+    stiff_soft_scene "$here/tumour/in.tumour" $zoom
     ;;
   interface)   # quick: 9 x 8 cells (2 soft rows), 15 cycles; paper: 18 x 16 (4), 30 (in.interface)
-    for mu in 0 200; do
-      mkdir -p "mu$mu"
-      (cd "mu$mu" && fresh && lammps "$here/interface/in.interface" -var mu $mu -log log.lammps &&
-        tissue_pictures "mu$mu" &&
-        analyse snapshot beads.dump.gz --unit10 --membrane c_strain --vmin -0.3 --vmax 0.3 \
-          --label 'membrane strain' -o "mu$mu-strain.png" > /dev/null &&
-        analyse orientation beads.dump.gz --type 2 -o "mu$mu-orientation.png")
-    done
+    stiff_soft_scene "$here/interface/in.interface" 0
     ;;
   *) echo "unknown scene '$scene' (single-cell two-cells mixture friction tumour interface)" >&2; exit 2 ;;
 esac

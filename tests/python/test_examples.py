@@ -168,3 +168,27 @@ def test_an_error_lammps_raises_on_one_rank_reaches_the_user_of_run_sh(tmp_path)
     assert result.returncode != 0
     assert "Particle outside surface of region" in result.stderr, result.stderr[-2000:]
     assert "Particle outside surface of region" in (tmp_path / "mu0" / "log.lammps.screen").read_text()
+
+
+@pytest.mark.parametrize("scene, closeup, touching", [("tumour", True, True), ("interface", False, False)])
+def test_run_sh_draws_the_stiff_soft_scenes_pictures(tmp_path, scene, closeup, touching):
+    """examples/run.sh on a few steps of each scene of soft cells against stiff ones: every
+    picture of both friction values, the strain close-up for the tumour only. The interface's
+    cells start 2.9 um apart, so after these few steps no contact has a force distribution to
+    draw, which run.sh says and goes on."""
+    lmp, plugin = os.environ.get("EPICELL_LMP"), os.environ.get("EPICELL_PLUGIN")
+    if not lmp or not plugin or not Path(lmp).exists() or not Path(plugin).exists():
+        pytest.skip("EPICELL_LMP and EPICELL_PLUGIN name no lmp binary and plugin")
+    env = dict(lammps_env(lmp), EPICELL_LMP=lmp, EPICELL_PLUGIN=plugin, EPICELL_OUT=str(tmp_path),
+               EPICELL_VARS="-var cycles 0.03 -var every 140")
+    result = subprocess.run(["bash", str(EXAMPLES / "run.sh"), scene, "quick", "2"], env=env,
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr[-3000:]
+    kinds = {"initial", "types", "force", "areas", "forces", "growth", "strain", "orientation"}
+    kinds |= {"strain-closeup"} if closeup else set()
+    if not touching:
+        kinds -= {"forces"}
+        assert result.stderr.count("contacts.dump.gz: no contact rows in the selected frames") == 2
+    for mu in ("mu0", "mu200"):
+        made = {p.name[len(mu) + 1:-4] for p in (tmp_path / mu).glob("*.png")}
+        assert made == kinds, (mu, made ^ kinds)

@@ -184,3 +184,23 @@ def test_load_classes_give_the_median_area_of_the_living_cells_of_a_type_per_loa
     # the dead soft cell and the stiff cell are left out; each class with its count
     assert validation.load_classes(run) == [(0.0, 76.0, 1, 95.0), (76.0, 85.0, 2, 72.0),
                                             (85.0, 95.0, 1, 50.0), (95.0, np.inf, 1, 40.0)]
+
+
+def test_the_orientation_reason_quotes_the_straight_interface_runs_or_says_how_to_run_them(tmp_path, monkeypatch):
+    monkeypatch.setattr(validation, "ROOT", tmp_path)
+    assert "not run at this size: `bash examples/run.sh interface quick`" in validation.orientation_reason("quick")
+    for run, angles in (("mu0", (31.2, 16.6)), ("mu200", (30.6, 19.4))):
+        folder = tmp_path / "examples" / "interface" / "out" / "quick" / run
+        folder.mkdir(parents=True)
+        for dump in ("cells.dump.gz", "contacts.dump.gz", "beads.dump.gz"):
+            (folder / dump).write_bytes(b"")
+        (folder / "log.lammps").write_text("Total wall time: 0:01:00\n")
+        (folder / f"{run}-orientation.csv").write_text(
+            "distance_lo,distance_hi,row,n,mean_angle,sem_angle,mean_abs_cos,order\n"
+            f"0.0,10.0,1,28,{angles[0]},2.9,0.83,0.43\n10.0,20.0,2,22,{angles[1]},3.2,0.93,0.76\n")
+    reason = validation.orientation_reason("quick")
+    assert ("mu = 0: 31 deg at 0-10 um (n=28), 17 deg at 10-20 um (n=22); mu = 200: 31 deg at 0-10 um (n=28), "
+            "19 deg at 10-20 um (n=22) (the interface scene at the quick size") in reason
+    # a run still going (no "Total wall time" in its log) is not quoted
+    (tmp_path / "examples" / "interface" / "out" / "quick" / "mu200" / "log.lammps").write_text("Step\n")
+    assert "mu = 200" not in validation.orientation_reason("quick")

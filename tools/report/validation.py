@@ -7,7 +7,8 @@ examples/VALIDATION.md (numbers, verdicts, and the pictures examples/run.sh drew
 The mixture claims (Fig. 2) come from examples/mixture, the friction, area and force
 claims (Figs. 3, 4) from examples/friction, the tumour claims (Figs. 5-7) from
 examples/tumour, each from its outputs in examples/SCENE/out/SIZE/; a scene not run at
-that size is reported as such. --run first runs the three scenes at that size (quick:
+that size is reported as such. The orientation claim's reason quotes the study scene
+examples/interface (a straight stiff/soft interface) when it ran at that size. --run first runs the three scenes at that size (quick:
 about 15 minutes on 2 cores; paper: many hours there, a cluster job). --keep copies
 the runs' pictures and logs into examples/SCENE/expected/ (quick) or expected/paper/, the
 copies the report links. The report goes to examples/VALIDATION.md (quick) or
@@ -151,7 +152,10 @@ def boundary_tail(run):
     return (f"Only {100 * np.mean(stiff):.1f}% of the mixture's contacts touch a stiff cell (n={int(stiff.sum())}, "
             f"last frame: the stiff cells hardly divide, so the confluent mixture is nearly a one-type tissue), "
             f"and {100 * beyond:.1f}% of those lie beyond the mixture's mean + 2 sd: the stiff/soft boundaries, "
-            "where the paper's tail comes from, carry no heavier forces here.")
+            "where the paper's tail comes from, carry no heavier forces here. Tested by making them heavier "
+            "(quick mixture with the stiff cells at P = 160, examples/STUDY-growth-law.md, section 9): 5.4% of "
+            "the contacts touching a stiff cell then lie beyond mean + 2 sd, twice the others' share, but the "
+            "stiff cells proliferate (to 27% of the contacts) and the tissue's share moves only from 3.1% to 3.2%.")
 
 
 def area_peaks(run):
@@ -402,7 +406,9 @@ def death_row(dead, size, loads=None):
                 "pressure of living stiff and soft cells: " + "; ".join(
                     f"{k} {st:.0f} and {so:.0f} nN/um" for k, (st, so) in loads.items()) +
                 "), so a stress rule kills the most confined soft cells first; tools/report/death_rules.py "
-                "screens area, strain and shape rules as well (examples/STUDY-growth-law.md).",)
+                "screens area, strain and shape rules as well (examples/STUDY-growth-law.md). Tested by loading "
+                "the stiff cells (quick tumour with the soft cells at P = 130 nN/um, section 9): 15 of its 57 "
+                "stiff cells die, every one touching the tumour, overrun and collapsed as in the paper's Fig. 2b.",)
     return row
 
 
@@ -539,6 +545,38 @@ def friction_rows(folders, mu0, mu200, soft_only):
     return rows
 
 
+def orientation_table(csv):
+    """(lo, hi, mean angle, n) per distance bin of an `epicell-analyse orientation` table."""
+    table = np.atleast_1d(np.genfromtxt(csv, delimiter=",", names=True))
+    return list(zip(table["distance_lo"], table["distance_hi"], table["mean_angle"], table["n"].astype(int)))
+
+
+def orientation_reason(size):
+    """Why the tumour's soft cells hardly orient: the straight-interface experiment (scene
+    examples/interface, STUDY-growth-law.md section 8), with its numbers when it ran at this
+    size, measured as the tumour's (the angle to the normal from the nearest stiff bead)."""
+    base = ROOT / "examples" / "interface" / "out" / size
+    straight = []
+    for run in ("mu0", "mu200"):
+        csv = base / run / f"{run}-orientation.csv"
+        if ran(base / run) and csv.exists():
+            straight.append(f"mu = {run[2:]}: " + ", ".join(
+                f"{a:.0f} deg at {lo:.0f}-{hi:.0f} um (n={n})" for lo, hi, a, n in orientation_table(csv)))
+    measured = ("; ".join(straight) + f" (the interface scene at the {size} size, measured as here)") if straight \
+        else f"not run at this size: `bash examples/run.sh interface {size}`"
+    return ("At a straight interface the soft cells do orient perpendicular to it, and where they grow by "
+            "pushing it the order persists a few rows in: a soft band between two stiff layers, periodic along it "
+            f"and closed by walls across it (examples/interface): {measured}. Two controls in the same box "
+            "(examples/STUDY-growth-law.md, section 8, quick size): the same cells all soft lie at 35-52 deg to "
+            "the band's normal, so the box alone does not orient them; with room at the band's ends, where the "
+            "soft cells grow around the stiff layers instead of pushing them, the first row still orients (31 "
+            "deg) but the order fades within two rows (37, 42, 44 deg). The tumour's interface is neither "
+            "straight (fingers of matrix cells reach into it, so the normal turns from cell to cell) nor pushed "
+            "in one direction (a growing disc lengthens its rim as much as it moves it out). A paper-size tumour "
+            "grown from 61 soft cells instead of 7 (40 cycles), whose front is longer and less curved, orients "
+            "more: 34 deg in the first row, 31-39 deg in the next four.")
+
+
 def tumour_rows(folders, t0, t200):
     rows = []
     tu = folders[0].parent
@@ -566,7 +604,12 @@ def tumour_rows(folders, t0, t200):
                  f"{median_of(t0['area'], at):.0f} against {median_of(t0['area'], away):.0f} um^2) but their membranes "
                  f"stay stretched (lowest mean strain {np.min(t0['strain'][at]) if at.any() else float('nan'):+.3f}): "
                  "with P inside and at most the neighbours' P outside, a membrane stays in tension at one pressure "
-                 "for all. Negative strain needs a cell loaded above its own pressure."))
+                 "for all. Negative strain needs a cell loaded above its own pressure. Tested by loading them "
+                 "(quick tumour with the soft cells at P = 130 nN/um, examples/STUDY-growth-law.md, section 9): the "
+                 "stiff cells at the boundary then carry a median contact pressure of 75 against 57 nN/um, their "
+                 "mean strain falls from +0.143 to +0.036, and the 15 loaded past Pdeath die collapsed at the "
+                 "boundary (mean strain -0.012): the death rule (86 nN/um for 300 us) kills a cell before its load "
+                 "passes its own P = 100."))
 
     orient = tu / "mu0" / "mu0-orientation.csv"
     if orient.exists():
@@ -577,8 +620,9 @@ def tumour_rows(folders, t0, t200):
                    f"{lo:.0f}-{hi:.0f} um from it: {a:.0f} deg (n={int(n)})" for lo, hi, a, n in
                    zip(table["distance_lo"], table["distance_hi"], table["mean_angle"], table["n"]))
         near = table["mean_angle"][0]
+        size = "quick" if "quick" in tu.parts else "paper"
         rows.append((CLAIMS["tumour"][2], text, verdict(near < 35.0, near < 45.0, len(table) > 1),
-                     picture(tu / "mu0", "mu0-orientation.png")))
+                     picture(tu / "mu0", "mu0-orientation.png"), orientation_reason(size)))
     else:    # epicell-analyse orientation found no soft cell at an interface
         rows.append((CLAIMS["tumour"][2], "no orientation table (mu0-orientation.csv)",
                      verdict(False, measurable=False), ""))
