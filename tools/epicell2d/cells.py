@@ -180,8 +180,7 @@ def place_band(columns, rows, band, radius, min_gap=0.5, center=(0.0, 0.0)):
     spacing), centred on ``center``, whose ``band`` middle rows are SOFT and
     the rest STIFF: two straight stiff/soft interfaces along x. The patch is
     ``columns`` spacings wide, so in a box of that width, periodic along x, the
-    lattice closes on itself (rows of an even count keep the shift consistent
-    across y as well). Returns (centres, types) in row order.
+    lattice closes on itself. Returns (centres, types) in row order.
     """
     if columns < 1 or rows < 1:
         raise ValueError(f"place_band: {columns} columns and {rows} rows: both must be at least 1")

@@ -8,10 +8,10 @@ The mixture claims (Fig. 2) come from examples/mixture, the friction, area and f
 claims (Figs. 3, 4) from examples/friction, the tumour claims (Figs. 5-7) from
 examples/tumour, each from its outputs in examples/SCENE/out/SIZE/; a scene not run at
 that size is reported as such. The orientation claim's reason quotes the study scene
-examples/interface (a straight stiff/soft interface) when it ran at that size. --run first runs the three scenes at that size (quick:
-about 15 minutes on 2 cores; paper: many hours there, a cluster job). --keep copies
-the runs' pictures and logs into examples/SCENE/expected/ (quick) or expected/paper/, the
-copies the report links. The report goes to examples/VALIDATION.md (quick) or
+examples/interface (a straight stiff/soft interface) when it ran at that size. --run first
+runs the three scenes and the interface at that size (quick: about 17 minutes on 2 cores;
+paper: many hours there, a cluster job). --keep copies the runs' pictures and logs into
+examples/SCENE/expected/ (quick) or expected/paper/, the copies the report links. The report goes to examples/VALIDATION.md (quick) or
 examples/VALIDATION-paper.md (paper) unless -o says otherwise.
 """
 import argparse
@@ -568,7 +568,7 @@ def orientation_reason(size):
             "pushing it the order persists a few rows in: a soft band between two stiff layers, periodic along it "
             f"and closed by walls across it (examples/interface): {measured}. Two controls in the same box "
             "(examples/STUDY-growth-law.md, section 8, quick size): the same cells all soft lie at 35-52 deg to "
-            "the band's normal, so the box alone does not orient them; with room at the band's ends, where the "
+            "the y axis (the band's normal), so the box alone does not orient them; with room at the band's ends, where the "
             "soft cells grow around the stiff layers instead of pushing them, the first row still orients (31 "
             "deg) but the order fades within two rows (37, 42, 44 deg). The tumour's interface is neither "
             "straight (fingers of matrix cells reach into it, so the normal turns from cell to cell) nor pushed "
@@ -721,7 +721,7 @@ def main(argv=None):
     output = args.output or str(ROOT / "examples" / ("VALIDATION.md" if args.size == "quick"
                                                       else f"VALIDATION-{args.size}.md"))
     if args.run:
-        for scene in RUNS:
+        for scene in [*RUNS, "interface"]:    # the interface: the orientation claim's reason
             subprocess.run(["bash", str(ROOT / "examples" / "run.sh"), scene, args.size], check=True)
     rows, cycles, epithelium = report(args.size, args.keep)
     write(rows, args.size, output, cycles, epithelium)
