@@ -22,16 +22,20 @@ namespace {
 const std::map<std::string, std::vector<std::string>> kokkos_switches = {
     {"half", {"-k", "on", "-sf", "kk"}},
     {"full", {"-k", "on", "-sf", "kk", "-pk", "kokkos", "neigh", "full"}}};
+
+// The plain styles' result of `run` on the sliding cluster: what each test compares to.
+template <class Run> auto plain_result(Run run)
+{
+  LammpsSession s;
+  sliding_cluster(s);
+  return run(s);
+}
 }    // namespace
 
 TEST(Kokkos, TheKkPairGivesThePlainForcesEnergyVirialAndContacts)
 {
-  Evaluation plain;
-  {
-    LammpsSession s;
-    sliding_cluster(s);
-    plain = evaluate_cluster(s, "plain");
-  }
+  const Evaluation plain =
+      plain_result([](LammpsSession &s) { return evaluate_cluster(s, "plain"); });
   for (const auto &list : kokkos_switches) {
     SCOPED_TRACE(list.first + " neighbour list");
     LammpsSession s(list.second);
@@ -45,12 +49,7 @@ TEST(Kokkos, TheKkPairGivesThePlainForcesEnergyVirialAndContacts)
 
 TEST(Kokkos, AGrowingRunMakesTheSameDivisionsUnderKokkos)
 {
-  Growth plain;
-  {
-    LammpsSession s;
-    sliding_cluster(s);
-    plain = grow_cluster(s);
-  }
+  const Growth plain = plain_result([](LammpsSession &s) { return grow_cluster(s); });
   for (const auto &list : kokkos_switches) {
     SCOPED_TRACE(list.first + " neighbour list");
     LammpsSession s(list.second);
@@ -72,12 +71,7 @@ TEST(Kokkos, AGrowingRunMakesTheSameDivisionsUnderKokkos)
 // to round-off when sorted.
 TEST(Kokkos, SplitRunsDisplaceAtomsAndSortingGiveThePlainRun)
 {
-  Growth plain;
-  {
-    LammpsSession s;
-    sliding_cluster(s);
-    plain = grow_cluster(s);
-  }
+  const Growth plain = plain_result([](LammpsSession &s) { return grow_cluster(s); });
   const auto nothing = [](LammpsSession &) {};
   const auto displace = [](LammpsSession &s) {
     s.cmd("displace_atoms all move 80.0 0.0 0.0 units box");
