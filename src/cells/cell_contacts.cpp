@@ -60,8 +60,7 @@ namespace {
         complete.find(static_cast<tagint>(key & 0xffffffffu)) == 1;
   }
 
-  CellContact make_contact(std::uint64_t key, const PairEpiCellContact::ContactSum &s,
-                           const double *extra, int nextra)
+  CellContact make_contact(std::uint64_t key, const PairEpiCellContact::ContactSum &s, double extra)
   {
     CellContact c;
     c.a = static_cast<tagint>(key >> 32);
@@ -71,10 +70,7 @@ namespace {
     c.ff[0] = s.ff[0];
     c.ff[1] = s.ff[1];
     c.contacts = s.contacts;
-    if (extra)
-      c.extra.assign(extra, extra + nextra);
-    else
-      c.extra.assign(nextra, 0.0);
+    c.extra = extra;
     return c;
   }
 
@@ -82,13 +78,17 @@ namespace {
   // `shared_only`, the pairs of two incomplete cells only (the others the caller reads
   // from the tally itself)
   std::vector<CellContact> contacts_of(LAMMPS *lmp, const PairEpiCellContact &pair, bigint step,
-                                       const char *who, const PartialSums &extra, int nextra,
+                                       const char *who, const KeyTable<double> *extra,
                                        const IdIndex &complete, bool shared_only = false)
   {
-    enum { FCX, FCY, FFX, FFY, NCONTACT, RANK, NFIXED };
-    const int width = NFIXED + nextra;
+    enum { FCX, FCY, FFX, FFY, NCONTACT, RANK, EXTRA };
+    const int width = extra ? EXTRA + 1 : EXTRA;    // the caller's column travels if given
     const double me = lmp->comm->me;
     const PairEpiCellContact::ContactMap &tally = pair.contact_tally(step, who);
+    const auto extra_of = [extra](std::uint64_t key) {
+      const double *e = extra ? extra->find(key) : nullptr;
+      return e ? *e : 0.0;
+    };
 
     // A pair with a cell complete here (complete_cells) is complete here: it is reported
     // from this rank's tally as it stands. A bead pair is tallied on one rank only, but the
@@ -96,13 +96,12 @@ namespace {
     // each such rank gets the totals back, and the lowest of them (a min-reduced column)
     // reports the pair.
     std::vector<CellContact> mine;
+    mine.reserve(tally.size());
     PartialSums shared;
     for (const auto &kv : tally) {
-      const auto ex = nextra ? extra.find(kv.first) : extra.end();
       if (complete_pair(complete, kv.first)) {
         if (!shared_only && kv.second.contacts > 0)
-          mine.push_back(make_contact(kv.first, kv.second,
-                                      ex == extra.end() ? nullptr : ex->second.data(), nextra));
+          mine.push_back(make_contact(kv.first, kv.second, extra_of(kv.first)));
         continue;
       }
       auto &v = shared[kv.first];
@@ -113,16 +112,17 @@ namespace {
       v[FFY] = kv.second.ff[1];
       v[NCONTACT] = kv.second.contacts;
       v[RANK] = me;
-      if (ex != extra.end()) std::copy(ex->second.begin(), ex->second.end(), v.begin() + NFIXED);
+      if (extra) v[EXTRA] = extra_of(kv.first);
     }
-    // caller columns of a pair this rank tallied no contact of
-    for (const auto &kv : extra) {
-      if (tally.find(kv.first) || complete_pair(complete, kv.first)) continue;
-      auto &v = shared[kv.first];
-      v.assign(width, 0.0);
-      v[RANK] = me;
-      std::copy(kv.second.begin(), kv.second.end(), v.begin() + NFIXED);
-    }
+    // the caller's column of a pair this rank tallied no contact of
+    if (extra)
+      for (const auto &kv : *extra) {
+        if (tally.find(kv.first) || complete_pair(complete, kv.first)) continue;
+        auto &v = shared[kv.first];
+        v.assign(width, 0.0);
+        v[RANK] = me;
+        v[EXTRA] = kv.second;
+      }
     std::vector<Combine> combine(width, Combine::sum);
     combine[RANK] = Combine::min;
     for (const auto &kv : reduce_by_key(lmp, shared, width, combine)) {
@@ -134,7 +134,7 @@ namespace {
       s.ff[0] = v[FFX];
       s.ff[1] = v[FFY];
       s.contacts = static_cast<int>(v[NCONTACT]);
-      mine.push_back(make_contact(kv.first, s, v.data() + NFIXED, nextra));
+      mine.push_back(make_contact(kv.first, s, extra ? v[EXTRA] : 0.0));
     }
     std::sort(mine.begin(), mine.end(), [](const CellContact &p, const CellContact &q) {
       return p.a < q.a || (p.a == q.a && p.b < q.b);
@@ -144,9 +144,9 @@ namespace {
 }    // namespace
 
 std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pair, bigint step,
-                                       const char *who, const PartialSums &extra, int nextra)
+                                       const char *who, const KeyTable<double> *extra)
 {
-  return contacts_of(lmp, pair, step, who, extra, nextra, complete_cells(lmp, who));
+  return contacts_of(lmp, pair, step, who, extra, complete_cells(lmp, who));
 }
 
 PairEpiCellContact *find_contact_pair(LAMMPS *lmp)
@@ -193,7 +193,7 @@ std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
       add(static_cast<tagint>(kv.first >> 32), f);
       add(static_cast<tagint>(kv.first & 0xffffffffu), f);
     }
-  for (const auto &c : contacts_of(lmp, pair, step, who, {}, 0, complete, true)) {
+  for (const auto &c : contacts_of(lmp, pair, step, who, nullptr, complete, true)) {
     const double f = std::hypot(c.fc[0], c.fc[1]);
     add(c.a, f);
     add(c.b, f);

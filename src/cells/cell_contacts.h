@@ -7,6 +7,7 @@
 
 #include "cells/cell_reduce.h"
 #include "cells/cell_sums.h"
+#include "cells/contact_tally.h"
 
 #include "lmptype.h"
 #include "pointers.h"
@@ -22,23 +23,23 @@ class PairEpiCellContact;
 namespace EpiCell {
 
 // A pair of cells in contact with the totals of pair style epicell/contact's tally, on
-// cell a from cell b, plus the totals of caller columns.
+// cell a from cell b, plus the total of a caller column.
 struct CellContact {
   LAMMPS_NS::tagint a, b;    // a < b
   double fc[2], ff[2];       // conservative and friction force
   double contacts;           // bead pairs within the cutoff
-  std::vector<double> extra;
+  double extra;              // the caller's column (0 without one)
 };
 
 // Every cell pair in contact at the force evaluation of `step`, each on exactly one rank
-// (the lowest-numbered rank that holds a share of its sums), with `nextra` more columns
-// summed per cell-pair key (PairEpiCellContact::contact_key) from `extra`. That rank
-// holds beads of both cells. An error naming `who` if that evaluation was not tallied.
-// Collective.
+// (the lowest-numbered rank that holds a share of its sums), with one more column summed
+// over ranks per cell-pair key (PairEpiCellContact::contact_key) from `extra` when given.
+// That rank holds beads of both cells. An error naming `who` if that evaluation was not
+// tallied. Collective.
 std::vector<CellContact> cell_contacts(LAMMPS_NS::LAMMPS *lmp,
                                        const LAMMPS_NS::PairEpiCellContact &pair,
                                        LAMMPS_NS::bigint step, const char *who,
-                                       const PartialSums &extra = {}, int nextra = 0);
+                                       const KeyTable<double> *extra = nullptr);
 
 // The pair style epicell/contact in use (alone or in pair hybrid), or nullptr.
 LAMMPS_NS::PairEpiCellContact *find_contact_pair(LAMMPS_NS::LAMMPS *lmp);

@@ -51,6 +51,7 @@ void require_whole_cells(LAMMPS *lmp, RingTopology &ring, int igroup, const char
   Atom *atom = lmp->atom;
   const int groupbit = lmp->group->bitmask[igroup];
   ring.update();
+  if (igroup == 0) return;    // group all holds every bead (the same on every rank)
   tagint split = 0;
   for (int i = 0; i < atom->nlocal; i++)
     if (((atom->mask[i] ^ atom->mask[ring.next(i)]) & groupbit) != 0)

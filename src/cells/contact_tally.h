@@ -1,8 +1,9 @@
-// ContactTally: pair style epicell/contact's per-cell-pair contact sums, keyed by
-// PairEpiCellContact::contact_key, in one flat table (open addressing, linear probing)
-// over a vector of entries. The tally is refilled on every step somebody reads it;
-// clear() keeps the storage, so refilling allocates nothing (a std::unordered_map
-// allocated and freed one node per cell pair on every tallied step).
+// KeyTable<T>: a value per cell pair, keyed by PairEpiCellContact::contact_key, in one
+// flat table (open addressing, linear probing) over a vector of entries. ContactTally is
+// pair style epicell/contact's per-cell-pair contact sums: refilled on every step somebody
+// reads it; clear() keeps the storage, so refilling allocates nothing (a
+// std::unordered_map allocated and freed one node per cell pair on every tallied step).
+// compute epicell/contact keeps its membrane lengths per cell pair in a KeyTable<double>.
 #ifndef EPICELL_CONTACT_TALLY_H
 #define EPICELL_CONTACT_TALLY_H
 
@@ -21,46 +22,46 @@ struct ContactSum {
   int contacts = 0;
 };
 
-class ContactTally {
+template <class T> class KeyTable {
  public:
-  using Entry = std::pair<std::uint64_t, ContactSum>;
+  using Entry = std::pair<std::uint64_t, T>;
 
   // The index of `key`'s entry, a zeroed one added if absent. Indices stay valid until
   // clear(); references to entries only until the next addition.
   size_t index(std::uint64_t key)
   {
-    if (2 * (entries_.size() + 1) > keys_.size()) grow();
-    size_t h = probe(key);
-    if (keys_[h] != key) {
-      keys_[h] = key;
-      slots_[h] = entries_.size();
-      entries_.push_back({key, ContactSum()});
+    if (2 * (entries_.size() + 1) > slots_.size()) grow();
+    Slot &s = slots_[probe(key)];
+    if (s.key != key) {
+      s.key = key;
+      s.entry = entries_.size();
+      entries_.push_back({key, T()});
     }
-    return slots_[h];
+    return s.entry;
   }
-  ContactSum &at(size_t k) { return entries_[k].second; }
-  ContactSum &operator[](std::uint64_t key) { return at(index(key)); }
+  T &at(size_t k) { return entries_[k].second; }
+  T &operator[](std::uint64_t key) { return at(index(key)); }
   // The entry of `key`, nullptr if absent.
-  const ContactSum *find(std::uint64_t key) const
+  const T *find(std::uint64_t key) const
   {
-    if (keys_.empty()) return nullptr;
-    const size_t h = probe(key);
-    return keys_[h] == key ? &entries_[slots_[h]].second : nullptr;
+    if (slots_.empty()) return nullptr;
+    const Slot &s = slots_[probe(key)];
+    return s.key == key ? &entries_[s.entry].second : nullptr;
   }
 
   void clear()
   {
-    std::fill(keys_.begin(), keys_.end(), EMPTY);
+    std::fill(slots_.begin(), slots_.end(), Slot());
     entries_.clear();
   }
   size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
-  // the entries in order of first addition, as (key, sums)
-  std::vector<Entry>::const_iterator begin() const { return entries_.begin(); }
-  std::vector<Entry>::const_iterator end() const { return entries_.end(); }
+  // the entries in order of first addition, as (key, value)
+  typename std::vector<Entry>::const_iterator begin() const { return entries_.begin(); }
+  typename std::vector<Entry>::const_iterator end() const { return entries_.end(); }
   double memory_bytes() const
   {
-    return static_cast<double>(keys_.capacity() * (sizeof(std::uint64_t) + sizeof(size_t)) +
+    return static_cast<double>(slots_.capacity() * sizeof(Slot) +
                                entries_.capacity() * sizeof(Entry));
   }
 
@@ -70,30 +71,36 @@ class ContactTally {
   // itself, never tallied) within the 32 bits the key keeps of each ID.
   static constexpr std::uint64_t EMPTY = ~std::uint64_t(0);
 
+  // a key and its entry's index side by side: a probe reads one cache line
+  struct Slot {
+    std::uint64_t key = EMPTY;
+    size_t entry = 0;
+  };
+
   size_t probe(std::uint64_t key) const
   {
-    const size_t mask = keys_.size() - 1;
+    const size_t mask = slots_.size() - 1;
     size_t h = (key * 0x9E3779B97F4A7C15ULL) >> 32 & mask;
-    while (keys_[h] != EMPTY && keys_[h] != key) h = (h + 1) & mask;
+    while (slots_[h].key != EMPTY && slots_[h].key != key) h = (h + 1) & mask;
     return h;
   }
 
   void grow()
   {
-    const size_t size = std::max<size_t>(64, 2 * keys_.size());
-    keys_.assign(size, EMPTY);
-    slots_.assign(size, 0);
+    const size_t size = std::max<size_t>(64, 2 * slots_.size());
+    slots_.assign(size, Slot());
     for (size_t k = 0; k < entries_.size(); k++) {
-      const size_t h = probe(entries_[k].first);
-      keys_[h] = entries_[k].first;
-      slots_[h] = k;
+      Slot &s = slots_[probe(entries_[k].first)];
+      s.key = entries_[k].first;
+      s.entry = k;
     }
   }
 
-  std::vector<std::uint64_t> keys_;
-  std::vector<size_t> slots_;
+  std::vector<Slot> slots_;
   std::vector<Entry> entries_;
 };
+
+using ContactTally = KeyTable<ContactSum>;
 
 }    // namespace EpiCell
 

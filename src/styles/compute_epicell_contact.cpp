@@ -19,7 +19,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 using namespace LAMMPS_NS;
 
@@ -96,11 +95,11 @@ void ComputeEpiCellContact::init_list(int, NeighList *ptr)
 }
 
 // Adds `cell` to a bead's set; false when the set is full.
-bool ComputeEpiCellContact::add_touch(double *set, double cell)
+bool ComputeEpiCellContact::add_touch(tagint *set, tagint cell)
 {
   for (int k = 0; k < kTouch; k++) {
     if (set[k] == cell) return true;
-    if (set[k] == 0.0) {
+    if (set[k] == 0) {
       set[k] = cell;
       return true;
     }
@@ -125,15 +124,15 @@ bool ComputeEpiCellContact::touching_from_half_list()
     memory->create(touch, nmax_touch, kTouch, "epicell/contact:touch");
   }
   const int nall = atom->nlocal + atom->nghost;
-  if (nall > 0) std::fill(&touch[0][0], &touch[0][0] + (size_t) nall * kTouch, 0.0);
+  if (nall > 0) std::fill(&touch[0][0], &touch[0][0] + (size_t) nall * kTouch, 0);
   const tagint *molecule = atom->molecule;
   const NeighList *half = pair->list;
   bool fits = true;
   for (int ii = 0; ii < half->inum; ii++) {
     const int i = half->ilist[ii];
     for_each_contact(atom, pair->cutsq, half, i, [&](int j) {
-      fits &= add_touch(touch[i], (double) molecule[j]);
-      fits &= add_touch(touch[j], (double) molecule[i]);
+      fits &= add_touch(touch[i], molecule[j]);
+      fits &= add_touch(touch[j], molecule[i]);
     });
   }
   touch_overflow = !fits;
@@ -147,7 +146,7 @@ int ComputeEpiCellContact::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < kTouch; k++) buf[m++] = touch[i][k];
+    for (int k = 0; k < kTouch; k++) buf[m++] = static_cast<double>(touch[i][k]);
   return m;
 }
 
@@ -155,15 +154,18 @@ void ComputeEpiCellContact::unpack_reverse_comm(int n, int *list_in, double *buf
 {
   int m = 0;
   for (int i = 0; i < n; i++) {
-    double *set = touch[list_in[i]];
-    for (int k = 0; k < kTouch; k++, m++)
-      if (buf[m] != 0.0 && !add_touch(set, buf[m])) touch_overflow = true;
+    tagint *set = touch[list_in[i]];
+    for (int k = 0; k < kTouch; k++, m++) {
+      const auto cell = static_cast<tagint>(buf[m]);    // IDs are exact in a double
+      if (cell != 0 && !add_touch(set, cell)) touch_overflow = true;
+    }
   }
 }
 
 // Per cell-pair key, the membrane length (half of each of its two bonds) of the owned
-// beads that lie within the pair cutoff of a bead of the other cell.
-EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
+// beads that lie within the pair cutoff of a bead of the other cell, both cells' beads
+// under the one key.
+const EpiCell::KeyTable<double> &ComputeEpiCellContact::contact_membrane()
 {
   ring->update();
   const bool from_half = touching_from_half_list();
@@ -171,19 +173,16 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
   double **x = atom->x;
   const tagint *molecule = atom->molecule;
 
-  // per cell of this rank (its slot), the cells it touches, each with the length of its
-  // membrane in contact with it: a short list per cell (a cell touches a few others), so
-  // no map lookup per bead
-  const EpiCell::RingTopology::Cells &slots = ring->cells();
-  std::vector<std::vector<std::pair<tagint, double>>> touching(slots.id.size());
+  membrane.clear();
+  std::uint64_t last_key = ~std::uint64_t(0);    // the last key's entry: a run of beads
+  size_t last = 0;                               // touching one cell adds to one entry
   std::vector<tagint> touched;
   const int n = from_half ? atom->nlocal : list->inum;
   for (int ii = 0; ii < n; ii++) {
     const int i = from_half ? ii : list->ilist[ii];
     touched.clear();
     if (from_half) {
-      for (int k = 0; k < kTouch && touch[i][k] != 0.0; k++)
-        touched.push_back(static_cast<tagint>(touch[i][k]));
+      for (int k = 0; k < kTouch && touch[i][k] != 0; k++) touched.push_back(touch[i][k]);
     } else {
       for_each_contact(atom, pair->cutsq, list, i, [&](int j) {
         if (std::find(touched.begin(), touched.end(), molecule[j]) == touched.end())
@@ -195,25 +194,15 @@ EpiCell::PartialSums ComputeEpiCellContact::contact_membrane()
     const double ax = x[in][0] - x[i][0], ay = x[in][1] - x[i][1];
     const double bx = x[i][0] - x[ip][0], by = x[i][1] - x[ip][1];
     const double share = 0.5 * (sqrt(ax * ax + ay * ay) + sqrt(bx * bx + by * by));
-    auto &mine = touching[slots.slot[i]];
     for (const tagint other : touched) {
-      auto it = std::find_if(mine.begin(), mine.end(), [other](const std::pair<tagint, double> &p) {
-        return p.first == other;
-      });
-      if (it == mine.end())
-        mine.emplace_back(other, share);
-      else
-        it->second += share;
+      const std::uint64_t key = PairEpiCellContact::contact_key(molecule[i], other);
+      if (key != last_key) {
+        last = membrane.index(key);
+        last_key = key;
+      }
+      membrane.at(last) += share;
     }
   }
-  // the key is symmetric: both cells' membranes in the contact add up under it
-  EpiCell::PartialSums membrane;
-  for (size_t c = 0; c < touching.size(); c++)
-    for (const auto &p : touching[c]) {
-      auto &v = membrane[PairEpiCellContact::contact_key(slots.id[c], p.first)];
-      if (v.empty()) v.assign(1, 0.0);
-      v[0] += p.second;
-    }
   return membrane;
 }
 
@@ -222,20 +211,21 @@ void ComputeEpiCellContact::compute_local()
   invoked_local = update->ntimestep;
   EpiCell::require_whole_cells(lmp, *ring, igroup, cmd);
   const auto contacts =
-      EpiCell::cell_contacts(lmp, *pair, update->ntimestep, cmd, contact_membrane(), 1);
+      EpiCell::cell_contacts(lmp, *pair, update->ntimestep, cmd, &contact_membrane());
 
   // the reporting rank holds beads of both cells, as owned atoms or ghosts (slot 1: in the
-  // group, 0: not; whole cells are in or out)
-  EpiCell::IdIndex member(contacts.size() + 1);
+  // group, 0: not; whole cells are in or out); group all holds every cell
+  const bool all = igroup == 0;
+  EpiCell::IdIndex member(all ? 0 : contacts.size() + 1);
   tagint last_cell = -1;
-  for (int i = 0; i < atom->nlocal + atom->nghost; i++)
+  for (int i = 0; !all && i < atom->nlocal + atom->nghost; i++)
     if (atom->molecule[i] != last_cell) {
       last_cell = atom->molecule[i];
       bool added;
       member.find_or_add(last_cell, (atom->mask[i] & groupbit) != 0, added);
     }
-  const auto in_group = [&member](tagint cell) {
-    return member.find(cell) == 1;
+  const auto in_group = [&member, all](tagint cell) {
+    return all || member.find(cell) == 1;
   };
 
   int rows = 0;
@@ -260,11 +250,12 @@ void ComputeEpiCellContact::compute_local()
     row[FFX] = c.ff[0];
     row[FFY] = c.ff[1];
     row[CONTACTS] = c.contacts;
-    row[LENGTH] = 0.5 * c.extra[0];
+    row[LENGTH] = 0.5 * c.extra;
   }
 }
 
 double ComputeEpiCellContact::memory_usage()
 {
-  return (double) (nmax * NCOLUMNS + nmax_touch * kTouch) * sizeof(double);
+  return (double) nmax * NCOLUMNS * sizeof(double) + (double) nmax_touch * kTouch * sizeof(tagint) +
+      membrane.memory_bytes();
 }

@@ -27,7 +27,9 @@ ComputeStyle(epicell/contact,ComputeEpiCellContact);
 
 #include "compute.h"
 
-#include "cells/cell_reduce.h"
+#include "cells/contact_tally.h"
+
+#include "lmptype.h"
 
 #include <vector>
 
@@ -64,13 +66,16 @@ class ComputeEpiCellContact : public Compute {
   // from the pair style's half list, the ghosts' entries merged into their owners by
   // reverse communication. More cells at one bead: the occasional full list instead.
   static constexpr int kTouch = 4;
-  double **touch;
+  tagint **touch;
   int nmax_touch;
   bool touch_overflow;
-  bool add_touch(double *set, double cell);
+  static bool add_touch(tagint *set, tagint cell);
   bool touching_from_half_list();
 
-  EpiCell::PartialSums contact_membrane();
+  // per cell-pair key, the membrane lengths of both cells' beads in the contact (kept:
+  // refilling allocates nothing)
+  EpiCell::KeyTable<double> membrane;
+  const EpiCell::KeyTable<double> &contact_membrane();
 };
 
 }    // namespace LAMMPS_NS
