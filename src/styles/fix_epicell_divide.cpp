@@ -750,6 +750,9 @@ void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
   const int nnew = comm->rendezvous(
       0, static_cast<int>(mothers.size()), reinterpret_cast<char *>(mothers.data()),
       sizeof(MotherBead), 0, procs.data(), divide_cells, 0, received, sizeof(DaughterBead), &job);
+  // room for every new bead at once: create_atom grows the per-atom arrays (and every
+  // fix's) by a fixed increment each time they fill, an O(atoms) pass per increment
+  if (atom->nlocal + nnew > atom->nmax) atom->avec->grow(atom->nlocal + nnew);
   for (int k = 0; k < nnew; k++) {
     DaughterBead b;
     memcpy(&b, received + k * sizeof(DaughterBead), sizeof(DaughterBead));
