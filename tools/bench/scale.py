@@ -42,6 +42,10 @@ the wall time of every step):
      large): the check alone;
   C  w steps with a dump local of compute epicell/contact every w/4 steps (the scenes' 7
      columns, uncompressed): contact-tally output steps;
+  T  the same compute's column 5 summed (compute reduce) into a fix ave/time every w/4 steps:
+     the tally and the compute's rows without LAMMPS's text formatting of the dump;
+  F  w steps with `neigh_modify every w/4 check no`: a neighbour-list rebuild forced on a
+     step, LAMMPS's own cost of a step after atoms were added (what a division needs);
   A  --steps ordinary steps: ns per bead-step, LAMMPS's timing breakdown, memory.
 A special step's cost, in ordinary steps, is its wall time over the median step of its
 window (and, for B, the window's loop time against O's, the difference method). Memory:
@@ -343,8 +347,8 @@ def divide_fix(params, every, adiv=None):
 
 
 def size_run(lmp, plugin, params, data, rep, mu, adiv, adiv_heavy, steps, w, where):
-    """One LAMMPS run: windows O, B, D, C (thermo every step), the ordinary run A, then
-    window E (a check where ~10% of the cells divide)."""
+    """One LAMMPS run: windows O, B, D, C, T, F (thermo every step), the ordinary run A,
+    then window E (a check where ~10% of the cells divide)."""
     s = 5
     c_b, c_d = s + w + w // 2, s + 2 * w + w // 2
     k_out = max(w // 4, 2)
@@ -362,6 +366,13 @@ unfix div
 dump contacts all local {k_out} contacts.dump c_contact[1] c_contact[2] c_contact[3] c_contact[4] c_contact[5] c_contact[8] c_contact[9]
 run {w}
 undump contacts
+compute tally all reduce sum c_contact[5]
+fix tally all ave/time {k_out} 1 {k_out} c_tally
+run {w}
+unfix tally
+neigh_modify every {k_out} delay 0 check no
+run {w}
+neigh_modify every 1 delay 0 check yes
 thermo {steps}
 run {steps}
 unfix div
@@ -371,7 +382,7 @@ run {w}
 """
     text, wall, peaks = lammps(lmp, script, 1, where, "size")
     runs = parse_runs(text)
-    _, o, b, d, c, a, e = runs
+    _, o, b, d, c, t, f, a, e = runs
 
     def special(r, steps_at):
         """Mean wall time of the given steps over the median of the others in the window."""
@@ -389,6 +400,10 @@ run {w}
         return " ".join(f"{k} {v:+.2f}" for k, v in ex.items() if abs(v) >= 0.05)
 
     outs = [x for x in range(s + 3 * w + 1, s + 4 * w + 1) if x % k_out == 0]
+    tallies = [x for x in range(s + 4 * w + 1, s + 5 * w + 1) if x % k_out == 0]
+    # `neigh_modify every k_out check no`: LAMMPS rebuilds k_out, 2 k_out, ... steps after the
+    # window's set-up
+    rebuilds = [x for x in range(s + 5 * w + 1, s + 6 * w + 1) if (x - s - 5 * w) % k_out == 0]
     divisions = (b["atoms"] - o["atoms"]) // N_BEADS
     divisions_e = (e["atoms"] - a["atoms"]) // N_BEADS
     unit = a["loop"] / a["steps"]
@@ -410,6 +425,12 @@ run {w}
            "check_step_cost": special(d, [c_d]), "check_excess": fmt(excess(d, 1)),
            "contact_step_cost": special(c, outs), "contact_excess": fmt(excess(c, len(outs))),
            "contact_every": k_out, "contact_rows": contact_rows(where / "contacts.dump"),
+           # the same compute's values summed into a fix ave/time: its tally and rows without
+           # LAMMPS's text formatting
+           "tally_step_cost": special(t, tallies), "tally_excess": fmt(excess(t, len(tallies))),
+           # a rebuild of the neighbour lists forced on a step (LAMMPS's own cost, as after
+           # any change of the atoms)
+           "rebuild_step_cost": special(f, rebuilds), "rebuild_excess": fmt(excess(f, len(rebuilds))),
            "heavy_step_cost": special(e, [c_e]), "heavy_divisions": divisions_e,
            "heavy_pct": 100.0 * divisions_e / (a["atoms"] // N_BEADS),
            "window_steps": w, "setup_s": wall - sum(r["loop"] for r in runs), "wall_s": wall,
@@ -721,25 +742,30 @@ def chart(rows, comm_rows, png, mu, note):
     a.legend(fontsize=8)
 
     a = ax[0, 2]
-    wid = 0.2
     bars = (("check_step_cost", "check step, no cell divides", "#a0a0a0"),
             ("division_step_cost", "check step, ~1% of cells divide", "#4878d0"),
             ("heavy_step_cost", "check step, ~10% of cells divide", "#82c6e2"),
-            ("contact_step_cost", "output step, dump of compute epicell/contact", "#6acc64"))
+            ("contact_step_cost", "output step, dump of compute epicell/contact", "#6acc64"),
+            ("tally_step_cost", "the same summed, no dump text", "#b5e8b0"),
+            ("rebuild_step_cost", "LAMMPS's forced neighbour rebuild", "#d65f5f"))
+    bars = tuple(b for b in bars if all(r.get(b[0]) not in ("", None) for r in sizes))
+    wid = 0.8 / len(bars)
     for k, (key, lab, col) in enumerate(bars):
-        x = xs + (k - 1.5) * wid
+        x = xs + (k - (len(bars) - 1) / 2) * wid
         v = [r[key] for r in sizes]
         a.bar(x, v, wid, color=col, label=lab)
         for xx, vv in zip(x, v):
-            a.text(xx, vv, f"{vv:.1f}", ha="center", va="bottom", fontsize=8)
+            if np.isfinite(vv):
+                a.text(xx, vv, f"{vv:.1f}", ha="center", va="bottom", fontsize=8)
     a.axhline(GOALS["division_steps"], color="#4878d0", ls="--", lw=1, label="goal, divisions: <= 3")
     a.axhline(GOALS["contact_steps"], color="#3a923a", ls="--", lw=1, label="goal, contact output: <= 1.5")
     a.axhline(1.0, color="k", lw=0.8)
     a.set_xticks(xs, labels)
-    a.set_ylim(0, 1.7 * max([r[k] for r in sizes for k, _, _ in bars] + [3.2]))
+    tops = [r[k] for r in sizes for k, _, _ in bars if np.isfinite(r[k])]
+    a.set_ylim(0, 2.1 * max(tops + [3.2]))
     a.set_ylabel("wall time, in ordinary steps")
     a.set_title("Special steps (1 rank)")
-    a.legend(fontsize=8, loc="upper left")
+    a.legend(fontsize=7, loc="upper left", ncol=2)
 
     for a, kind, title in ((ax[1, 0], "strong", "Strong scaling: speed-up"),
                            (ax[1, 1], "weak", "Weak scaling: efficiency t(1) / t(N)")):
@@ -1080,21 +1106,26 @@ def report(rows, comm_rows, args, note, wall, adiv):
     print(f"\n== cost per size, 1 rank, mu = {args.mu:g} ({note}) ==")
     print(f"{'cells':>8} {'beads':>9} {'steps':>5} {'ns/b-s':>7} " + " ".join(f"{s[:6]:>6}" for s in SECTIONS) +
           f" {'builds':>6} {'LMP MB':>7} {'RSS MB':>7} {'LMP B/b':>7} {'RSS B/b':>7} {'div':>5} {'(diff)':>6} "
-          f"{'ndiv':>5} {'check':>5} {'cont':>5} {'setup s':>7}")
+          f"{'ndiv':>5} {'check':>5} {'cont':>5} {'tally':>5} {'build':>5} {'setup s':>7}")
     for r in sizes:
         print(f"{r['cells']:>8,} {r['beads']:>9,} {r['steps']:>5} {r['ns_per_bead_step']:7.1f} " +
               " ".join(f"{r[f'{s}_pct']:5.1f}%" for s in SECTIONS) +
               f" {r['neigh_builds']:>6} {r['mem_lammps_MB']:7.1f} {r['rss_MB']:7.1f} {r['mem_lammps_B_per_bead']:7.0f} "
               f"{r['rss_B_per_bead']:7.0f} {r['division_step_cost']:5.2f} {r['division_step_cost_diff']:6.2f} "
-              f"{r['divisions']:>5} {r['check_step_cost']:5.2f} {r['contact_step_cost']:5.2f} {r['setup_s']:7.1f}")
+              f"{r['divisions']:>5} {r['check_step_cost']:5.2f} {r['contact_step_cost']:5.2f} "
+              f"{r['tally_step_cost']:5.2f} {r['rebuild_step_cost']:5.2f} {r['setup_s']:7.1f}")
     print("(div: the step with divisions, in ordinary steps (its window's median step); (diff): the same from "
           "the window's loop time against an ordinary window; check: a check step without divisions; cont: an "
-          f"output step with a dump of compute epicell/contact; ndiv: cells divided at Adiv = {adiv:.2f} um^2)")
+          "output step with a dump of compute epicell/contact; tally: the same compute summed into a fix "
+          "ave/time, no text; build: a step with a forced neighbour-list rebuild; ndiv: cells divided at "
+          f"Adiv = {adiv:.2f} um^2)")
     print("\nwhat the special steps spend beyond an ordinary step, by LAMMPS section, in ordinary steps:")
     for r in sizes:
         print(f"{r['cells']:>8,} cells: check {r['check_step_cost']:.2f} [{r['check_excess']}]; with "
               f"{r['divisions']} divisions {r['division_step_cost']:.2f} [{r['division_excess']}]; contact output "
-              f"{r['contact_step_cost']:.2f} ({r['contact_rows']:,} rows) [{r['contact_excess']}]; an ordinary "
+              f"{r['contact_step_cost']:.2f} ({r['contact_rows']:,} rows) [{r['contact_excess']}], without the "
+              f"text {r['tally_step_cost']:.2f} [{r['tally_excess']}]; a forced rebuild {r['rebuild_step_cost']:.2f} "
+              f"[{r['rebuild_excess']}]; an ordinary "
               f"neighbour-list rebuild {r['neigh_build_cost']:.2f} (Neigh only); {r['heavy_divisions']} divisions "
               f"({r['heavy_pct']:.1f}% of cells) {r['heavy_step_cost']:.2f}")
         print(f"{'':>8}  setup {r['setup_s']:.0f} s of {r['wall_s']:.0f} s wall (read_data {r['read_data_s']:.1f} s, "
@@ -1119,7 +1150,10 @@ def report(rows, comm_rows, args, note, wall, adiv):
               f"step {r['division_step_cost']:.2f} ({r['division_pct']:.2f}% of cells) -> "
               f"{'met' if r['division_step_cost'] <= GOALS['division_steps'] else 'NOT met'} (<= 3); contact "
               f"output step {r['contact_step_cost']:.2f} -> "
-              f"{'met' if r['contact_step_cost'] <= GOALS['contact_steps'] else 'NOT met'} (<= 1.5)")
+              f"{'met' if r['contact_step_cost'] <= GOALS['contact_steps'] else 'NOT met'} (<= 1.5), without "
+              f"the text {r['tally_step_cost']:.2f} -> "
+              f"{'met' if r['tally_step_cost'] <= GOALS['contact_steps'] else 'NOT met'}; LAMMPS's forced "
+              f"rebuild alone {r['rebuild_step_cost']:.2f}")
     sc = [r for r in rows if r["kind"] in ("strong", "weak")]
     if sc:
         print("\n== parallel (times beyond 2 ranks: oversubscribed, not meaningful) ==")
