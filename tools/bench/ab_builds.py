@@ -7,8 +7,9 @@ the two builds alternates), on the confluent tissue of tools/bench/scale.py.
         [--size 1e3|1e4|1e5] [--rounds 5] [--steps 300] [--contact-steps 60] [--mu 200]
 
 Per run it prints the ordinary step (ms) with its Pair share, the contact output (ms per
-dump) and, in ordinary steps: the output step (every second step writes the dump:
-2 x mean - ordinary); the same with the compute's values summed into thermo instead of
+dump) and, in ordinary steps: the output step (every second step writes the dump; thermo
+every step, the median over the dump steps of the step's wall time over the step
+before's); the same with the compute's values summed into a fix ave/time instead of
 written (`compute reduce`: the tally and the compute without LAMMPS's text formatting); a
 division check with the tally it reads on the step before (a check every 2 steps at the
 file's Adiv, where no cell divides: 1 + 2 x (mean - ordinary)); and a check step where
@@ -36,13 +37,16 @@ def script(plugin, params, data, rep, mu, steps, contact_steps, adiv, window):
     return scale.header(plugin, params, data, rep, mu, 10 ** 9, extra=f"""thermo 1000
 run 5
 run {steps}
+thermo_style custom step atoms cpu
+thermo_modify format float %.7f
+thermo 1
 dump contacts all local 2 contacts.dump c_contact[1] c_contact[2] c_contact[3] c_contact[4] c_contact[5] c_contact[8] c_contact[9]
 run {contact_steps}
 undump contacts
 compute sumf all reduce sum c_contact[4]
-thermo_style custom step atoms c_sumf
-thermo 2
+fix sumf all ave/time 2 1 2 c_sumf
 run {contact_steps}
+unfix sumf
 thermo_style one
 thermo 1000
 unfix div
@@ -66,13 +70,21 @@ def measure(lmp, plugin, args, data, work, name, adiv):
     ordinary = 1e3 * plain["loop"] / plain["steps"]
 
     def every_second(r):
-        """The cost of a step of r whose every second step is special, in ordinary steps."""
-        return (2 * 1e3 * r["loop"] / r["steps"] - ordinary) / ordinary
+        """The cost of a step of r whose every second step is special, in ordinary steps: the
+        median over its special (even) steps of the wall time over the step before's. Each
+        pair of steps is a few tenths of a second apart, so the machine's drift between
+        windows and runs cancels."""
+        st, dt = np.array(r["thermo"]["Step"][1:]), np.diff(r["thermo"]["CPU"])
+        special = np.flatnonzero(st % 2 == 0)
+        special = special[special > 0]
+        return float(np.median(dt[special] / dt[special - 1]))
 
     st, dt = window["thermo"]["Step"][1:], np.diff(window["thermo"]["CPU"])
     at = np.isin(st, [window["thermo"]["Step"][0] + args.window // 2])
     return {"ordinary": ordinary, "pair": 1e3 * plain["Pair"] / plain["steps"],
             "output": 1e3 * dumped["Output"] / (dumped["steps"] // 2),
+            # output steps (a dump of the compute, or its column summed into a fix ave/time
+            # with no text) every second step, thermo every step
             "output_steps": every_second(dumped),
             "compute_steps": every_second(reduced),
             # a check every 2 steps: the check step and its tally step before it, less one

@@ -352,7 +352,7 @@ def size_run(lmp, plugin, params, data, rep, mu, adiv, adiv_heavy, steps, w, whe
     s = 5
     c_b, c_d = s + w + w // 2, s + 2 * w + w // 2
     k_out = max(w // 4, 2)
-    c_e = s + 4 * w + steps + w // 2
+    c_e = s + 6 * w + steps + w // 2
     th1 = "thermo_style custom step atoms cpu\nthermo_modify format float %.7f\nthermo 1"
     script = header(plugin, params, data, rep, mu, c_b, adiv) + f"""{th1}
 run {s}
