@@ -31,20 +31,38 @@ def lmp_and_plugin():
     return out[0], out[1]
 
 
-def run(lmp, plugin, scene, size, steps, ranks, where):
+CYCLE_US, DT_US = 70.0, 0.005    # the scenes' division cycle and time step (examples/*/in.*)
+
+
+def scene_command(lmp, plugin, scene, size, steps, ranks, where):
+    """The mpirun command that runs examples/SCENE/in.SCENE at `size` for `steps` steps
+    (its `cycles` variable set to steps dt / cycle) with frames only past the end, from the
+    scratch folder `where` (the script's paths given absolute); and its log's path."""
     script = ROOT / "examples" / scene / f"in.{scene}"
-    cycles = steps * 0.005 / 985.0    # the scripts run cycles * 985 us at dt = 0.005 us
+    cycles = steps * DT_US / CYCLE_US    # the scripts run cycles * cycle / dt steps
     log = Path(where) / f"{scene}-{ranks}.log"
     cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), lmp, "-in", str(script),
            "-var", "plugin", plugin, "-var", "size", size, "-var", "cycles", f"{cycles:.12g}",
            "-var", "every", str(10 * steps), "-log", str(log), "-screen", "none"]
-    # dumps go to the scratch folder: the script's paths are given absolute
     cmd += ["-var", "common", str(ROOT / "examples" / "common"), "-var", "data_dir", str(ROOT / "examples" / "data"),
             "-var", "params", str(ROOT / "potentials" / "epicell2d.params")]
+    return cmd, log
+
+
+def run(lmp, plugin, scene, size, steps, ranks, where):
+    cmd, log = scene_command(lmp, plugin, scene, size, steps, ranks, where)
     subprocess.run(cmd, cwd=where, check=True)
-    text = log.read_text()
+    return timing_row(log, scene, size, ranks, steps)
+
+
+def timing_row(log, scene, size, ranks, steps):
+    """LAMMPS's loop time and timing breakdown of the scene run logged in `log`."""
+    text = Path(log).read_text()
     loop = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
     total, _, nsteps, atoms = float(loop[1]), int(loop[2]), int(loop[3]), int(loop[4])
+    if abs(nsteps - steps) > 1:
+        sys.exit(f"step_cost: {scene} ran {nsteps} steps, not {steps}: has its division cycle "
+                 f"({CYCLE_US} us) or time step ({DT_US} us) changed?")
     row = {"scene": scene, "size": size, "ranks": ranks, "atoms": atoms, "steps": nsteps, "seconds": total,
            "us_per_step": 1e6 * total / nsteps, "ns_per_bead_step": 1e9 * total * ranks / (nsteps * atoms)}
     for name in SECTIONS:
