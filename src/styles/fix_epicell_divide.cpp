@@ -750,9 +750,11 @@ void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
   const int nnew = comm->rendezvous(
       0, static_cast<int>(mothers.size()), reinterpret_cast<char *>(mothers.data()),
       sizeof(MotherBead), 0, procs.data(), divide_cells, 0, received, sizeof(DaughterBead), &job);
-  // room for every new bead at once: create_atom grows the per-atom arrays (and every
-  // fix's) by a fixed increment each time they fill, an O(atoms) pass per increment
-  if (atom->nlocal + nnew > atom->nmax) atom->avec->grow(atom->nlocal + nnew);
+  // room for every new bead at once, and for as many ghosts as the last borders made:
+  // create_atom (and borders) grow the per-atom arrays, and every fix's, by a fixed
+  // increment each time they fill, an O(atoms) pass per increment
+  const int room = atom->nlocal + nnew + atom->nghost;
+  if (room > atom->nmax) atom->avec->grow(room);
   for (int k = 0; k < nnew; k++) {
     DaughterBead b;
     memcpy(&b, received + k * sizeof(DaughterBead), sizeof(DaughterBead));
