@@ -120,8 +120,7 @@ bool ComputeEpiCellContact::touching_from_half_list()
   if (pair->kokkosable) return false;
   if (atom->nmax > nmax_touch) {
     nmax_touch = atom->nmax;
-    memory->destroy(touch);
-    memory->create(touch, nmax_touch, kTouch, "epicell/contact:touch");
+    memory->grow(touch, nmax_touch, kTouch, "epicell/contact:touch");    // refilled below
   }
   const int nall = atom->nlocal + atom->nghost;
   if (nall > 0) std::fill(&touch[0][0], &touch[0][0] + (size_t) nall * kTouch, 0);

@@ -74,8 +74,9 @@ const PairEpiCellContact::ContactMap &PairEpiCellContact::contact_tally(bigint s
 void PairEpiCellContact::grow_tangents()
 {
   nmax_tangent = atom->nmax;
-  memory->destroy(tangent);
-  memory->create(tangent, nmax_tangent, 2, "pair:tangent");
+  // grown in place (a fresh array would page-fault all of it in on first use after a
+  // division step grew the atoms); the values are recomputed every step
+  memory->grow(tangent, nmax_tangent, 2, "pair:tangent");
 }
 
 // Unit tangent of each owned bead's membrane, t_i ~ x_{i+1} - x_{i-1}, sent to ghosts.
