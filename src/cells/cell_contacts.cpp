@@ -1,5 +1,6 @@
 #include "cells/cell_contacts.h"
 
+#include "cells/cell_reduce.h"
 #include "cells/id_index.h"
 #include "cells/ring_topology.h"
 #include "styles/pair_epicell_contact.h"

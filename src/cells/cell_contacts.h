@@ -5,7 +5,6 @@
 #ifndef EPICELL_CELL_CONTACTS_H
 #define EPICELL_CELL_CONTACTS_H
 
-#include "cells/cell_reduce.h"
 #include "cells/cell_sums.h"
 #include "cells/contact_tally.h"
 
