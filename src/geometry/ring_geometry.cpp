@@ -1,5 +1,6 @@
 #include "geometry/ring_geometry.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 
@@ -191,12 +192,23 @@ namespace Ring {
       const Vec2 to_next = ring[(i + 1) % n] - ring[i];
       if (cross(to_prev, to_next) == 0.0 && dot(to_prev, to_next) > 0.0) return false;
     }
+    // each edge's bounding box once: most pairs of edges are far apart, and the box
+    // test segments_touch starts with rejects them (the same comparisons)
+    struct Box {
+      double x0, x1, y0, y1;
+    };
+    std::vector<Box> box(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 a = ring[i];
-      const Vec2 b = ring[(i + 1) % n];
+      const Vec2 a = ring[i], b = ring[(i + 1) % n];
+      box[i] = {std::fmin(a.x, b.x), std::fmax(a.x, b.x), std::fmin(a.y, b.y), std::fmax(a.y, b.y)};
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Box bi = box[i];
       for (std::size_t j = i + 2; j < n; ++j) {
         if (i == 0 && j == n - 1) continue;    // shares vertex 0 with edge 0
-        if (segments_touch(a, b, ring[j], ring[(j + 1) % n])) return false;
+        const Box &bj = box[j];
+        if (bi.x1 < bj.x0 || bj.x1 < bi.x0 || bi.y1 < bj.y0 || bj.y1 < bi.y0) continue;
+        if (segments_touch(ring[i], ring[(i + 1) % n], ring[j], ring[(j + 1) % n])) return false;
       }
     }
     return true;
@@ -219,6 +231,66 @@ namespace Ring {
     return winding != 0;
   }
 
+  PointIndex::PointIndex(const std::vector<Vec2> &pts) : pts_(pts), order_(pts.size())
+  {
+    for (std::size_t k = 0; k < pts.size(); ++k) order_[k] = static_cast<int>(k);
+    std::sort(order_.begin(), order_.end(), [&pts](int a, int b) {
+      return pts[a].x < pts[b].x || (pts[a].x == pts[b].x && a < b);
+    });
+    xs_.resize(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k) xs_[k] = pts[order_[k]].x;
+  }
+
+  int PointIndex::nearest(Vec2 q) const
+  {
+    // Outward from q.x in both directions, each stopping where dx^2 alone exceeds the
+    // best squared distance: dx = p.x - q.x is monotone along the sorted x (rounding is
+    // monotone), and the squared distance, as computed, is never below dx^2.
+    const int n = static_cast<int>(order_.size());
+    if (n == 0) return -1;
+    int best = -1;
+    double best_d2 = 0.0;
+    const auto consider = [&](int k) {
+      const int i = order_[k];
+      const double d2 = norm2(pts_[i] - q);
+      if (best < 0 || d2 < best_d2 || (d2 == best_d2 && i < best)) {
+        best = i;
+        best_d2 = d2;
+      }
+    };
+    const int start = static_cast<int>(std::lower_bound(xs_.begin(), xs_.end(), q.x) - xs_.begin());
+    int right = start, left = start - 1;
+    while (right < n || left >= 0) {
+      if (right < n) {
+        const double dx = xs_[right] - q.x;
+        if (best >= 0 && dx * dx > best_d2)
+          right = n;
+        else
+          consider(right++);
+      }
+      if (left >= 0) {
+        const double dx = xs_[left] - q.x;
+        if (best >= 0 && dx * dx > best_d2)
+          left = -1;
+        else
+          consider(left--);
+      }
+    }
+    // a NaN distance never wins the plain loop (it keeps the first point)
+    return best >= 0 && best_d2 == best_d2 ? best : 0;
+  }
+
+  void PointIndex::near(Vec2 q, double r, std::vector<int> &out) const
+  {
+    out.clear();
+    auto k = std::upper_bound(xs_.begin(), xs_.end(), q.x - r) - xs_.begin();
+    for (; k < static_cast<std::ptrdiff_t>(xs_.size()) && xs_[k] < q.x + r; ++k) {
+      const int i = order_[k];
+      if (std::fabs(pts_[i].y - q.y) < r) out.push_back(i);
+    }
+    std::sort(out.begin(), out.end());
+  }
+
   namespace {
 
     // Where a foreign bead rests against a ring in contact: outside each edge
@@ -238,6 +310,31 @@ namespace Ring {
       return q;
     }
 
+    // Moves x straight away from each of the valleys[idx[k]] (in that order) it is closer
+    // to than `contact`, to that distance, up to three passes (a bead between two valleys:
+    // both). Returns false, x partly moved, if x gets `reach` or farther from x0.
+    bool push_from_valleys(Vec2 &x, const std::vector<Vec2> &valleys, const std::vector<int> &idx,
+                           double contact, Vec2 x0, double reach)
+    {
+      const double contact2 = contact * contact;
+      for (int pass = 0; pass < 3; ++pass) {
+        bool moved = false;
+        for (const int k : idx) {
+          const Vec2 q = valleys[k];
+          const double d2 = norm2(x - q);    // most valleys are far: no square root
+          if (d2 >= contact2 || !(d2 > 0.0)) continue;
+          const double dist = std::sqrt(d2);
+          if (dist < contact) {
+            x = q + (contact / dist) * (x - q);
+            moved = true;
+            if (!(norm2(x - x0) < reach * reach)) return false;
+          }
+        }
+        if (!moved) break;
+      }
+      return true;
+    }
+
     // A daughter resampled from its outline (inherited arc closed by the new
     // membrane), each bead then moved straight away from any of the mother's
     // `valleys` (valley_points) it is closer to than `contact`, to that distance: a neighbour's
@@ -252,20 +349,19 @@ namespace Ring {
       std::vector<Vec2> pts = resample(outline, n);
       if (!(contact > 0.0)) return pts;
       const Vec2 normal{-side * d.y, side * d.x};    // from the cut line into this daughter
-      const double contact2 = contact * contact;
+      // Only the valleys within 2 contact of a bead can reach it while it stays within
+      // contact/2 of where it started (a margin of contact/2 for rounding); a bead pushed
+      // farther starts over against every valley. Either way the moves are those of the
+      // loop over every valley in order.
+      const PointIndex index(valleys);
+      std::vector<int> all(valleys.size()), near;
+      for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
       for (Vec2 &x : pts) {
-        for (int pass = 0; pass < 3; ++pass) {    // a bead between two valleys: both
-          bool moved = false;
-          for (const Vec2 q : valleys) {
-            const double d2 = norm2(x - q);    // most valleys are far: no square root
-            if (d2 >= contact2 || !(d2 > 0.0)) continue;
-            const double dist = std::sqrt(d2);
-            if (dist < contact) {
-              x = q + (contact / dist) * (x - q);
-              moved = true;
-            }
-          }
-          if (!moved) break;
+        const Vec2 x0 = x;
+        index.near(x0, 2.0 * contact, near);
+        if (!push_from_valleys(x, valleys, near, contact, x0, 0.5 * contact)) {
+          x = x0;
+          push_from_valleys(x, valleys, all, contact, x0, std::numeric_limits<double>::infinity());
         }
         // never toward the sister: the new membranes stay `gap` apart
         const double level = side * cross(d, x - through);

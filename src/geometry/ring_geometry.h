@@ -180,12 +180,33 @@ namespace Ring {
 
   // True if no two non-adjacent edges touch or cross and no two adjacent edges
   // fold back onto each other (a zero-angle spike). Fewer than 3 points is not a
-  // polygon and returns false. O(n^2).
+  // polygon and returns false. O(n^2), with a bounding-box test per pair of edges.
   bool is_simple(const std::vector<Vec2> &ring);
 
   // Non-zero winding number test, so it works for either orientation. Points
   // exactly on the outline may be classified either way.
   bool point_in_polygon(Vec2 p, const std::vector<Vec2> &ring);
+
+  // --- Proximity ---------------------------------------------------------------
+
+  // A small point set sorted by x, for the per-bead queries of a division (a plain loop
+  // over all points per query is n^2 work per cell). Each query gives exactly what the
+  // plain loop over the points in their given order gives. Holds a reference to `pts`.
+  class PointIndex {
+   public:
+    explicit PointIndex(const std::vector<Vec2> &pts);
+    // The index of the point nearest q (by the squared distance), the first in the
+    // given order among equals; -1 for an empty set.
+    int nearest(Vec2 q) const;
+    // The indices, in increasing order, of every point with |p.x - q.x| < r and
+    // |p.y - q.y| < r: all points within distance r of q, and some more.
+    void near(Vec2 q, double r, std::vector<int> &out) const;
+
+   private:
+    const std::vector<Vec2> &pts_;
+    std::vector<int> order_;    // point indices sorted by x
+    std::vector<double> xs_;    // their x, in that order
+  };
 
   // --- Construction -----------------------------------------------------------
 

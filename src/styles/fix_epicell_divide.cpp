@@ -154,29 +154,17 @@ void keep_mother(const Mother &mother, const DivisionJob &job, std::vector<Daugh
   }
 }
 
-const MotherBead *nearest_bead(const Mother &mother, Vec2 p)
-{
-  const MotherBead *near = mother.front();
-  double best = 1e300;
-  for (const MotherBead *m : mother) {
-    const double d2 = EpiCell::Ring::norm2(Vec2{m->x[0], m->x[1]} - p);
-    if (d2 < best) {
-      best = d2;
-      near = m;
-    }
-  }
-  return near;
-}
-
 // A daughter's beads: on the cut's outline, with the velocity of the mother's nearest
-// bead, the pressure the growth law gives a newborn, and a new lineage.
+// bead (`beads` indexes the mother's positions in ring order), the pressure the growth
+// law gives a newborn, and a new lineage.
 void add_daughter(const std::vector<Vec2> &outline, tagint first, tagint cell, const Mother &mother,
-                  const DivisionJob &job, std::vector<DaughterBead> &out)
+                  const EpiCell::Ring::PointIndex &beads, const DivisionJob &job,
+                  std::vector<DaughterBead> &out)
 {
   const int nb = static_cast<int>(outline.size());
   const MotherBead *m0 = mother.front();
   for (int k = 0; k < nb; k++) {
-    const MotherBead *near = nearest_bead(mother, outline[k]);
+    const MotherBead *near = mother[beads.nearest(outline[k])];
     DaughterBead b;
     b.tag = first + k;
     b.cell = cell;
@@ -235,8 +223,9 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
     // daughter A keeps the mother's tags and ID; B's come from the step's numbering
     const auto index =
         std::lower_bound(job->order->begin(), job->order->end(), entry.first) - job->order->begin();
-    add_daughter(cut.a, mother.front()->tag, entry.first, mother, *job, out);
-    add_daughter(cut.b, (*job->first_tag)[index], job->cell_base + index, mother, *job, out);
+    const EpiCell::Ring::PointIndex beads(ring);
+    add_daughter(cut.a, mother.front()->tag, entry.first, mother, beads, *job, out);
+    add_daughter(cut.b, (*job->first_tag)[index], job->cell_base + index, mother, beads, *job, out);
   }
   return address_to_owners(out, *job, flag, procs, outbuf);
 }
@@ -590,27 +579,31 @@ void FixEpiCellDivide::kill(const std::vector<tagint> &cells)
 void FixEpiCellDivide::remove_cells(const std::vector<tagint> &cells)
 {
   const EpiCell::IdIndex set = id_set(cells);
-  std::vector<char> take(atom->nlocal);
-  for (int i = 0; i < atom->nlocal; i++) take[i] = set.find(atom->molecule[i]) >= 0;
-  delete_local_if(std::move(take));
+  std::vector<int> del;
+  for (int i = 0; !cells.empty() && i < atom->nlocal; i++)
+    if (set.find(atom->molecule[i]) >= 0) del.push_back(i);
+  delete_local(del);
   recount();
 }
 
-// Deletes the owned atoms i with take[i], each after save(i) if given (LAMMPS's idiom:
-// the last owned atom is copied over the deleted one, and its flag with it).
-void FixEpiCellDivide::delete_local_if(std::vector<char> take, const std::function<void(int)> &save)
+// Deletes the owned atoms del[] (in increasing order), each after save(i) if given, with
+// LAMMPS's idiom applied in increasing order of i: the last owned atom is copied over the
+// deleted one (and, if it is to go as well, deleted from there in turn). Only the deleted
+// atoms are visited; the atoms end in the order a scan of every atom would leave them.
+void FixEpiCellDivide::delete_local(const std::vector<int> &del,
+                                    const std::function<void(int)> &save)
 {
-  int i = 0;
-  while (i < atom->nlocal) {
-    if (!take[i]) {
-      i++;
-      continue;
-    }
+  std::size_t lo = 0, hi = del.size();    // del[lo, hi): still to go
+  while (lo < hi) {
+    const int i = del[lo];
     if (save) save(i);
     const int last = atom->nlocal - 1;
     atom->avec->copy(last, i, 1);
-    take[i] = take[last];
     atom->nlocal--;
+    if (del[hi - 1] == last)
+      hi--;    // the atom now at i (or i itself, if it was the last) is one to go
+    else
+      lo++;
   }
 }
 
@@ -618,21 +611,11 @@ void FixEpiCellDivide::delete_local_if(std::vector<char> take, const std::functi
 // `order` the dividing cells sorted, `first_tag` the first tag of each one's daughter B
 // (after every tag in use), `cell_base` the molecule ID of the first daughter B.
 // Returns the number of divisions. Collective.
-int FixEpiCellDivide::number_divisions(const std::vector<int> &beads, std::vector<tagint> &order,
-                                       std::vector<tagint> &first_tag, tagint &cell_base)
+int FixEpiCellDivide::number_divisions(const std::vector<tagint> &mine, const tagint maxes[2],
+                                       std::vector<tagint> &order, std::vector<tagint> &first_tag,
+                                       tagint &cell_base)
 {
-  // each dividing cell once (from the rank of its anchor bead), as (cell, bead count)
-  std::vector<tagint> mine;
-  tagint maxtag = 0, maxmol = 0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    maxtag = std::max(maxtag, atom->tag[i]);
-    maxmol = std::max(maxmol, atom->molecule[i]);
-    if (beads[i] >= 0 && ring->is_anchor(i)) {
-      mine.push_back(atom->molecule[i]);
-      mine.push_back(beads[i]);
-    }
-  }
-  tagint maxes[2] = {maxtag, maxmol}, maxes_all[2];
+  tagint maxes_all[2];
   MPI_Allreduce(maxes, maxes_all, 2, MPI_LMP_TAGINT, MPI_MAX, world);
   int nmine = static_cast<int>(mine.size()), nall;
   MPI_Allreduce(&nmine, &nall, 1, MPI_INT, MPI_SUM, world);
@@ -665,9 +648,9 @@ int FixEpiCellDivide::number_divisions(const std::vector<int> &beads, std::vecto
 void FixEpiCellDivide::take_out_mothers(const std::vector<int> &beads, std::vector<MotherBead> &out,
                                         std::vector<int> &procs)
 {
-  std::vector<char> take(atom->nlocal);
-  for (int i = 0; i < atom->nlocal; i++) take[i] = beads[i] >= 0;
-  delete_local_if(std::move(take), [&](int i) {
+  out.reserve(beads.size());
+  procs.reserve(beads.size());
+  delete_local(beads, [&](int i) {
     MotherBead b;
     b.tag = atom->tag[i];
     b.cell = atom->molecule[i];
@@ -720,30 +703,40 @@ void FixEpiCellDivide::insert_bead(DaughterBead &b)
 // `beads`: the cells to divide, with their bead counts (every rank holding a bead of one).
 void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
 {
-  // per owned atom, its cell's bead count if the cell divides (-1: it does not), looked
-  // up once per run of beads of one cell (they lie together in memory). Not through the
-  // ring table: a removal on this step deleted atoms and took the ghosts out of the atom
-  // map, so the table cannot be rebuilt here.
-  std::vector<int> bead_count(atom->nlocal);
+  // the beads of dividing cells, looked up once per run of beads of one cell (they lie
+  // together in memory); each dividing cell once, from the rank of its anchor bead, as
+  // (cell, bead count); and the largest IDs in use. Not through the ring table: a removal
+  // on this step deleted atoms and took the ghosts out of the atom map, so the table
+  // cannot be rebuilt here.
+  std::vector<int> taken;
+  std::vector<tagint> mine;
+  tagint maxes[2] = {0, 0};
   tagint last = -1;
   int count = -1;
   for (int i = 0; i < atom->nlocal; i++) {
+    maxes[0] = std::max(maxes[0], atom->tag[i]);
+    maxes[1] = std::max(maxes[1], atom->molecule[i]);
     if (atom->molecule[i] != last) {
       last = atom->molecule[i];
       const auto it = beads.find(last);
       count = it == beads.end() ? -1 : it->second;
     }
-    bead_count[i] = count;
+    if (count < 0) continue;
+    taken.push_back(i);
+    if (ring->is_anchor(i)) {
+      mine.push_back(atom->molecule[i]);
+      mine.push_back(count);
+    }
   }
 
   std::vector<tagint> order, first_tag;
   tagint cell_base = 0;
-  const int ntotal = number_divisions(bead_count, order, first_tag, cell_base);
+  const int ntotal = number_divisions(mine, maxes, order, first_tag, cell_base);
   if (ntotal == 0) return;
 
   std::vector<MotherBead> mothers;
   std::vector<int> procs;
-  take_out_mothers(bead_count, mothers, procs);
+  take_out_mothers(taken, mothers, procs);
   DivisionJob job{settings, &order, &first_tag, cell_base, update->ntimestep,
                   pressure, domain, comm,       memory,    0};
   char *received = nullptr;

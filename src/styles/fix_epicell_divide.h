@@ -94,13 +94,15 @@ class FixEpiCellDivide : public FixEpiCellState {
   void kill(const std::vector<tagint> &cells);
   void remove_cells(const std::vector<tagint> &cells);
   void divide(const std::unordered_map<tagint, int> &beads);
-  // `beads[i]`: for owned atom i, the bead count of its cell if the cell divides, else -1
-  int number_divisions(const std::vector<int> &beads, std::vector<tagint> &order,
-                       std::vector<tagint> &first_tag, tagint &cell_base);
+  // `mine`: (cell, bead count) of each dividing cell whose anchor bead is owned here;
+  // `maxes`: this rank's largest atom and molecule IDs
+  int number_divisions(const std::vector<tagint> &mine, const tagint maxes[2],
+                       std::vector<tagint> &order, std::vector<tagint> &first_tag,
+                       tagint &cell_base);
   void take_out_mothers(const std::vector<int> &beads, std::vector<MotherBead> &out,
                         std::vector<int> &procs);
   void insert_bead(DaughterBead &b);
-  void delete_local_if(std::vector<char> take, const std::function<void(int)> &save = nullptr);
+  void delete_local(const std::vector<int> &del, const std::function<void(int)> &save = nullptr);
   void recount();
   bool any_pressure_death() const;
 };

@@ -360,6 +360,62 @@ TEST(Topology, ManyCollinearBeadsAreStillSimple) {
   }
 }
 
+// The plain loop PointIndex::nearest replaces: the first point with the smallest
+// squared distance (the division's choice of a daughter bead's velocity donor).
+int nearest_by_loop(const std::vector<Vec2> &pts, Vec2 q) {
+  int best = 0;
+  double best_d2 = 1e300;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const double d2 = norm2(pts[k] - q);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+TEST(Proximity, NearestIsTheFirstOfTheClosestPoints) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    // a deformed ring far from the origin, with repeated points and repeated x values
+    std::vector<Vec2> pts = translated(deformed_ring(20 + trial % 90, 4.0, 0.3, trial), {800.0, -350.0});
+    pts.push_back(pts[3]);
+    pts.insert(pts.begin(), pts[7]);
+    pts.push_back({pts[5].x, pts[5].y + 0.5});
+    const PointIndex index(pts);
+    for (int q = 0; q < 50; ++q) {
+      Vec2 p{800.0 + 6.0 * u(rng), -350.0 + 6.0 * u(rng)};
+      if (q < 10) p = pts[(q * 7) % pts.size()];    // exact ties at distance 0
+      if (q == 10) p = {pts[5].x, pts[5].y + 0.25};    // equidistant from two points
+      ASSERT_EQ(index.nearest(p), nearest_by_loop(pts, p)) << trial << " " << q;
+    }
+  }
+  const std::vector<Vec2> none;
+  EXPECT_EQ(PointIndex(none).nearest({0.0, 0.0}), -1);
+}
+
+TEST(Proximity, NearHoldsEveryPointWithinTheRadiusInOrder) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-6.0, 6.0);
+  const std::vector<Vec2> pts = deformed_ring(150, 5.0, 0.4, 3);
+  const PointIndex index(pts);
+  std::vector<int> got;
+  for (int q = 0; q < 500; ++q) {
+    const Vec2 p{u(rng), u(rng)};
+    const double r = 0.1 + 0.02 * (q % 100);
+    index.near(p, r, got);
+    EXPECT_TRUE(std::is_sorted(got.begin(), got.end()));
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const bool in_box = std::fabs(pts[k].x - p.x) < r && std::fabs(pts[k].y - p.y) < r;
+      const bool listed = std::binary_search(got.begin(), got.end(), static_cast<int>(k));
+      EXPECT_EQ(listed, in_box) << q << " " << k;
+      if (norm(pts[k] - p) < r) EXPECT_TRUE(listed);
+    }
+  }
+}
+
 TEST(Topology, PointInPolygon) {
   auto p = l_shape();
   EXPECT_TRUE(point_in_polygon({0.5, 0.5}, p));
