@@ -50,7 +50,9 @@ the wall time of every step):
 A special step's cost, in ordinary steps, is its wall time over the median step of its
 window (and, for B, the window's loop time against O's, the difference method). Memory:
 LAMMPS's "Per MPI rank memory allocation" (its own estimate, max over ranks) and the peak
-RSS of each process (GNU time), both per bead.
+RSS of the process, both per bead: the peak RSS per bead is the larger of the peak up to
+the end of window A (`info memory`) over A's beads and the peak at the end (GNU time) over
+the beads after E (E adds ~10% of the beads).
 
 Parallel (item 2): strong scaling (the same 10^3 and 10^4 cells on 1, 2, 4, 8 ranks) and
 weak scaling (1024 and 9216 cells per rank) of a run with the scenes' division checks every
@@ -144,6 +146,13 @@ def wait_for_idle(minutes):
         print(f"scale: {len(busy)} other lmp process(es) running; waiting "
               f"({(time.time() - start) / 60:.0f} of {minutes} min)", flush=True)
         time.sleep(60)
+
+
+def end_beads(row):
+    """The beads at the end of a size run (after window E), when its peak RSS was taken;
+    rows of older runs of the script have only the beads of window A."""
+    v = row.get("end_beads")
+    return int(float(v)) if v not in (None, "") else int(float(row["beads"]))
 
 
 def parse_runs(text):
@@ -375,6 +384,7 @@ run {w}
 neigh_modify every 1 delay 0 check yes
 thermo {steps}
 run {steps}
+info memory out log
 unfix div
 {divide_fix(params, c_e, adiv_heavy)}
 thermo 1
@@ -383,6 +393,11 @@ run {w}
     text, wall, peaks = lammps(lmp, script, 1, where, "size")
     runs = parse_runs(text)
     _, o, b, d, c, t, f, a, e = runs
+    # the peak RSS so far after window A (LAMMPS's `info memory`), and at the end (GNU
+    # time), each over the beads then: window E adds ~10% of beads, so the peak at the end
+    # is over more beads than A holds
+    hwm_a = float(re.search(r"Maximum resident set size: ([0-9.]+) Mbyte", text)[1])
+    rss_per_bead = max(hwm_a / a["atoms"], max(peaks) / e["atoms"]) * 1048576
 
     def special(r, steps_at):
         """Mean wall time of the given steps over the median of the others in the window."""
@@ -416,7 +431,7 @@ run {w}
            "neigh_build_cost": (a["Neigh"] / a["builds"]) / unit if a["builds"] else float("nan"),
            "mem_lammps_MB": a["mem_max"], "rss_MB": max(peaks),
            "mem_lammps_B_per_bead": a["mem_max"] * 1048576 / a["atoms"],
-           "rss_B_per_bead": max(peaks) * 1048576 / a["atoms"],
+           "rss_B_per_bead": rss_per_bead, "rss_A_MB": hwm_a, "end_beads": e["atoms"],
            "division_step_cost": special(b, [c_b]),
            # the difference method: window B's loop time against the ordinary window O's
            "division_step_cost_diff": (b["loop"] - o["loop"]) / (o["loop"] / w) + 1.0,
@@ -730,7 +745,7 @@ def chart(rows, comm_rows, png, mu, note):
     a.plot(cells_, [r["mem_lammps_B_per_bead"] for r in sizes], "o-", label="LAMMPS estimate (per rank)")
     a.plot(cells_, [r["rss_B_per_bead"] for r in sizes], "s-", label="peak RSS of the process")
     if len(sizes) > 1:
-        m = [(sizes[i]["rss_MB"] - sizes[0]["rss_MB"]) * 1.048576e6 / (sizes[i]["beads"] - sizes[0]["beads"])
+        m = [(sizes[i]["rss_MB"] - sizes[0]["rss_MB"]) * 1048576 / (end_beads(sizes[i]) - end_beads(sizes[0]))
              for i in range(1, len(sizes))]
         a.plot(cells_[1:], m, "^--", label="peak RSS, marginal (over 10^3)")
     a.axhline(GOALS["bytes_per_bead"], color="r", ls=":", label="goal: 1 kB per bead")
@@ -1140,9 +1155,9 @@ def report(rows, comm_rows, args, note, wall, adiv):
                   f"{'met' if abs(dev) <= GOALS['linear'] else 'NOT met'} (goal within 10%)")
     if len(sizes) > 1:
         a, z = sizes[0], sizes[-1]
-        marg = (z["rss_MB"] - a["rss_MB"]) * 1048576 / (z["beads"] - a["beads"])
+        marg = (z["rss_MB"] - a["rss_MB"]) * 1048576 / (end_beads(z) - end_beads(a))
         print(f"memory, marginal: peak RSS {(z['rss_MB'] - a['rss_MB']):.0f} MB more for "
-              f"{z['beads'] - a['beads']:,} more beads = {marg:.0f} B/bead")
+              f"{end_beads(z) - end_beads(a):,} more beads at the end = {marg:.0f} B/bead")
     for r in sizes:
         mem = max(r["mem_lammps_B_per_bead"], r["rss_B_per_bead"])
         print(f"{r['cells']:>7,} cells: memory {r['rss_B_per_bead']:.0f} B/bead RSS, {r['mem_lammps_B_per_bead']:.0f} "
