@@ -83,3 +83,20 @@ foreach(_file IN LISTS _python_tests)
   set_tests_properties(python.${_name} PROPERTIES ENVIRONMENT "${_pytest_env}" TIMEOUT 1200
     LABELS python)
 endforeach()
+
+# LAMMPS built without MPI (its serial STUBS, LAMMPS_MPI=OFF) is a supported host: the
+# styles must compile against STUBS/mpi.h too, whose calls take no const buffers. The
+# test compiles them that way (unoptimised, not linked) when this build uses MPI.
+if(LAMMPS_MPI)
+  add_library(epicell_stubs_check OBJECT EXCLUDE_FROM_ALL
+    "${PROJECT_SOURCE_DIR}/src/plugin/epicell2d_plugin.cpp" ${EPICELL_STYLE_SOURCES})
+  target_include_directories(epicell_stubs_check PRIVATE "${PROJECT_SOURCE_DIR}/src"
+    "${LAMMPS_SOURCE_DIR}" "${LAMMPS_SOURCE_DIR}/STUBS")
+  target_compile_definitions(epicell_stubs_check PRIVATE LAMMPS_${LAMMPS_SIZES_UPPER}
+    EPICELL_LAMMPS_VERSION=${EPICELL_LAMMPS_VERSION}
+    EPICELL_HAVE_COMM_OVERLOADS=${EPICELL_HAVE_COMM_OVERLOADS}
+    EPICELL_HAVE_NEIGH_ADD_REQUEST=${EPICELL_HAVE_NEIGH_ADD_REQUEST})
+  target_compile_options(epicell_stubs_check PRIVATE -O0 ${EPICELL_WARNINGS})
+  add_test(NAME build.stubs_compile
+    COMMAND ${CMAKE_COMMAND} --build "${PROJECT_BINARY_DIR}" --target epicell_stubs_check)
+endif()

@@ -611,10 +611,11 @@ void FixEpiCellDivide::delete_local(const std::vector<int> &del,
 // `order` the dividing cells sorted, `first_tag` the first tag of each one's daughter B
 // (after every tag in use), `cell_base` the molecule ID of the first daughter B.
 // Returns the number of divisions. Collective.
-int FixEpiCellDivide::number_divisions(const std::vector<tagint> &mine, const tagint maxes[2],
+int FixEpiCellDivide::number_divisions(std::vector<tagint> &mine, tagint maxes[2],
                                        std::vector<tagint> &order, std::vector<tagint> &first_tag,
                                        tagint &cell_base)
 {
+  // (LAMMPS's serial STUBS take no const buffers)
   tagint maxes_all[2];
   MPI_Allreduce(maxes, maxes_all, 2, MPI_LMP_TAGINT, MPI_MAX, world);
   int nmine = static_cast<int>(mine.size()), nall;

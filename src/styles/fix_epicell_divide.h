@@ -96,9 +96,8 @@ class FixEpiCellDivide : public FixEpiCellState {
   void divide(const std::unordered_map<tagint, int> &beads);
   // `mine`: (cell, bead count) of each dividing cell whose anchor bead is owned here;
   // `maxes`: this rank's largest atom and molecule IDs
-  int number_divisions(const std::vector<tagint> &mine, const tagint maxes[2],
-                       std::vector<tagint> &order, std::vector<tagint> &first_tag,
-                       tagint &cell_base);
+  int number_divisions(std::vector<tagint> &mine, tagint maxes[2], std::vector<tagint> &order,
+                       std::vector<tagint> &first_tag, tagint &cell_base);
   void take_out_mothers(const std::vector<int> &beads, std::vector<MotherBead> &out,
                         std::vector<int> &procs);
   void insert_bead(DaughterBead &b);
