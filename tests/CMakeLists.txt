@@ -97,6 +97,12 @@ if(LAMMPS_MPI)
     EPICELL_HAVE_COMM_OVERLOADS=${EPICELL_HAVE_COMM_OVERLOADS}
     EPICELL_HAVE_NEIGH_ADD_REQUEST=${EPICELL_HAVE_NEIGH_ADD_REQUEST})
   target_compile_options(epicell_stubs_check PRIVATE -O0 ${EPICELL_WARNINGS})
+  if(EPICELL_OMP)    # the /omp styles too (the /kk ones need Kokkos, built with MPI here)
+    target_sources(epicell_stubs_check PRIVATE ${EPICELL_OMP_SOURCES})
+    target_include_directories(epicell_stubs_check PRIVATE "${LAMMPS_SOURCE_DIR}/OPENMP")
+    target_compile_definitions(epicell_stubs_check PRIVATE EPICELL_HAVE_OMP=1 LMP_OPENMP)
+    target_link_libraries(epicell_stubs_check PRIVATE OpenMP::OpenMP_CXX)
+  endif()
   add_test(NAME build.stubs_compile
     COMMAND ${CMAKE_COMMAND} --build "${PROJECT_BINARY_DIR}" --target epicell_stubs_check)
 endif()
