@@ -234,6 +234,9 @@ namespace Ring {
   PointIndex::PointIndex(const std::vector<Vec2> &pts) : pts_(pts), order_(pts.size())
   {
     for (std::size_t k = 0; k < pts.size(); ++k) order_[k] = static_cast<int>(k);
+    // a NaN x has no place in a sorted order: such a set is searched point by point
+    for (const Vec2 &p : pts) sorted_ = sorted_ && !std::isnan(p.x);
+    if (!sorted_) return;
     std::sort(order_.begin(), order_.end(), [&pts](int a, int b) {
       return pts[a].x < pts[b].x || (pts[a].x == pts[b].x && a < b);
     });
@@ -248,41 +251,52 @@ namespace Ring {
     // monotone), and the squared distance, as computed, is never below dx^2.
     const int n = static_cast<int>(order_.size());
     if (n == 0) return -1;
+    // the plain loop's rule: the first point with a squared distance below 1e300 and
+    // below every one before it, else the first point
     int best = -1;
-    double best_d2 = 0.0;
+    double best_d2 = 1e300;
     const auto consider = [&](int k) {
       const int i = order_[k];
       const double d2 = norm2(pts_[i] - q);
-      if (best < 0 || d2 < best_d2 || (d2 == best_d2 && i < best)) {
+      if (d2 < best_d2 || (d2 == best_d2 && best >= 0 && i < best)) {
         best = i;
         best_d2 = d2;
       }
     };
+    if (!sorted_) {
+      for (int k = 0; k < n; ++k) consider(k);
+      return best >= 0 ? best : 0;
+    }
     const int start = static_cast<int>(std::lower_bound(xs_.begin(), xs_.end(), q.x) - xs_.begin());
     int right = start, left = start - 1;
     while (right < n || left >= 0) {
       if (right < n) {
         const double dx = xs_[right] - q.x;
-        if (best >= 0 && dx * dx > best_d2)
+        if (dx * dx > best_d2)
           right = n;
         else
           consider(right++);
       }
       if (left >= 0) {
         const double dx = xs_[left] - q.x;
-        if (best >= 0 && dx * dx > best_d2)
+        if (dx * dx > best_d2)
           left = -1;
         else
           consider(left--);
       }
     }
-    // a NaN distance never wins the plain loop (it keeps the first point)
-    return best >= 0 && best_d2 == best_d2 ? best : 0;
+    return best >= 0 ? best : 0;
   }
 
   void PointIndex::near(Vec2 q, double r, std::vector<int> &out) const
   {
     out.clear();
+    if (!sorted_) {
+      for (std::size_t i = 0; i < pts_.size(); ++i)
+        if (std::fabs(pts_[i].x - q.x) < r && std::fabs(pts_[i].y - q.y) < r)
+          out.push_back(static_cast<int>(i));
+      return;
+    }
     auto k = std::upper_bound(xs_.begin(), xs_.end(), q.x - r) - xs_.begin();
     for (; k < static_cast<std::ptrdiff_t>(xs_.size()) && xs_[k] < q.x + r; ++k) {
       const int i = order_[k];

@@ -191,7 +191,8 @@ namespace Ring {
 
   // A small point set sorted by x, for the per-bead queries of a division (a plain loop
   // over all points per query is n^2 work per cell). Each query gives exactly what the
-  // plain loop over the points in their given order gives. Holds a reference to `pts`.
+  // plain loop over the points in their given order gives (also for NaN coordinates).
+  // Holds a reference to `pts`.
   class PointIndex {
    public:
     explicit PointIndex(const std::vector<Vec2> &pts);
@@ -206,6 +207,7 @@ namespace Ring {
     const std::vector<Vec2> &pts_;
     std::vector<int> order_;    // point indices sorted by x
     std::vector<double> xs_;    // their x, in that order
+    bool sorted_ = true;        // false: a NaN x, every query loops over the points
   };
 
   // --- Construction -----------------------------------------------------------

@@ -394,6 +394,15 @@ TEST(Proximity, NearestIsTheFirstOfTheClosestPoints) {
   }
   const std::vector<Vec2> none;
   EXPECT_EQ(PointIndex(none).nearest({0.0, 0.0}), -1);
+  // NaN coordinates (a blown-up ring) give the plain loop's answer too, and never UB
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Vec2> odd{{nan, 0.0}, {1.0, 1.0}, {0.0, nan}, {0.2, 0.1}, {1.0, 1.0}};
+  const PointIndex odd_index(odd);
+  for (const Vec2 p : {Vec2{0.0, 0.0}, Vec2{1.0, 1.0}, Vec2{nan, 0.5}, Vec2{0.9, 0.9}})
+    EXPECT_EQ(odd_index.nearest(p), nearest_by_loop(odd, p));
+  std::vector<int> got;
+  odd_index.near({0.1, 0.1}, 0.5, got);
+  EXPECT_EQ(got, std::vector<int>{3});
 }
 
 TEST(Proximity, NearHoldsEveryPointWithinTheRadiusInOrder) {
