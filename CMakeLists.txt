@@ -105,12 +105,16 @@ message(STATUS "LAMMPS version ${_day} ${_mon} ${_year}${_update} (${EPICELL_LAM
   "sizes ${LAMMPS_SIZES}; API: comm overloads ${EPICELL_HAVE_COMM_OVERLOADS}, "
   "neighbor add_request ${EPICELL_HAVE_NEIGH_ADD_REQUEST}")
 
-add_library(lammps_headers INTERFACE)
-target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}")
-target_compile_definitions(lammps_headers INTERFACE LAMMPS_${LAMMPS_SIZES_UPPER}
+# lammps_api: the host's headers, sizes and API flags; lammps_headers adds its MPI (or
+# LAMMPS's serial STUBS)
+add_library(lammps_api INTERFACE)
+target_include_directories(lammps_api INTERFACE "${LAMMPS_SOURCE_DIR}")
+target_compile_definitions(lammps_api INTERFACE LAMMPS_${LAMMPS_SIZES_UPPER}
   EPICELL_LAMMPS_VERSION=${EPICELL_LAMMPS_VERSION}
   EPICELL_HAVE_COMM_OVERLOADS=${EPICELL_HAVE_COMM_OVERLOADS}
   EPICELL_HAVE_NEIGH_ADD_REQUEST=${EPICELL_HAVE_NEIGH_ADD_REQUEST})
+add_library(lammps_headers INTERFACE)
+target_link_libraries(lammps_headers INTERFACE lammps_api)
 if(LAMMPS_MPI)
   set(MPI_CXX_SKIP_MPICXX TRUE)
   find_package(MPI REQUIRED COMPONENTS CXX)

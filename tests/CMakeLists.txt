@@ -91,11 +91,8 @@ if(LAMMPS_MPI)
   add_library(epicell_stubs_check OBJECT EXCLUDE_FROM_ALL
     "${PROJECT_SOURCE_DIR}/src/plugin/epicell2d_plugin.cpp" ${EPICELL_STYLE_SOURCES})
   target_include_directories(epicell_stubs_check PRIVATE "${PROJECT_SOURCE_DIR}/src"
-    "${LAMMPS_SOURCE_DIR}" "${LAMMPS_SOURCE_DIR}/STUBS")
-  target_compile_definitions(epicell_stubs_check PRIVATE LAMMPS_${LAMMPS_SIZES_UPPER}
-    EPICELL_LAMMPS_VERSION=${EPICELL_LAMMPS_VERSION}
-    EPICELL_HAVE_COMM_OVERLOADS=${EPICELL_HAVE_COMM_OVERLOADS}
-    EPICELL_HAVE_NEIGH_ADD_REQUEST=${EPICELL_HAVE_NEIGH_ADD_REQUEST})
+    "${LAMMPS_SOURCE_DIR}/STUBS")
+  target_link_libraries(epicell_stubs_check PRIVATE lammps_api)
   target_compile_options(epicell_stubs_check PRIVATE -O0 ${EPICELL_WARNINGS})
   if(EPICELL_OMP)    # the /omp styles too (the /kk ones need Kokkos, built with MPI here)
     target_sources(epicell_stubs_check PRIVATE ${EPICELL_OMP_SOURCES})

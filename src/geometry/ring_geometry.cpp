@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <numeric>
 
 namespace EpiCell {
 namespace Ring {
@@ -233,7 +234,7 @@ namespace Ring {
 
   PointIndex::PointIndex(const std::vector<Vec2> &pts) : pts_(pts), order_(pts.size())
   {
-    for (std::size_t k = 0; k < pts.size(); ++k) order_[k] = static_cast<int>(k);
+    std::iota(order_.begin(), order_.end(), 0);
     // a NaN x has no place in a sorted order: such a set is searched point by point
     for (const Vec2 &p : pts) sorted_ = sorted_ && !std::isnan(p.x);
     if (!sorted_) return;
@@ -368,14 +369,15 @@ namespace Ring {
       // farther starts over against every valley. Either way the moves are those of the
       // loop over every valley in order.
       const PointIndex index(valleys);
-      std::vector<int> all(valleys.size()), near;
-      for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+      std::vector<int> near;
       for (Vec2 &x : pts) {
         const Vec2 x0 = x;
         index.near(x0, 2.0 * contact, near);
         if (!push_from_valleys(x, valleys, near, contact, x0, 0.5 * contact)) {
           x = x0;
-          push_from_valleys(x, valleys, all, contact, x0, std::numeric_limits<double>::infinity());
+          near.resize(valleys.size());
+          std::iota(near.begin(), near.end(), 0);
+          push_from_valleys(x, valleys, near, contact, x0, std::numeric_limits<double>::infinity());
         }
         // never toward the sister: the new membranes stay `gap` apart
         const double level = side * cross(d, x - through);
