@@ -126,7 +126,8 @@ endif()
 set(EPICELL_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
 # Pure geometry and parameter parsing: no LAMMPS dependency, unit-tested alone.
-add_library(epicell_core STATIC src/geometry/ring_geometry.cpp src/params/param_file.cpp)
+add_library(epicell_core STATIC src/geometry/ring_geometry.cpp src/params/param_file.cpp
+  src/params/dump_frame.cpp)
 target_include_directories(epicell_core PUBLIC src)
 target_compile_options(epicell_core PRIVATE ${EPICELL_WARNINGS})
 

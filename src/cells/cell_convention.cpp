@@ -53,7 +53,7 @@ namespace {
     const auto tag = [](double t) {
       return static_cast<tagint>(t);
     };
-    const std::string see = " (the cell molecule convention is in README)";
+    const std::string see = " (the cell molecule convention: doc/epicell_cell_molecule.rst)";
     switch (v.kind) {
       case MOLECULE_ZERO:
         return fmt::format("{}: atom {} has molecule ID 0; every bead needs the ID of its cell "
@@ -121,8 +121,11 @@ void check_cell_convention(LAMMPS *lmp, RingTopology &ring, int igroup, const ch
   }
 
   // per cell: one anchor (a bead whose previous neighbour has a larger tag) per ring,
-  // the signed area, the bead count
-  if (!v.found()) {
+  // the signed area, the bead count. cell_sums() is collective: every rank takes this
+  // branch or none (a rank that found a per-bead violation must not skip it alone).
+  int found_here = v.found() ? 1 : 0, found_anywhere = 0;
+  MPI_Allreduce(&found_here, &found_anywhere, 1, MPI_INT, MPI_MAX, lmp->world);
+  if (!found_anywhere) {
     const CellMap cells = cell_sums(lmp, ring, groupbit, nullptr, 1, [&ring](int i, double *out) {
       out[0] = ring.is_anchor(i) ? 1.0 : 0.0;
     });

@@ -2,6 +2,7 @@
 
 #include "cells/cell_reduce.h"
 #include "cells/epicell_error.h"
+#include "cells/rerun_frame.h"
 #include "cells/ring_topology.h"
 #include "cells/unwrap.h"
 
@@ -50,6 +51,7 @@ void require_whole_cells(LAMMPS *lmp, RingTopology &ring, int igroup, const char
 {
   Atom *atom = lmp->atom;
   const int groupbit = lmp->group->bitmask[igroup];
+  check_rerun_frame(lmp, style);
   ring.update();
   if (igroup == 0) return;    // group all holds every bead (the same on every rank)
   tagint split = 0;

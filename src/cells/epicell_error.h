@@ -6,6 +6,7 @@
 #define EPICELL_ERROR_H
 
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "lammps.h"
 
@@ -42,6 +43,17 @@ namespace EpiCell {
     fflush(lmp->logfile);
   }
   lmp->error->one(file, line, message);    // [[noreturn]] in LAMMPS
+}
+
+// The model is 2D: a 3d box would count each bead's own periodic z image as a contact
+// and give the ring geometry no meaning. Every style calls this in its init().
+inline void require_2d(LAMMPS_NS::LAMMPS *lmp, const std::string &style)
+{
+  if (lmp->domain->dimension != 2)
+    lmp->error->all(FLERR,
+                    "{}: EpiCell2D cells are 2D rings, but this input has 'dimension {}'; use "
+                    "'dimension 2' (before the box is made) and fix enforce2d",
+                    style, lmp->domain->dimension);
 }
 
 }    // namespace EpiCell

@@ -6,7 +6,9 @@
 #include "memory.h"
 #include "modify.h"
 #include "tokenizer.h"
+#include "utils.h"
 
+#include <algorithm>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -39,7 +41,7 @@ std::string layout(const std::vector<FixEpiCellState *> &fixes)
 }    // namespace
 
 FixEpiCellState::FixEpiCellState(LAMMPS *lmp, int narg, char **arg, int ncols_) :
-    Fix(lmp, narg, arg), ncols(ncols_), state(nullptr), registered(false)
+    Fix(lmp, narg, arg), ncols(ncols_), state(nullptr), registered(false), data_order(-1)
 {
   peratom_flag = 1;
   size_peratom_cols = ncols;
@@ -201,25 +203,51 @@ void FixEpiCellState::write_data_header(FILE *fp, int)
 {
   std::string line;
   for (double v : global_state()) line += fmt::format("{:.17g} ", v);
-  fmt::print(fp, "{}EpiCellGlobal-{}\n", line, id);
+  // The words after the keyword are what a plain read_data shows of the line when it stops
+  // at it ("Unknown identifier in data file: ..."): they say how to read the file. They
+  // name no other fix's keyword, which read_data would match in this line.
+  fmt::print(fp,
+             "{}EpiCellGlobal-{} (EpiCell2D state of fix {} {}: define the EpiCell2D fixes, then "
+             "read_data FILE ... fix {} EpiCellGlobal-{} EpiCellState, with NULL instead of "
+             "EpiCellState for all such fixes but one; write_data FILE nofix writes no state)\n",
+             line, id, id, style, id, id);
 }
 
 void FixEpiCellState::read_data_header(char *line)
 {
+  const std::string keyword = std::string("EpiCellGlobal-") + id;
   std::vector<double> values;
+  bool mine = false;
   try {
     ValueTokenizer words(line);
-    const int n = static_cast<int>(words.count()) - 1;
-    for (int k = 0; k < n; k++) values.push_back(words.next_double());
+    while (words.has_next()) {
+      const std::string word = words.next_string();
+      if (word == keyword) {
+        mine = true;
+        break;
+      }
+      values.push_back(utils::numeric(FLERR, word.c_str(), false, lmp));
+    }
   } catch (TokenizerException &e) {
     error->all(FLERR, "fix {} {}: cannot read the data file's header line '{}': {}", style, id,
                utils::trim(line), e.what());
   }
+  // read_data matches the keyword anywhere in the line: EpiCellGlobal-p also matches the
+  // line of a fix p2
+  if (!mine)
+    error->all(FLERR,
+               "fix {} {}: read_data gave it the data file's header line '{}', which is not "
+               "its own ({}): when one fix ID starts another, list the longer one first in "
+               "read_data's fix keywords",
+               style, id, utils::trim(line), keyword);
   const size_t expected = global_state().size();
   if (values.size() != expected)
     error->all(FLERR, "fix {} {}: header line '{}' has {} values, expected {}", style, id,
                utils::trim(line), values.size(), expected);
   set_global_state(values);
+  int order = 0;
+  for (auto *f : state_fixes(modify)) order = std::max(order, f->data_order + 1);
+  data_order = order;
 }
 
 void FixEpiCellState::write_data_section_size(int, int &rows, int &cols)
@@ -256,7 +284,20 @@ void FixEpiCellState::write_data_section(int, FILE *fp, int n, double **buf, int
 
 void FixEpiCellState::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
 {
-  const auto fixes = state_fixes(modify);
+  // the columns come in the order of the writing run's fixes, which is the order of their
+  // header lines in the file (read before any section); without header lines, the order
+  // the fixes are defined in
+  auto fixes = state_fixes(modify);
+  std::vector<FixEpiCellState *> by_file;
+  for (auto *f : fixes)
+    if (f->data_order >= 0) by_file.push_back(f);
+  if (!by_file.empty()) {
+    std::stable_sort(by_file.begin(), by_file.end(),
+                     [](const FixEpiCellState *a, const FixEpiCellState *b) {
+                       return a->data_order < b->data_order;
+                     });
+    fixes = by_file;
+  }
   const int cols = total_columns(fixes);
   const bool mapped = atom->map_style != Atom::MAP_NONE;
   if (!mapped) {
@@ -271,8 +312,9 @@ void FixEpiCellState::read_data_section(char *keyword, int n, char *buf, tagint 
       if (static_cast<int>(values.count()) != cols + 1)
         error->all(FLERR,
                    "fix {} {}: section {} of the data file has {} values per line, but "
-                   "this input defines atom-ID and {}: define the same EpiCell2D fixes in the "
-                   "same order as the run that wrote it (line '{}')",
+                   "this input reads atom-ID and {}: define the same EpiCell2D fixes as the "
+                   "run that wrote it and give read_data a fix keyword for each of its "
+                   "EpiCellGlobal header lines (line '{}')",
                    style, id, keyword, values.count(), layout(fixes), utils::trim(buf));
       const tagint tag = values.next_tagint() + id_offset;
       const int m = atom->map(tag);
@@ -293,6 +335,8 @@ void FixEpiCellState::read_data_section(char *keyword, int n, char *buf, tagint 
     atom->map_delete();
     atom->map_style = Atom::MAP_NONE;
   }
+  // the next read_data counts its header lines afresh
+  for (auto *f : state_fixes(modify)) f->data_order = -1;
 }
 
 bigint FixEpiCellState::read_data_skip_lines(char *)

@@ -39,8 +39,10 @@ class FixEpiCellState : public Fix {
   // the order they were defined" (one section for all: LAMMPS 29 Sep 2021, Debian 12's,
   // misread a data file with two fix sections in a row). read_data puts them back with
   //   fix <ID1> EpiCellGlobal-<ID1> EpiCellState  fix <ID2> EpiCellGlobal-<ID2> NULL
-  // the fixes defined in the same order; a plain read_data of such a file stops at the
-  // unknown lines instead of resetting every cell.
+  // the fixes defined in either order: the section's columns follow the order of the
+  // header lines in the file, which is the writing run's order. A plain read_data of such
+  // a file stops at the unknown header line, whose text says how to read it, instead of
+  // resetting every cell.
   void write_data_header(FILE *, int) override;
   void read_data_header(char *) override;
   void write_data_section_size(int, int &, int &) override;
@@ -77,6 +79,9 @@ class FixEpiCellState : public Fix {
   std::unordered_map<tagint, std::vector<double>> from_data;
   // a derived constructor that stops on an error never registers: nothing to undo
   bool registered;
+  // the position of this fix's header line among those read_data has read so far
+  // (-1: none since the last section was read): the order of the section's columns
+  int data_order;
 };
 
 }    // namespace LAMMPS_NS

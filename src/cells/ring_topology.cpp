@@ -31,13 +31,32 @@ RingTopology::RingTopology(LAMMPS *lmp, const char *style) : Pointers(lmp), styl
 void RingTopology::neighbours_by_tag(int i, tagint &prev_tag, tagint &next_tag) const
 {
   const tagint t = atom->tag[i];
-  if (atom->nspecial[i][0] != 2)
+  const int partners = atom->nspecial[i][0];
+  if (partners != 2) {
+    const char *see = "; see doc/epicell_cell_molecule.rst";
+    if (partners == 0 && atom->molecule[i] == 0)
+      stop_one(lmp, FLERR,
+               fmt::format("{}: atom {} has no bonds and no molecule ID, so it is no cell bead: "
+                           "atoms that read_dump or rerun add ('add yes' or 'add keep') or "
+                           "create_atoms makes without a molecule template get neither; make "
+                           "cells from a data file or molecule template (tools/epicell-cells), "
+                           "and analyse the dumps of a growing tissue with the Python tools "
+                           "(tools/epicell-analyse){}",
+                           style_, t, see));
+    if (partners > 2)
+      stop_one(lmp, FLERR,
+               fmt::format("{}: atom {} (cell {}) has {} bond partners, but a cell bead has "
+                           "exactly 2, its ring neighbours: a bond to another bead (a data "
+                           "file's extra bond, create_bonds, fix bond/create) breaks the ring; "
+                           "remove it (delete_bonds) or leave the cells' beads out of it{}",
+                           style_, t, atom->molecule[i], partners, see));
     stop_one(lmp, FLERR,
              fmt::format("{}: atom {} (cell {}) has {} bond partners, but a cell bead must have "
                          "exactly 2: one ring of N beads and N bonds per cell (was part of a "
-                         "cell deleted? delete whole cells: 'delete_atoms ... mol yes'; see the "
-                         "cell molecule convention in README)",
-                         style_, t, atom->molecule[i], atom->nspecial[i][0]));
+                         "cell deleted, or its bonds? delete whole cells: 'delete_atoms ... mol "
+                         "yes'){}",
+                         style_, t, atom->molecule[i], partners, see));
+  }
   const tagint a = atom->special[i][0], b = atom->special[i][1];
   if (a == t + 1 || (b != t + 1 && a != t - 1)) {
     next_tag = a;

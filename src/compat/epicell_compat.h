@@ -15,6 +15,7 @@
 #include "error.h"
 #include "fix.h"
 #include "force.h"
+#include "input.h"
 #include "lammps.h"
 #include "modify.h"
 #include "neigh_request.h"
@@ -224,6 +225,21 @@ template <class B> inline void bond_extra_set(B *bond, int k, double value)
   if constexpr (detail::has_single_extra<B>::value) {
     if (bond->svector && k < bond->single_extra) bond->svector[k] = value;
   }
+}
+
+// The command the input is executing (e.g. "rerun"), nullptr outside one. Input keeps it in
+// a protected member (Input::command, "ptr to current command" in input.h of 29 Sep 2021
+// and 4 Feb 2025 alike); a pointer to a member named through a derived class reads it
+// without changing LAMMPS. Used only to tell a rerun's setups from a run's.
+namespace detail {
+  struct InputCommand : LAMMPS_NS::Input {
+    static char *LAMMPS_NS::Input::*member() { return &InputCommand::command; }
+  };
+}    // namespace detail
+
+inline const char *current_command(LAMMPS_NS::LAMMPS *lmp)
+{
+  return lmp->input ? lmp->input->*detail::InputCommand::member() : nullptr;
 }
 
 }    // namespace EpiCell

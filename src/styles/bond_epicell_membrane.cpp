@@ -10,12 +10,15 @@
 #include "force.h"
 #include "memory.h"
 #include "neighbor.h"
+#include "math_const.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using MathConst::MY_PI;
 
 static const char cmd[] = "bond_coeff for bond style epicell/membrane";
 static const char style[] = "bond style epicell/membrane";
@@ -42,6 +45,7 @@ BondEpiCellMembrane::~BondEpiCellMembrane()
 void BondEpiCellMembrane::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (update->setupflag || static_cast<int>(rmax.size()) != atom->nbondtypes + 1) set_limits();
   const int torn = eval(0, neighbor->nbondlist, atom->f, nullptr);
   if (torn >= 0) blow_up(torn);
 }
@@ -72,7 +76,7 @@ int BondEpiCellMembrane::eval(int from, int to, double **f, void *ctx)
     const double dr = r - l0[type];
     // a growing membrane stretches by tens of percent; ten rest lengths is a blow-up
     // (K = 0, allowed with a warning, is no spring and may stretch at will)
-    if (!(r < kMaxStretch * l0[type]) && k[type] > 0.0) return n;
+    if (!(r < rmax[type]) && k[type] > 0.0) return n;
     const double fbond = r > 0.0 ? -k[type] * dr / r : 0.0;
     if (eflag_either) ebond = 0.5 * k[type] * dr * dr;
 
@@ -91,6 +95,17 @@ int BondEpiCellMembrane::eval(int from, int to, double **f, void *ctx)
   return -1;
 }
 
+// The longest a bond may be: kMaxStretch rest lengths, and less than LAMMPS's ghost
+// cutoff, beyond which the far atom of a bond goes missing at the next neighbour build
+// ("Bond atoms missing", which names no cause).
+void BondEpiCellMembrane::set_limits()
+{
+  const double ghost = std::max(neighbor->cutneighmax, comm->cutghostuser);
+  rmax.assign(atom->nbondtypes + 1, 0.0);
+  for (int t = 1; t <= atom->nbondtypes; t++)
+    rmax[t] = std::min(kMaxStretch * l0[t], std::max(kGhostShare * ghost, 1.5 * l0[t]));
+}
+
 void BondEpiCellMembrane::blow_up(int n)
 {
   const int i1 = neighbor->bondlist[n][0], i2 = neighbor->bondlist[n][1];
@@ -98,6 +113,44 @@ void BondEpiCellMembrane::blow_up(int n)
   double **x = atom->x;
   const double r =
       sqrt(pow(x[i1][0] - x[i2][0], 2) + pow(x[i1][1] - x[i2][1], 2) + pow(x[i1][2] - x[i2][2], 2));
+  const tagint *mol = atom->molecule;
+  // a long bond that no ring has: a topology error, not a blow-up
+  if (mol && mol[i1] != mol[i2])
+    EpiCell::stop_one(lmp, FLERR,
+                      fmt::format("{}: a bond joins atoms {} and {} of two cells ({} and {}), "
+                                  "{:.4g} um apart: a membrane bond joins ring neighbours of "
+                                  "one cell; remove the bonds between cells (a data file's extra "
+                                  "bond, create_bonds, fix bond/create) with delete_bonds; see "
+                                  "doc/epicell_cell_molecule.rst",
+                                  style, atom->tag[i1], atom->tag[i2], mol[i1], mol[i2], r));
+  for (int i : {i1, i2})
+    if (i < atom->nlocal && atom->nspecial[i][0] != 2)
+      EpiCell::stop_one(lmp, FLERR,
+                        fmt::format("{}: atom {} (cell {}) has {} bond partners, but a cell bead "
+                                    "has exactly 2, its ring neighbours, and its bond to atom {} "
+                                    "is {:.4g} um long: remove the extra bonds (delete_bonds); "
+                                    "see doc/epicell_cell_molecule.rst",
+                                    style, atom->tag[i], mol ? mol[i] : 0, atom->nspecial[i][0],
+                                    atom->tag[i == i1 ? i2 : i1], r));
+  if (r < kMaxStretch * l0[type]) {    // stopped at the ghost cutoff's limit
+    const double nb = beads ? beads[type] : 0.0;
+    const std::string critical = nb >= 3.0
+        ? fmt::format(" {:.4g} nN/um (2 K tan(pi/N), K = {:.4g} nN/um, N = {:g})",
+                      2.0 * k[type] * tan(MY_PI / nb), k[type], nb)
+        : std::string(" 2 K tan(pi/N)");
+    EpiCell::stop_one(
+        lmp, FLERR,
+        fmt::format("{}: the bond between atoms {} and {} (cell {}) is {:.4g} um long, {:.3g} "
+                    "times its rest length, at step {}: near LAMMPS's ghost cutoff {:.4g} um, "
+                    "beyond which a bond loses its far atom ('Bond atoms missing'). Either the "
+                    "cell inflates without bound (a ring has no equilibrium above the critical "
+                    "pressure{} of its membrane: lower the pressure, or let the cell divide "
+                    "before), or the simulation is blowing up (reduce the time step, now {} us). "
+                    "A larger 'comm_modify cutoff' only delays the stop",
+                    style, atom->tag[i1], atom->tag[i2], mol ? mol[i1] : 0, r, r / l0[type],
+                    update->ntimestep, std::max(neighbor->cutneighmax, comm->cutghostuser),
+                    critical, update->dt));
+  }
   EpiCell::stop_one(lmp, FLERR,
                     fmt::format("{}: the bond between atoms {} and {} (cell {}) is {:.4g} um "
                                 "long, {:.3g} times its rest length {:.4g} um, at step {}: the "
@@ -106,6 +159,11 @@ void BondEpiCellMembrane::blow_up(int n)
                                 "pressure or contact stiffness",
                                 style, atom->tag[i1], atom->tag[i2], atom->molecule[i1], r,
                                 r / l0[type], l0[type], update->ntimestep, update->dt));
+}
+
+void BondEpiCellMembrane::init_style()
+{
+  EpiCell::require_2d(lmp, "bond_style epicell/membrane");
 }
 
 void BondEpiCellMembrane::settings(int narg, char **arg)

@@ -13,6 +13,8 @@ BondStyle(epicell/membrane,BondEpiCellMembrane);
 
 #include "bond.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class BondEpiCellMembrane : public Bond {
@@ -22,6 +24,7 @@ class BondEpiCellMembrane : public Bond {
   void compute(int, int) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
+  void init_style() override;
   double equilibrium_distance(int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
@@ -42,6 +45,10 @@ class BondEpiCellMembrane : public Bond {
   virtual void tally_bond(int i1, int i2, int nlocal, int newton_bond, double ebond, double fbond,
                           double delx, double dely, double delz, void *ctx);
   static constexpr double kMaxStretch = 10.0;
+  // a bond may reach this share of the ghost cutoff before the run stops
+  static constexpr double kGhostShare = 0.8;
+  std::vector<double> rmax;    // per bond type, from set_limits()
+  void set_limits();
   void set_type(int type, double k_one, double l0_one, double beads_one = 0.0);
 };
 

@@ -1,5 +1,6 @@
 #include "styles/compute_epicell_cell.h"
 
+#include "cells/epicell_error.h"
 #include "cells/cell_contacts.h"
 #include "cells/cell_convention.h"
 #include "cells/ring_topology.h"
@@ -65,6 +66,7 @@ ComputeEpiCellCell::~ComputeEpiCellCell()
 
 void ComputeEpiCellCell::init()
 {
+  EpiCell::require_2d(lmp, cmd);
   pressure = nullptr;
   if (!pressure_id.empty()) {
     Fix *fix = EpiCell::find_fix(modify, pressure_id);

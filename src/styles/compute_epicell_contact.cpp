@@ -2,6 +2,7 @@
 
 #include "compat/epicell_compat.h"
 
+#include "cells/epicell_error.h"
 #include "cells/cell_contacts.h"
 #include "cells/cell_sums.h"
 #include "cells/id_index.h"
@@ -73,6 +74,7 @@ ComputeEpiCellContact::~ComputeEpiCellContact()
 
 void ComputeEpiCellContact::init()
 {
+  EpiCell::require_2d(lmp, cmd);
   pair = EpiCell::find_contact_pair(lmp);
   if (!pair)
     error->all(FLERR,

@@ -1,5 +1,7 @@
 #include "styles/compute_epicell_strain.h"
 
+#include "cells/epicell_error.h"
+#include "cells/rerun_frame.h"
 #include "cells/cell_sums.h"
 #include "cells/ring_topology.h"
 #include "geometry/ring_geometry.h"
@@ -42,6 +44,7 @@ ComputeEpiCellStrain::~ComputeEpiCellStrain()
 
 void ComputeEpiCellStrain::init()
 {
+  EpiCell::require_2d(lmp, cmd);
   if (!force->bond)
     error->all(FLERR,
                "{}: needs the membrane bonds' rest lengths: define bond_style "
@@ -59,6 +62,7 @@ double ComputeEpiCellStrain::strain(int i, int j, const double *l0) const
 void ComputeEpiCellStrain::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
+  EpiCell::check_rerun_frame(lmp, cmd);
   if (atom->nmax > nmax_atom) {
     nmax_atom = atom->nmax;
     memory->destroy(vector_atom);
@@ -75,6 +79,7 @@ void ComputeEpiCellStrain::compute_peratom()
 void ComputeEpiCellStrain::compute_local()
 {
   invoked_local = update->ntimestep;
+  EpiCell::check_rerun_frame(lmp, cmd);
   ring->update();
   const int *mask = atom->mask;
   int n = 0;

@@ -1,5 +1,6 @@
 #include "styles/fix_epicell_divide.h"
 
+#include "cells/epicell_error.h"
 #include "cells/cell_contacts.h"
 #include "cells/cell_convention.h"
 #include "cells/cell_sums.h"
@@ -415,7 +416,15 @@ int FixEpiCellDivide::setmask()
 
 void FixEpiCellDivide::init()
 {
+  EpiCell::require_2d(lmp, cmd);
   choose_data_section();
+  // create_atoms gives a new atom its fix values (set_arrays) before its molecule ID: a
+  // cell inserted so has mother 0, which no cell can be (IDs are > 0): it is its own mother
+  for (int i = 0; i < atom->nlocal; i++)
+    if (state[i][MOTHER] == 0.0) state[i][MOTHER] = atom->molecule[i];
+  // delete_atoms and create_atoms between runs change the cells on the same step: the
+  // counts of this step must be counted again
+  vector_step = -1;
   Fix *f = EpiCell::find_fix(modify, pressure_id);
   pressure = dynamic_cast<FixEpiCellPressure *>(f);    // or its /omp variant
   if (!pressure)
@@ -817,7 +826,8 @@ void FixEpiCellDivide::set_global_state(const std::vector<double> &values)
 }
 
 // Cells that exist before the fix (or are inserted by other commands) are generation 0,
-// their own mothers, born now, alive.
+// their own mothers (init() completes this for atoms made before their molecule ID was
+// set), born now, alive.
 void FixEpiCellDivide::initial_state(int i)
 {
   state[i][MOTHER] = atom->molecule[i];

@@ -1,5 +1,6 @@
 #include "styles/fix_epicell_medium.h"
 
+#include "cells/epicell_error.h"
 #include "cells/cell_convention.h"
 #include "cells/epicell_params.h"
 #include "params/param_file.h"
@@ -77,6 +78,7 @@ void FixEpiCellMedium::set_type(int ilo, int ihi, double value)
 
 void FixEpiCellMedium::init()
 {
+  EpiCell::require_2d(lmp, cmd);
   FixViscous::init();
   if (const int any = EpiCell::first_unset_type(lmp, groupbit, typeset))
     error->all(FLERR,

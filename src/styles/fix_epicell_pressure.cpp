@@ -40,8 +40,7 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
 {
   if (atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "{}: needs a molecular atom style with bonds (atom_style bond)", cmd);
-  if (domain->dimension != 2)
-    error->all(FLERR, "{}: cells are 2D rings; use 'dimension 2' and fix enforce2d", cmd);
+  EpiCell::require_2d(lmp, cmd);
 
   const int ntypes = atom->ntypes;
   p0.assign(ntypes + 1, 0.0);

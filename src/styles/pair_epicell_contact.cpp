@@ -1,5 +1,7 @@
 #include "styles/pair_epicell_contact.h"
 
+#include "cells/epicell_error.h"
+#include "cells/rerun_frame.h"
 #include "cells/epicell_params.h"
 #include "cells/ring_topology.h"
 #include "compat/epicell_compat.h"
@@ -106,6 +108,8 @@ void PairEpiCellContact::compute(int eflag, int vflag)
 // Tangents for friction; whether this step's evaluation is tallied (then the map is reset).
 bool PairEpiCellContact::prepare_step()
 {
+  // every rank evaluates the forces of a setup: a collective check may go here
+  if (update->setupflag) EpiCell::check_rerun_frame(lmp, cmd);
   if (any_friction) compute_tangents();
   // tally only for a force evaluation somebody will read: the hash map costs a few per
   // cent of a step, and outputs run every 10^4 steps
@@ -389,6 +393,7 @@ void PairEpiCellContact::coeff(int narg, char **arg)
 
 void PairEpiCellContact::init_style()
 {
+  EpiCell::require_2d(lmp, "pair_style epicell/contact");
   if (!atom->molecule_flag)
     error->all(FLERR, "{} needs molecule IDs (one molecule per cell): use atom_style bond", cmd);
   any_friction = false;

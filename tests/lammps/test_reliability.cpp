@@ -333,39 +333,54 @@ TEST(DataFile, WriteDataReadDataKeepsPressuresAndLineage)
     pe_saved = s.energy();
     s.cmd("write_data " + file + " pair ij");
   }
-  {    // plain read_data: an error, not P0 everywhere
+  {    // plain read_data: an error, not P0 everywhere, whose text says how to read the file
     LammpsSession s;
     s.cmds({"units micro", "dimension 2", "atom_style bond", "boundary f f p"});
-    expect_error(s, "read_data " + file, {"EpiCellGlobal-p"});
+    expect_error(s, "read_data " + file,
+                 {"EpiCellGlobal-p", "read_data FILE ... fix p EpiCellGlobal-p EpiCellState",
+                  "nofix"});
   }
-  LammpsSession s;
-  s.cmds({"units micro", "dimension 2", "atom_style bond", "boundary f f p",
-          "atom_modify map array", "region box block -30 30 -30 30 -0.5 0.5",
-          "create_box 2 box bond/types 2 extra/bond/per/atom 2 extra/special/per/atom 6",
-          "special_bonds lj 0.0 1.0 1.0", "bond_style epicell/membrane", "comm_modify cutoff 2.0",
-          "timestep 0.005"});
-  s.cmd("pair_style epicell/contact");
-  s.cmd(law);
-  s.cmd("fix div all epicell/divide 100 pressure p type * 100 0 0 0");
-  s.cmd("read_data " + file + " add append fix p EpiCellGlobal-p EpiCellState "
-        "fix div EpiCellGlobal-div NULL");
-  auto *atom = s.lmp()->atom;
-  auto *div = EpiCell::find_fix(s.lmp()->modify, "div");
-  ASSERT_EQ(atom->natoms, static_cast<LAMMPS_NS::bigint>(saved.size()));
-  double worst = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const auto &v = saved.at(atom->tag[i]);
-    worst = std::max({worst, std::fabs(pressure_state(s, i)[0] - v[0]),
-                      std::fabs(div->array_atom[i][1] - v[2]),
-                      std::fabs(div->array_atom[i][2] - v[3])});
-    EXPECT_EQ(pressure_state(s, i)[1], v[1]);
+  // the fixes defined in the writing run's order, and the other way round: the section's
+  // columns follow the file's header lines, not the reading input's definitions
+  for (const bool divide_first : {false, true}) {
+    SCOPED_TRACE(divide_first ? "fix div defined before fix p" : "fix p defined first");
+    LammpsSession s;
+    s.cmds({"units micro", "dimension 2", "atom_style bond", "boundary f f p",
+            "atom_modify map array", "region box block -30 30 -30 30 -0.5 0.5",
+            "create_box 2 box bond/types 2 extra/bond/per/atom 2 extra/special/per/atom 6",
+            "special_bonds lj 0.0 1.0 1.0", "bond_style epicell/membrane",
+            "comm_modify cutoff 2.0", "timestep 0.005"});
+    s.cmd("pair_style epicell/contact");
+    const std::string divide = "fix div all epicell/divide 100 pressure p type * 100 0 0 0";
+    if (divide_first) {    // fix div names fix p, which must exist: define p, div, then p again
+      s.cmd(law);
+      s.cmd(divide);
+      s.cmd("unfix p");
+    }
+    s.cmd(law);
+    if (!divide_first) s.cmd(divide);
+    s.cmd("read_data " + file + " add append fix p EpiCellGlobal-p EpiCellState "
+          "fix div EpiCellGlobal-div NULL");
+    auto *atom = s.lmp()->atom;
+    auto *div = EpiCell::find_fix(s.lmp()->modify, "div");
+    ASSERT_EQ(EpiCell::find_fix(s.lmp()->modify, "div") == s.lmp()->modify->fix[0],
+              divide_first);
+    ASSERT_EQ(atom->natoms, static_cast<LAMMPS_NS::bigint>(saved.size()));
+    double worst = 0.0;
+    for (int i = 0; i < atom->nlocal; i++) {
+      const auto &v = saved.at(atom->tag[i]);
+      worst = std::max({worst, std::fabs(pressure_state(s, i)[0] - v[0]),
+                        std::fabs(div->array_atom[i][1] - v[2]),
+                        std::fabs(div->array_atom[i][2] - v[3])});
+      EXPECT_EQ(pressure_state(s, i)[1], v[1]);
+    }
+    EXPECT_EQ(worst, 0.0) << "per-cell state read back";
+    EXPECT_NEAR(s.energy(), pe_saved, 1e-9 * std::fabs(pe_saved));
+    // the tissue clock went along: the next step ramps from where the saved run stopped
+    s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
+    s.cmd("run 1 post no");
+    EXPECT_NEAR(s.fix_value("p", 2), std::min(10.0 + 0.5 * 2001 * 0.005, 100.0), 1e-9);
   }
-  EXPECT_EQ(worst, 0.0) << "per-cell state read back";
-  EXPECT_NEAR(s.energy(), pe_saved, 1e-9 * std::fabs(pe_saved));
-  // the tissue clock went along: the next step ramps from where the saved run stopped
-  s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
-  s.cmd("run 1 post no");
-  EXPECT_NEAR(s.fix_value("p", 2), std::min(10.0 + 0.5 * 2001 * 0.005, 100.0), 1e-9);
 }
 
 // A restart file's fix state is matched by fix ID: under another ID it would be dropped.
@@ -462,6 +477,24 @@ TEST(BlowUp, TooLargeATimeStepOrPressureIsDiagnosed)
     pressed_pair(s, "type * 1e6");
     expect_error(s, "run 2000 post no", {"is blowing up", "pressure"});
   }
+}
+
+// A soft cell above its membrane's critical pressure 2 K tan(pi/N) has no equilibrium and
+// inflates until its bonds outgrow the ghost cutoff: LAMMPS then stopped with "Bond atoms
+// missing", naming no cause (the blow-up check fired only at 10 rest lengths, 3.3 um,
+// beyond the 2 um cutoff). The run stops before, naming the critical pressure.
+TEST(BlowUp, ACellInflatingWithoutBoundIsNamedBeforeItsBondsGoMissing)
+{
+  LammpsSession s;
+  s.cmds(box_commands(60.0, 2, false));
+  add_cell(s, 2, 0.0, 0.0);
+  s.cmd("bond_coeff * file " + params + " stiff soft");
+  s.cmds({"pair_style epicell/contact self yes", "pair_coeff * * 1e4 0.5 100 0.75 0",
+          "fix p all epicell/pressure type * 100.0", "fix nve all nve",
+          "fix medium all viscous 100.0", "fix 2d all enforce2d"});
+  expect_error(s, "run 400000 post no",
+               {"cell 1", "near LAMMPS's ghost cutoff 2 um", "inflates without bound",
+                "critical pressure 82.", "lower the pressure"});
 }
 
 // A time step above the friction limit m / (z mu) is reported before the run, with the
@@ -646,4 +679,44 @@ TEST(GrowthLaw, TheTissueClockSurvivesARestart)
   s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
   s.cmd("run 1 post no");
   EXPECT_NEAR(s.fix_value("p", 2), 10.0 + 2.0 * 1001 * 0.005, 1e-9);
+}
+
+// The model is 2D. In a 3d box with a periodic z the pair counted each bead's own z image
+// as a contact (energy 189,996 instead of -3.708 for this pair) without a word: every
+// style refuses 'dimension 3' at its init, naming itself and the remedy.
+TEST(BadInput, EveryStyleRefusesDimension3)
+{
+  const auto scene = [](LammpsSession &s, bool membrane) {
+    auto lines = box_commands(30.0, 2, false);
+    for (auto &line : lines) {
+      if (line == "dimension 2") line = "dimension 3";
+      if (!membrane && line == "bond_style epicell/membrane") line = "bond_style harmonic";
+    }
+    s.cmds(lines);
+    add_cell(s, 1, -4.2, 0.0);
+    add_cell(s, 2, 4.2, 0.5);
+    s.cmd(membrane ? "bond_coeff * file " + params + " stiff soft" : "bond_coeff * 100.0 0.33");
+  };
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"pair_style zero 1.0", "pair_coeff * *"}, "bond_style epicell/membrane"},
+      {{"pair_style epicell/contact", "pair_coeff * * 1e4 0.5 100 0.75 0"},
+       "pair_style epicell/contact"},
+      {{"fix medium all epicell/medium type * 100.0"}, "fix epicell/medium"},
+      {{"compute c all epicell/cell"}, "compute epicell/cell"},
+      {{"compute c all epicell/strain"}, "compute epicell/strain"},
+  };
+  for (size_t k = 0; k < cases.size(); k++) {
+    SCOPED_TRACE(cases[k].second);
+    LammpsSession s;
+    scene(s, k == 0);
+    if (k > 1) s.cmds({"pair_style zero 1.0", "pair_coeff * *"});
+    s.cmds(cases[k].first);
+    expect_error(s, "run 0 post no", {cases[k].second, "dimension 3", "'dimension 2'"});
+  }
+  {    // fix epicell/pressure refuses at once (fix epicell/divide and compute epicell/contact
+       // need it or the pair, so they never get this far; they check all the same)
+    LammpsSession s;
+    scene(s, false);
+    expect_error(s, "fix p all epicell/pressure type * 100", {"fix epicell/pressure", "dimension 3"});
+  }
 }

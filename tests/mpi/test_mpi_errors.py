@@ -8,6 +8,12 @@ import pytest
 from conftest import POTENTIALS, _need, grid_tissue, tissue_preamble
 
 
+# An error on a few small cells takes seconds even on 4 ranks oversubscribed on 2 cores;
+# a run still going after this long is hung (a collective that some ranks skip), and the
+# test says so well before CTest's own timeout of the file would.
+HANG_SECONDS = 60
+
+
 def failing_run(tmp_path, script, nprocs, name):
     """Runs a script that must stop with an error; returns its log text."""
     lmp = _need("EPICELL_LMP")
@@ -18,12 +24,54 @@ def failing_run(tmp_path, script, nprocs, name):
     (folder / "in.test").write_text(f"plugin load {plugin}\n" + script)
     cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), lmp, "-in",
            "in.test", "-log", "log.lammps", "-screen", "none", "-nocite"]
-    res = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, timeout=300)
+    try:
+        res = subprocess.run(cmd, cwd=folder, capture_output=True, text=True,
+                             timeout=HANG_SECONDS)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"{name}: hung on {nprocs} ranks (no exit after {HANG_SECONDS} s)")
     assert res.returncode != 0, f"no error on {nprocs} ranks"
     return (folder / "log.lammps").read_text()
 
 
-@pytest.mark.parametrize("nprocs", [1, 4])
+def broken_cell(data, how, cell=9, n=76):
+    """The grid tissue's data file with one cell's convention broken in its Bonds section:
+    'order' swaps two beads along the ring (tags no longer increase along it), 'bond_type'
+    gives one of its bonds the other cell type. The cell lies on one rank of 3 or 4."""
+    lines = data.read_text().splitlines()
+    start = lines.index("Bonds") + 2
+    first = (cell - 1) * n + 1
+    a, b = first + 1, first + 2
+    for k in range(start, len(lines)):
+        words = lines[k].split()
+        if len(words) != 4:
+            break
+        bid, btype, i, j = (int(w) for w in words)
+        if how == "order":
+            swap = {a: b, b: a}
+            i, j = swap.get(i, i), swap.get(j, j)
+        elif how == "bond_type" and i == first:
+            btype = 3 - btype
+        lines[k] = f"{bid} {btype} {i} {j}"
+    out = data.with_name(f"tissue-{how}.data")
+    out.write_text("\n".join(lines) + "\n")
+    return out
+
+
+@pytest.mark.parametrize("nprocs", [1, 3, 4])
+@pytest.mark.parametrize("how, says", [
+    ("order", "is not numbered along its ring"),
+    ("bond_type", "the membrane bonds of a cell have the bond type equal to its cell"),
+])
+def test_convention_error_of_one_cell_stops_every_rank_without_hanging(tmp_path, nprocs, how,
+                                                                       says):
+    """A violation that only the ranks holding the cell see: they must still reach every
+    collective the others wait in (3 and 4 ranks hung here before)."""
+    data = broken_cell(grid_tissue(tmp_path), how)
+    log = failing_run(tmp_path, tissue_preamble(data) + "run 0\n", nprocs, f"{how}{nprocs}")
+    assert "cell 9" in log and says in log, log[-2000:]
+
+
+@pytest.mark.parametrize("nprocs", [1, 3, 4])
 def test_renumbered_tissue_stops_naming_the_cell(tmp_path, nprocs):
     data = grid_tissue(tmp_path)
     script = tissue_preamble(data) + "reset_atom_ids sort yes\nrun 0\n"
