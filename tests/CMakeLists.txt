@@ -8,6 +8,7 @@ if(NOT EPICELL_PYTHON)
 endif()
 
 add_executable(test_unit unit/test_ring_geometry.cpp unit/test_param_file.cpp unit/test_id_index.cpp
+  unit/test_dump_frame.cpp
   unit/test_contact_tally.cpp)
 target_link_libraries(test_unit PRIVATE epicell_core lammps_headers GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_unit DISCOVERY_TIMEOUT 30)

@@ -1,8 +1,10 @@
 #include "cells/cell_convention.h"
 
+#include "cells/cell_reduce.h"
 #include "cells/cell_sums.h"
 #include "cells/epicell_error.h"
 #include "cells/ring_topology.h"
+#include "params/dump_frame.h"
 
 #include "atom.h"
 #include "bond.h"
@@ -14,6 +16,7 @@
 #include "modify.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -159,6 +162,50 @@ void check_cell_convention(LAMMPS *lmp, RingTopology &ring, int igroup, const ch
   shown.keep(static_cast<tagint>(detail[0]), static_cast<int>(detail[1]), detail[2], detail[3],
              detail[4]);
   stop_all(lmp, FLERR, message(shown, style));
+}
+
+// The partner relation is symmetric (t lists p iff p lists t), so the sum of a hash of every
+// listed partner equals the sum of each atom's hash times its number of partners. An atom
+// that is gone breaks the balance: its partners still list it.
+void check_bond_partners_exist(LAMMPS *lmp, const char *style)
+{
+  Atom *atom = lmp->atom;
+  if (atom->molecular != Atom::MOLECULAR || !atom->nspecial) return;
+  const auto residue = [atom](int i) {
+    AtomSet listed, own;
+    for (int k = 0; k < atom->nspecial[i][0]; k++) {
+      listed.add(atom->special[i][k]);
+      own.add(atom->tag[i]);
+    }
+    return std::make_pair(listed.hash_lo - own.hash_lo, listed.hash_hi - own.hash_hi);
+  };
+  bigint local[2] = {0, 0}, total[2];
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto r = residue(i);
+    local[0] += r.first;
+    local[1] += r.second;
+  }
+  MPI_Allreduce(local, total, 2, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
+  if (total[0] == 0 && total[1] == 0) return;
+  // name a cell: the residue per molecule (31-bit halves: exact in doubles)
+  PartialSums partials;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto r = residue(i);
+    auto &p = partials[static_cast<std::uint64_t>(atom->molecule ? atom->molecule[i] : 0)];
+    p.resize(2, 0.0);
+    p[0] += static_cast<double>(r.first);
+    p[1] += static_cast<double>(r.second);
+  }
+  const PartialSums totals = reduce_by_key(lmp, partials, 2);
+  double first = INFINITY, cell;
+  for (const auto &kv : totals)
+    if (kv.second[0] != 0.0 || kv.second[1] != 0.0) first = std::min(first, (double) kv.first);
+  MPI_Allreduce(&first, &cell, 1, MPI_DOUBLE, MPI_MIN, lmp->world);
+  stop_all(lmp, FLERR,
+           fmt::format("{}: cell {} is bonded to atoms that no longer exist: part of it was "
+                       "deleted without its bonds (LAMMPS would stop at 'Bond atoms ... "
+                       "missing'); delete whole cells: 'delete_atoms ... mol yes bond yes'",
+                       style, std::isfinite(cell) ? static_cast<bigint>(cell) : 0));
 }
 
 bigint shared_beads(LAMMPS *lmp, int groupbit, const Fix *other)

@@ -5,8 +5,10 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "update.h"
 #include "utils.h"
 
+#include <cerrno>
 #include <cstdio>
 
 using namespace LAMMPS_NS;
@@ -18,7 +20,12 @@ ParamFile load_param_file(LAMMPS *lmp, const std::string &path, const std::strin
   std::string text, why;
   int len = 0;
   if (lmp->comm->me == 0) {
-    FILE *fp = utils::open_potential(path, lmp, nullptr);
+    // found as LAMMPS finds potential files; opened here, so that a units mismatch is
+    // one collective error below (utils::open_potential stops rank 0 alone, and only for
+    // a first line in its own DATE:/UNITS: form)
+    const std::string found = utils::get_potential_file_path(path);
+    FILE *fp = found.empty() ? nullptr : fopen(found.c_str(), "r");
+    if (!fp && found.empty()) errno = ENOENT;
     if (!fp) {
       why = utils::getsyserror();
       len = -1;
@@ -42,7 +49,16 @@ ParamFile load_param_file(LAMMPS *lmp, const std::string &path, const std::strin
   text.resize(len);
   MPI_Bcast(&text[0], len, MPI_CHAR, 0, lmp->world);
   try {
-    return ParamFile(text, path);
+    ParamFile params(text, path);
+    // as LAMMPS refuses a potential file whose UNITS: line is not the units in use
+    const std::string units = lmp->update->unit_style ? lmp->update->unit_style : "";
+    if (!params.units().empty() && params.units() != units)
+      lmp->error->all(FLERR,
+                      "{}: parameter file {} has its values in units {} (its UNITS: line), but "
+                      "the input uses 'units {}'; use 'units {}' before the box, or a file "
+                      "with values in units {}",
+                      command, path, params.units(), units, params.units(), units);
+    return params;
   } catch (ParamError &e) {
     lmp->error->all(FLERR, "{}: {}", command, e.what());
   }

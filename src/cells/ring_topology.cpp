@@ -9,6 +9,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <map>
 
 using namespace LAMMPS_NS;
@@ -103,12 +104,16 @@ void RingTopology::update()
     const int jp = closest(i, pt), jn = closest(i, nt);
     if (jp < 0 || jn < 0)
       stop_one(lmp, FLERR,
-               fmt::format("{}: ring neighbour {} of atom {} (cell {}) is not on this processor: "
-                           "either it no longer exists (part of the cell was deleted without "
-                           "'bond yes'; delete whole cells with 'delete_atoms ... mol yes') or "
-                           "the communication cutoff is shorter than the longest bond (raise "
-                           "'comm_modify cutoff')",
-                           style_, jp < 0 ? pt : nt, atom->tag[i], atom->molecule[i]));
+               fmt::format("{}: ring neighbour {} of atom {} (cell {}) is farther than this "
+                           "processor's ghost atoms reach ({:.4g} um) at step {}: the ring is "
+                           "torn apart, as in a blow-up (reduce the time step, now {} us) or a "
+                           "cell inflating without bound (lower its pressure); a longer "
+                           "'comm_modify cutoff' helps only a ring that is stretched but whole. "
+                           "(Every bond partner existed at the run's start; a command that "
+                           "deleted beads during the run would give this too.)",
+                           style_, jp < 0 ? pt : nt, atom->tag[i], atom->molecule[i],
+                           std::max(neighbor->cutneighmax, comm->cutghostuser),
+                           lmp->update->ntimestep, lmp->update->dt));
     t.prev[i] = jp;
     t.next[i] = jn;
   }

@@ -184,6 +184,14 @@ namespace Ring {
     }
   }
 
+  bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
+  {
+    const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+    const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+    return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+        ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+  }
+
   bool is_simple(const std::vector<Vec2> &ring)
   {
     const std::size_t n = ring.size();

@@ -183,6 +183,10 @@ namespace Ring {
   // polygon and returns false. O(n^2), with a bounding-box test per pair of edges.
   bool is_simple(const std::vector<Vec2> &ring);
 
+  // True if segments ab and cd cross at a point inside both (touching, collinear overlap
+  // and shared end points are not crossings): two cells' membranes that cross.
+  bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
+
   // Non-zero winding number test, so it works for either orientation. Points
   // exactly on the outline may be classified either way.
   bool point_in_polygon(Vec2 p, const std::vector<Vec2> &ring);

@@ -1,5 +1,6 @@
 #include "styles/bond_epicell_membrane.h"
 
+#include "cells/cell_convention.h"
 #include "cells/epicell_error.h"
 #include "cells/epicell_params.h"
 #include "compat/epicell_compat.h"
@@ -164,6 +165,8 @@ void BondEpiCellMembrane::blow_up(int n)
 void BondEpiCellMembrane::init_style()
 {
   EpiCell::require_2d(lmp, "bond_style epicell/membrane");
+  // before the setup's neighbour build, which would stop at the first missing bond atom
+  EpiCell::check_bond_partners_exist(lmp, "bond_style epicell/membrane");
 }
 
 void BondEpiCellMembrane::settings(int narg, char **arg)

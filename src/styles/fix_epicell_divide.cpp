@@ -650,6 +650,9 @@ int FixEpiCellDivide::number_divisions(std::vector<tagint> &mine, tagint maxes[2
     next_tag += sorted[k].second;
   }
   cell_base = maxes_all[1] + 1;
+  // the contact tally keys two cell IDs in 64 bits (all ranks hold the same numbers)
+  PairEpiCellContact::require_key_cells(lmp, static_cast<std::int64_t>(cell_base) + ntotal - 1,
+                                        cmd);
   return ntotal;
 }
 

@@ -70,9 +70,16 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
 // it is read before the others.
 void FixEpiCellPressure::read_law(int narg, char **arg)
 {
+  int given = -1;
   for (int k = 3; k < narg; k++) {
     if (strcmp(arg[k], "law") != 0) continue;
     if (k + 1 >= narg) error->all(FLERR, "{}: 'law' needs constant, ramp, inherit or tissue", cmd);
+    if (given >= 0)
+      error->all(FLERR,
+                 "{}: 'law' is given twice ('law {}' and 'law {}'); one fix has one growth law: "
+                 "keep one, or use one fix epicell/pressure per law on disjoint groups",
+                 cmd, arg[given + 1], arg[k + 1]);
+    given = k;
     const std::string name = arg[k + 1];
     if (name == "constant")
       law = CONSTANT;

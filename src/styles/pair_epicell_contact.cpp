@@ -1,14 +1,17 @@
 #include "styles/pair_epicell_contact.h"
 
+#include "cells/cell_convention.h"
 #include "cells/epicell_error.h"
 #include "cells/rerun_frame.h"
 #include "cells/epicell_params.h"
 #include "cells/ring_topology.h"
 #include "compat/epicell_compat.h"
+#include "geometry/ring_geometry.h"
 
 #include "atom.h"
 #include "bond.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -61,6 +64,17 @@ std::uint64_t PairEpiCellContact::contact_key(tagint a, tagint b)
   return (lo << 32) | (hi & 0xffffffffu);
 }
 
+void PairEpiCellContact::require_key_cells(LAMMPS *lmp, std::int64_t largest, const char *who)
+{
+  if (largest > kMaxKeyCell)
+    lmp->error->all(FLERR,
+                    "{}: cell (molecule) ID {} is above {}, the largest the contact tally's "
+                    "cell-pair keys hold (two IDs in 64 bits): renumber the cells from 1 "
+                    "(e.g. write the tissue out and make it anew with tools/epicell-cells), "
+                    "or remove dead cells so that fewer IDs are in use",
+                    who, largest, kMaxKeyCell);
+}
+
 const PairEpiCellContact::ContactMap &PairEpiCellContact::contact_tally(bigint step,
                                                                         const char *who) const
 {
@@ -109,7 +123,16 @@ void PairEpiCellContact::compute(int eflag, int vflag)
 bool PairEpiCellContact::prepare_step()
 {
   // every rank evaluates the forces of a setup: a collective check may go here
-  if (update->setupflag) EpiCell::check_rerun_frame(lmp, cmd);
+  if (update->setupflag) {
+    EpiCell::check_rerun_frame(lmp, cmd);
+    if (sizeof(tagint) > 4) {
+      tagint largest = 0, all;
+      for (int i = 0; i < atom->nlocal; i++) largest = std::max(largest, atom->molecule[i]);
+      MPI_Allreduce(&largest, &all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+      require_key_cells(lmp, all, cmd);
+    }
+    if (!kokkosable) warn_crossed_membranes();    // the /kk styles keep no host list
+  }
   if (any_friction) compute_tangents();
   // tally only for a force evaluation somebody will read: the hash map costs a few per
   // cent of a step, and outputs run every 10^4 steps
@@ -124,6 +147,48 @@ bool PairEpiCellContact::prepare_step()
     tallied_at = update->ntimestep;
   }
   return tally;
+}
+
+void PairEpiCellContact::warn_crossed_membranes()
+{
+  ring->update();
+  const tagint *tag = atom->tag, *mol = atom->molecule;
+  double **x = atom->x;
+  const auto at = [x](int i) {
+    return EpiCell::Ring::Vec2{x[i][0], x[i][1]};
+  };
+  bigint crossings = 0;
+  tagint first[2] = {MAXTAGINT, MAXTAGINT};
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii], in = ring->next(i);
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      if (mol[j] == mol[i]) continue;
+      // j's next ring bead: tag + 1 in its cell (the cell's wrap-around bond is left out:
+      // crossed rings cross in at least two places)
+      int jn = atom->map(tag[j] + 1);
+      if (jn < 0 || mol[jn] != mol[j]) continue;
+      jn = domain->closest_image(j, jn);
+      if (!EpiCell::Ring::segments_cross(at(i), at(in), at(j), at(jn))) continue;
+      crossings++;
+      const tagint a = std::min(mol[i], mol[j]), b = std::max(mol[i], mol[j]);
+      if (a < first[0] || (a == first[0] && b < first[1])) first[0] = a, first[1] = b;
+    }
+  }
+  bigint total;
+  MPI_Allreduce(&crossings, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (total == 0) return;
+  tagint lowest;
+  MPI_Allreduce(&first[0], &lowest, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  tagint partner = first[0] == lowest ? first[1] : MAXTAGINT, other;
+  MPI_Allreduce(&partner, &other, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "{}: the membranes of cells {} and {} cross at the setup of this run ({} "
+                   "crossings of bead bonds of different cells in all): overlapping cells stay "
+                   "entangled and both count their whole areas; place cells apart "
+                   "(tools/epicell-cells does) unless the overlap is meant",
+                   cmd, lowest, other, total);
 }
 
 void PairEpiCellContact::tally_pair(int i, int j, int nlocal, int newton_pair, double energy,
@@ -394,6 +459,7 @@ void PairEpiCellContact::coeff(int narg, char **arg)
 void PairEpiCellContact::init_style()
 {
   EpiCell::require_2d(lmp, "pair_style epicell/contact");
+  EpiCell::check_bond_partners_exist(lmp, cmd);    // before the setup's neighbour build
   if (!atom->molecule_flag)
     error->all(FLERR, "{} needs molecule IDs (one molecule per cell): use atom_style bond", cmd);
   any_friction = false;

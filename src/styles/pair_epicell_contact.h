@@ -76,7 +76,13 @@ class PairEpiCellContact : public Pair {
   // The tally of the force evaluation at `step`; an error that names `who` and the remedy
   // if that evaluation was not tallied (nobody had asked for that step).
   const ContactMap &contact_tally(bigint step, const char *who) const;
+  // Two cell IDs in 64 bits, the lower in the high half: exact for IDs up to
+  // kMaxKeyCell. With 32-bit tags (smallbig, smallsmall) every ID fits; under bigbig the
+  // pair's setup and fix epicell/divide stop before a cell ID beyond it exists.
   static std::uint64_t contact_key(tagint a, tagint b);
+  static constexpr std::int64_t kMaxKeyCell = 0xffffffffLL;
+  // Collective. Stops the run when a cell ID above kMaxKeyCell exists or is about to.
+  static void require_key_cells(LAMMPS *lmp, std::int64_t largest, const char *who);
   // Adds one bead pair's force on bead i (conservative f, friction ff) of cell moli from
   // cell molj to the tally, as the force on the lower-ID cell. last_key / last cache the
   // previous cell pair's entry: a bead's contacts with one neighbour cell come in runs.
@@ -137,6 +143,9 @@ class PairEpiCellContact : public Pair {
   // (re)allocates `tangent` for atom->nmax beads (the KOKKOS variant: in a DualView)
   virtual void grow_tangents();
   bool prepare_step();
+  // At a run's setup: warns when membranes of two cells cross (cells placed overlapping),
+  // naming a pair of them. Collective.
+  void warn_crossed_membranes();
   void eval(int from, int to, double **f, ContactMap *tally, void *ctx);
   // the loop of eval, its per-pair branches on energy/virial, tally and friction resolved
   // at compile time (LAMMPS's EVFLAG templates)

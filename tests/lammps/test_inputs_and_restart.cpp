@@ -204,6 +204,12 @@ TEST(Inputs, BadInputGivesErrorsThatNameCommandArgumentAndRemedy)
   expect_error(s, "fix p all epicell/pressure type 1 -5", "pressure must be >= 0");
   expect_error(s, "fix p all epicell/pressure type 1 1e400", "finite");
   expect_error(s, "fix p all epicell/pressure law sometimes type 1 5", "unknown growth law");
+  // two laws: one error that names both (before, one form said "Expected floating point
+  // parameter instead of 'law'" and another offered as remedy the text already written)
+  expect_error(s, "fix p all epicell/pressure law ramp type 1 0 100 0.5 law constant",
+               {"'law' is given twice", "'law ramp' and 'law constant'"});
+  expect_error(s, "fix p all epicell/pressure law constant type 1 100 law ramp",
+               {"'law' is given twice"});
   expect_error(s, "fix d all epicell/divide 100 pressure p type * 100 0 0 0 aspect * 0.5",
                "aspect ratio must be > 1");
   expect_error(s, "fix d all epicell/divide 100 pressure p aspect 1", "'aspect T X'");

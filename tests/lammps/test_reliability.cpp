@@ -6,6 +6,7 @@
 
 #include "compat/epicell_compat.h"
 #include "styles/compute_epicell_cell.h"
+#include "styles/fix_epicell_divide.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -548,6 +549,25 @@ TEST(BadInput, ParameterFilesAndCoefficientsNameWhatIsMissing)
   expect_error(s, "pair_coeff 1 1 1e400 0.5 100 0.75 0", {"must be finite"});
 }
 
+// A parameter file in micro units read under 'units real' ran without a word, its numbers
+// taken as kcal/mol/A^2 and Angstrom; LAMMPS refuses a potential file whose UNITS: line
+// is not the units in use, and so does every 'file' keyword here.
+TEST(BadInput, AParameterFileInOtherUnitsIsRefused)
+{
+  LammpsSession s;
+  auto lines = box_commands(30.0, 2, false);
+  for (auto &line : lines)
+    if (line == "units micro") line = "units real";
+  s.cmds(lines);
+  for (const std::string &command :
+       {"bond_coeff * file " + params + " stiff soft", "fix p all epicell/pressure file " +
+            params + " stiff soft"})
+    expect_error(s, command, {"epicell2d.params has its values in units micro",
+                              "'units real'", "use 'units micro'"});
+  s.cmd("pair_style epicell/contact");
+  expect_error(s, "pair_coeff * * file " + params + " stiff soft", {"units micro", "'units real'"});
+}
+
 TEST(BadInput, DeletingPartOfACellNamesTheRemedy)
 {
   LammpsSession s;
@@ -556,6 +576,37 @@ TEST(BadInput, DeletingPartOfACellNamesTheRemedy)
   s.cmd("group half id 1:30");
   s.cmd("delete_atoms group half bond yes");
   expect_error(s, "run 0 post no", {"cell 1", "delete whole cells", "mol yes"});
+}
+
+// Without 'bond yes' the survivors' bonds still name the deleted beads: LAMMPS stopped at
+// "Bond atoms 76 1 missing". And a bond that no ring has (between two cells, or a third
+// bond of a bead) was reported as a blow-up ("24.2 times its rest length ... reduce the
+// time step"): both are named as what they are.
+TEST(BadInput, BrokenTopologyIsNamedAsSuchNotAsABlowUp)
+{
+  {
+    LammpsSession s;
+    stiff_and_soft(s, -5.0, 0.0, 5.0, 0.0);
+    s.cmd("fix p all epicell/pressure type * 50");
+    s.cmd("group half id 20:40");
+    s.cmd("delete_atoms group half");
+    expect_error(s, "run 0 post no",
+                 {"cell 1 is bonded to atoms that no longer exist", "mol yes bond yes"});
+  }
+  {    // a bond between the two cells
+    LammpsSession s;
+    stiff_and_soft(s, -5.0, 0.0, 5.0, 0.0);
+    s.cmd("fix p all epicell/pressure type * 50");
+    s.cmd("create_bonds single/bond 1 20 96 special yes");
+    expect_error(s, "run 0 post no", {"atom 20 (cell 1) has 3 bond partners", "delete_bonds"});
+  }
+  {    // a third bond of bead 1, to a bead of its own cell across the ring
+    LammpsSession s;
+    stiff_and_soft(s, -5.0, 0.0, 5.0, 0.0);
+    s.cmd("fix p all epicell/pressure type * 50");
+    s.cmd("create_bonds single/bond 1 1 38 special yes");
+    expect_error(s, "run 0 post no", {"(cell 1) has 3 bond partners", "delete_bonds"});
+  }
 }
 
 // A scene's friction from the command line, every other contact value from the file: one
@@ -719,4 +770,58 @@ TEST(BadInput, EveryStyleRefusesDimension3)
     scene(s, false);
     expect_error(s, "fix p all epicell/pressure type * 100", {"fix epicell/pressure", "dimension 3"});
   }
+}
+
+// A cell that create_atoms inserts got mother 0 (create_atoms gives the fixes a new atom
+// before its molecule ID), and after delete_atoms or create_atoms on the step of the last
+// output, the living-cell count was the old one (24 while f_p[1] said 19).
+TEST(Division, CellsInsertedOrDeletedBetweenRunsAreTheirOwnMothersAndCounted)
+{
+  LammpsSession s;
+  pressed_pair(s);
+  s.cmd("fix div all epicell/divide 100 pressure p type * 100 0 0 0");
+  s.cmd("run 10 post no");
+  ASSERT_EQ(s.fix_value("div", 1), 2.0);    // read (and kept) at this step
+  add_cell(s, 1, 0.0, 15.0);
+  s.cmd("run 0 post no");
+  EXPECT_EQ(s.fix_value("div", 1), 3.0);
+  EXPECT_EQ(s.fix_value("div", 1), s.fix_value("p", 1));
+  auto *atom = s.lmp()->atom;
+  auto *div = EpiCell::find_fix(s.lmp()->modify, "div");
+  int inserted = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    EXPECT_EQ(div->array_atom[i][LAMMPS_NS::FixEpiCellDivide::MOTHER], atom->molecule[i])
+        << "atom " << atom->tag[i];
+    inserted += atom->molecule[i] == 3;
+  }
+  EXPECT_EQ(inserted, 76);
+  s.cmd("group gone molecule 1");
+  s.cmd("delete_atoms group gone mol yes bond yes");
+  s.cmd("run 0 post no");
+  EXPECT_EQ(s.fix_value("div", 1), 2.0);
+  EXPECT_EQ(s.fix_value("div", 1), s.fix_value("p", 1));
+}
+
+// Cells that a data file places overlapping were never reported: their membranes stayed
+// crossed (35 beads of each inside the other after 3000 steps) and both counted their full
+// areas. The setup warns, naming the cells; cells that only touch are not named.
+TEST(BadInput, CellsPlacedOverlappingAreNamedAtSetup)
+{
+  const auto setup_log = [](double gap) {
+    LammpsSession s;
+    stiff_and_soft(s, -gap / 2, 0.0, gap / 2, 0.0);
+    s.cmds({"fix p all epicell/pressure type * 50", "fix nve all nve", "fix 2d all enforce2d"});
+    const std::string log = scratch_path("overlap.log");
+    s.cmd("log " + log);
+    s.cmd("run 0 post no");
+    s.cmd("log none");
+    std::ifstream in(log);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string overlapping = setup_log(6.0);    // radius 4: the rings cross twice
+  EXPECT_NE(overlapping.find("the membranes of cells 1 and 2 cross at the setup"),
+            std::string::npos)
+      << overlapping;
+  for (double gap : {8.4, 12.0})
+    EXPECT_EQ(setup_log(gap).find("membranes of cells"), std::string::npos) << gap;
 }

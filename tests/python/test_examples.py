@@ -119,7 +119,8 @@ def test_fidelity_presets_set_the_time_step_and_keep_the_checks_every_microsecon
 
 @pytest.mark.parametrize("extra, message", [
     (["-var", "fidelity", "faster", "-var", "mu", "200"],
-     "-var fidelity faster (dt 0.02 us) is for mu = 0: at mu = 200 ug/s friction limits the time step"),
+     "-var fidelity faster (dt 0.02 us) at mu = 200 ug/s: friction limits the time step"),
+    (["-var", "fidelity", "faster", "-var", "mu", "98"], "more than half of that above mu = 97"),
     (["-var", "fidelity", "fastest"], "-var fidelity fastest: use paper, fast or faster"),
 ])
 def test_a_preset_that_does_not_fit_the_scene_is_refused_before_the_cells_are_read(tmp_path, extra, message):
@@ -127,6 +128,16 @@ def test_a_preset_that_does_not_fit_the_scene_is_refused_before_the_cells_are_re
     assert result.returncode != 0
     assert message in log, log[-2000:]
     assert "read_data" not in log.split(message)[1]
+
+
+def test_the_faster_preset_is_refused_by_the_friction_limit_not_by_any_friction(tmp_path):
+    """mu = 0.001 was refused (the test was mu != 0); within half the friction limit the
+    preset runs, saying that its accuracy was measured at mu = 0 only."""
+    result, log = run_scene(tmp_path, "friction/in.friction", "-var", "fidelity", "faster",
+                            "-var", "mu", "0.001", "-skiprun")
+    assert result.returncode == 0, log[-2000:]
+    assert re.search(r"^timestep\s+0.02\s*$", log, re.M)
+    assert "faster was measured against the finest setting at mu = 0 only" in log
 
 
 def last_frame(dump):

@@ -764,3 +764,15 @@ TEST(Divide, RejectsInvalidRequests) {
   // Off-centre cut leaving a sliver thinner than gap/2 on the left.
   EXPECT_FALSE(divide(circle, {0, 2.9}, 0.0, 0.4, 40).ok);
 }
+
+TEST(Topology, SegmentsCrossOnlyAtAPointInsideBoth)
+{
+  using EpiCell::Ring::segments_cross;
+  using V = EpiCell::Ring::Vec2;
+  EXPECT_TRUE(segments_cross(V{0, 0}, V{2, 2}, V{0, 2}, V{2, 0}));
+  EXPECT_TRUE(segments_cross(V{2, 2}, V{0, 0}, V{2, 0}, V{0, 2}));    // either direction
+  EXPECT_FALSE(segments_cross(V{0, 0}, V{1, 1}, V{0, 3}, V{3, 0}));   // would meet beyond ab
+  EXPECT_FALSE(segments_cross(V{0, 0}, V{2, 0}, V{1, 0}, V{1, 1}));   // touches at an end
+  EXPECT_FALSE(segments_cross(V{0, 0}, V{2, 0}, V{1, 0}, V{3, 0}));   // collinear overlap
+  EXPECT_FALSE(segments_cross(V{0, 0}, V{2, 0}, V{0, 1}, V{2, 1}));   // parallel
+}
