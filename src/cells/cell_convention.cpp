@@ -202,9 +202,11 @@ void check_bond_partners_exist(LAMMPS *lmp, const char *style)
     if (kv.second[0] != 0.0 || kv.second[1] != 0.0) first = std::min(first, (double) kv.first);
   MPI_Allreduce(&first, &cell, 1, MPI_DOUBLE, MPI_MIN, lmp->world);
   stop_all(lmp, FLERR,
-           fmt::format("{}: cell {} is bonded to atoms that no longer exist: part of it was "
-                       "deleted without its bonds (LAMMPS would stop at 'Bond atoms ... "
-                       "missing'); delete whole cells: 'delete_atoms ... mol yes bond yes'",
+           fmt::format("{}: cell {} has ring neighbours that no longer exist: part of it was "
+                       "deleted (delete_atoms leaves the others' special lists, and without "
+                       "'bond yes' their bonds, naming the deleted beads: LAMMPS would stop at "
+                       "'Bond atoms ... missing'); a cell needs all its beads: delete whole "
+                       "cells with 'delete_atoms ... mol yes'",
                        style, std::isfinite(cell) ? static_cast<bigint>(cell) : 0));
 }
 

@@ -31,8 +31,9 @@ void check_cell_convention(LAMMPS_NS::LAMMPS *lmp, RingTopology &ring, int igrou
                            const char *style);
 
 // Collective. Stops the run when an atom's bond partners (its 1-2 special list) include
-// atoms that no longer exist: part of a cell deleted without its bonds, which LAMMPS
-// reports later as "Bond atoms ... missing", naming no cause. `style` names the command.
+// atoms that no longer exist: part of a cell deleted (delete_atoms updates no special
+// list, and without 'bond yes' no bond list), which LAMMPS reports later as "Bond atoms
+// ... missing", naming no cause. `style` names the command.
 void check_bond_partners_exist(LAMMPS_NS::LAMMPS *lmp, const char *style);
 
 // Collective. The number of beads in both `groupbit` and the group of fix `other`.

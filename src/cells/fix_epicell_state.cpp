@@ -317,7 +317,7 @@ void FixEpiCellState::read_data_section(char *keyword, int n, char *buf, tagint 
                    "EpiCellGlobal header lines (line '{}')",
                    style, id, keyword, values.count(), layout(fixes), utils::trim(buf));
       const tagint tag = values.next_tagint() + id_offset;
-      const int m = atom->map(tag);
+      const int m = tag > 0 && tag <= atom->map_tag_max ? atom->map(tag) : -1;
       if (m >= 0 && m < atom->nlocal) {
         for (auto *f : fixes) {
           auto &v = f->from_data[tag];

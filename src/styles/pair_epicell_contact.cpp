@@ -166,7 +166,8 @@ void PairEpiCellContact::warn_crossed_membranes()
       if (mol[j] == mol[i]) continue;
       // j's next ring bead: tag + 1 in its cell (the cell's wrap-around bond is left out:
       // crossed rings cross in at least two places)
-      int jn = atom->map(tag[j] + 1);
+      // (the map's array holds tags up to map_tag_max only)
+      int jn = tag[j] < atom->map_tag_max ? atom->map(tag[j] + 1) : -1;
       if (jn < 0 || mol[jn] != mol[j]) continue;
       jn = domain->closest_image(j, jn);
       if (!EpiCell::Ring::segments_cross(at(i), at(in), at(j), at(jn))) continue;

@@ -591,7 +591,7 @@ TEST(BadInput, BrokenTopologyIsNamedAsSuchNotAsABlowUp)
     s.cmd("group half id 20:40");
     s.cmd("delete_atoms group half");
     expect_error(s, "run 0 post no",
-                 {"cell 1 is bonded to atoms that no longer exist", "mol yes bond yes"});
+                 {"cell 1 has ring neighbours that no longer exist", "delete_atoms ... mol yes"});
   }
   {    // a bond between the two cells
     LammpsSession s;

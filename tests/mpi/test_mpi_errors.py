@@ -91,19 +91,35 @@ def test_missing_parameter_file_is_reported_by_every_rank(tmp_path, nprocs):
 
 
 @pytest.mark.parametrize("nprocs", [1, 4])
+def test_part_of_a_cell_deleted_stops_every_rank_naming_the_cell(tmp_path, nprocs):
+    """With or without 'bond yes', the survivors still name the deleted beads: found at
+    init on every rank, before LAMMPS's 'Bond atoms missing'."""
+    data = grid_tissue(tmp_path)
+    for bond in ("", " bond yes"):
+        script = tissue_preamble(data) + f"group cut id 1:30\ndelete_atoms group cut{bond}\nrun 0\n"
+        log = failing_run(tmp_path, script, nprocs, f"cut{nprocs}{bond.strip().replace(' ', '')}")
+        assert "cell 1 has ring neighbours that no longer exist" in log, log[-2000:]
+        assert "delete_atoms ... mol yes" in log
+
+
+@pytest.mark.parametrize("nprocs", [1, 4])
 def test_error_of_one_rank_reaches_stderr_and_names_the_remedy(tmp_path, nprocs):
-    """A rank-local error (a cell cut by delete_atoms) with the output redirected: LAMMPS
+    """A rank-local error (a third bond on one bead) with the output redirected: LAMMPS
     prints error->one to the screen only; the plugin also writes it to standard error."""
     data = grid_tissue(tmp_path)
-    script = tissue_preamble(data) + "group cut id 1:30\ndelete_atoms group cut bond yes\nrun 0\n"
+    script = tissue_preamble(data).replace(
+        f"read_data {data}", f"read_data {data} extra/bond/per/atom 2 extra/special/per/atom 6")
+    # bead 1 to bead 4 of its cell, 1 um apart: within the ghost cutoff on any rank count
+    script += "create_bonds single/bond 1 1 4 special yes\nrun 0\n"
     lmp = _need("EPICELL_LMP")
     plugin = _need("EPICELL_PLUGIN")
     mpirun = os.environ.get("EPICELL_MPIRUN", "mpirun")
-    folder = tmp_path / f"cut{nprocs}"
+    folder = tmp_path / f"bond{nprocs}"
     folder.mkdir()
     (folder / "in.test").write_text(f"plugin load {plugin}\n" + script)
     res = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs),
                           lmp, "-in", "in.test", "-log", "log.lammps", "-screen", "none",
-                          "-nocite"], cwd=folder, capture_output=True, text=True, timeout=300)
+                          "-nocite"], cwd=folder, capture_output=True, text=True,
+                         timeout=HANG_SECONDS)
     assert res.returncode != 0
-    assert "delete whole cells" in res.stderr and "mol yes" in res.stderr, res.stderr[-2000:]
+    assert "has 3 bond partners" in res.stderr and "delete_bonds" in res.stderr, res.stderr[-2000:]
