@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # EpiCell2D: a LAMMPS plugin package for growing 2D epithelial tissue.
 #
 #   cmake -S . -B build -D LAMMPS_SOURCE_DIR=/path/to/lammps/src   (plugin convention)

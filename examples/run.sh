@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # Runs one scene of the paper and draws its pictures.
 #   examples/run.sh SCENE [quick|paper] [ranks]
 #   SCENE: single-cell two-cells mixture friction tumour interface

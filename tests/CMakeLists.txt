@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # Every test runs under CTest: GoogleTest for C++ (in-process LAMMPS like LAMMPS's own
 # unittest), pytest for the MPI comparisons (through mpirun) and the Python tools.
 find_package(GTest REQUIRED)

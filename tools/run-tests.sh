@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # The whole test suite from a fresh machine: installs what is missing, builds LAMMPS
 # (cached outside the repository), the plugin and the tests, and runs them under CTest.
 #   EPICELL_BUILD  build folder (default: build/ in the repository)

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # Writes the scenes' starting cells (examples/data/*.data.gz), the files that the input
 # scripts read for `-var size quick|paper`:
 #   bash examples/data/make.sh [DIR]        (default: this folder)

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Cell-cell contacts from pair style epicell/contact's per-cell-pair tally, combined over
 // ranks: every pair once, and per-cell sums over a cell's contacts on every rank that
 // holds a bead of it. Shared by compute epicell/cell, compute epicell/contact and fix

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // The cell molecule convention (README), checked: every ring geometry in the plugin
 // (pressure forces, friction tangents, areas, divisions) relies on it, and a file that
 // breaks it gives wrong numbers rather than a crash. So the styles check it at the setup

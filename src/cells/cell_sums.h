@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Per-cell totals (area, perimeter, moments, bead count, pressure, strain, plus caller
 // columns) for every cell that has an owned bead in a group, available on each rank that
 // holds a bead of it. Cells whose beads are all on this rank are summed locally; only

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // KeyTable<T>: a value per cell pair, keyed by PairEpiCellContact::contact_key, in one
 // flat table (open addressing, linear probing) over a vector of entries. ContactTally is
 // pair style epicell/contact's per-cell-pair contact sums: refilled on every step somebody

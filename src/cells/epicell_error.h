@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Collective errors that survive redirected output: every rank calls stop_all with the
 // same message. Rank 0 writes it to the log and screen and flushes them, all ranks wait,
 // then LAMMPS's error->all stops the run. Without the flush, mpirun may kill rank 0 as soon

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Loading an EpiCell2D parameter file inside LAMMPS: rank 0 opens it the way LAMMPS
 // opens potential files (LAMMPS_POTENTIALS search path, UNITS: check), the text is
 // broadcast, every rank parses it.

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Base of the EpiCell2D fixes that keep per-cell state on every bead of the cell: a
 // per-atom array of `ncols` doubles that migrates with its atom, is saved in restart
 // files and is the fix's per-atom output. Derived fixes set new atoms' values in

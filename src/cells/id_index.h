@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // IdIndex: atom or molecule ID -> small integer (a slot), open addressing with linear
 // probing. For per-bead lookups of a cell's ID, where std::unordered_map follows two
 // pointers per probe and this array one: the hot loops of the cell sums, the division

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // LAMMPS's rerun reads a dump frame by frame into the system: it replaces the
 // coordinates of the atoms the system has, drops the frame's other atoms and keeps the
 // system's atoms that the frame lacks, without a word. For a growing tissue (whose

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // The unwrapped x and y of an owned atom: Domain::unmap inlined for the bead loops (an
 // out-of-line call per bead there), orthogonal or triclinic, from the box matrix h.
 #ifndef EPICELL_UNWRAP_H

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Random numbers that depend only on (seed, cell, step), so a run makes the same
 // divisions whatever the number of ranks and whichever rank computes them.
 #ifndef EPICELL_CELL_RANDOM_H

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* fix epicell/medium/kk: the KOKKOS variant of fix epicell/medium (run LAMMPS with `-k on`
    and `-sf kk`, or name the style). The same drag F = -gamma_m v per bead, per atom type,
    applied in the KOKKOS execution space: each bead writes only its own force. The same

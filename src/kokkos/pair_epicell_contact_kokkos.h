@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* pair_style epicell/contact/kk: the KOKKOS variant of epicell/contact (run LAMMPS with
    `-k on` and `-sf kk`, or name the style). Same force law (styles/contact_law.h), same
    keywords, coefficients and outputs as the plain style (styles/pair_epicell_contact.h).

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 #include "omp/bond_epicell_membrane_omp.h"
 
 #include "atom.h"
@@ -20,6 +26,7 @@ BondEpiCellMembraneOMP::BondEpiCellMembraneOMP(LAMMPS *lmp) :
 void BondEpiCellMembraneOMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  set_limits();    // before the threads: they read rmax
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
   const int inum = neighbor->nbondlist;

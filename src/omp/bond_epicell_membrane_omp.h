@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* bond_style epicell/membrane/omp: the membrane spring on OpenMP threads (LAMMPS's OPENMP
    package conventions: `package omp N`, `-sf omp`). Each thread takes a slice of the bond
    list and writes into its own force array, reduced by the package; forces equal the

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* fix epicell/pressure/omp: the growth-pressure forces on OpenMP threads (LAMMPS's OPENMP
    package conventions: `package omp N`, `-sf omp`). Each bead's force needs only its own
    two ring neighbours, so the threads share the beads with no reduction; with a virial

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Which atoms a frame of a LAMMPS text dump ("native" format, as dump atom or custom
 // write it) holds: their count, largest ID and a checksum of the ID set, read without
 // keeping the IDs. LAMMPS's rerun replaces the coordinates of the atoms that exist and

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Plugin entry point: `plugin load epicell2dplugin.so` registers every EpiCell2D style.
 #include "lammpsplugin.h"
 #include "version.h"

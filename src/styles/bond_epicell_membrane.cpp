@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 #include "styles/bond_epicell_membrane.h"
 
 #include "cells/cell_convention.h"
@@ -46,7 +52,7 @@ BondEpiCellMembrane::~BondEpiCellMembrane()
 void BondEpiCellMembrane::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (update->setupflag || static_cast<int>(rmax.size()) != atom->nbondtypes + 1) set_limits();
+  set_limits();
   const int torn = eval(0, neighbor->nbondlist, atom->f, nullptr);
   if (torn >= 0) blow_up(torn);
 }
@@ -101,6 +107,7 @@ int BondEpiCellMembrane::eval(int from, int to, double **f, void *ctx)
 // ("Bond atoms missing", which names no cause).
 void BondEpiCellMembrane::set_limits()
 {
+  if (!update->setupflag && static_cast<int>(rmax.size()) == atom->nbondtypes + 1) return;
   const double ghost = std::max(neighbor->cutneighmax, comm->cutghostuser);
   rmax.assign(atom->nbondtypes + 1, 0.0);
   for (int t = 1; t <= atom->nbondtypes; t++)

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* EpiCell2D membrane spring: U = (K/2)(r - l0)^2 per bond type.
    The stiffness can be given as K or as the bead-count-independent membrane modulus
    E_m = K*l0 (a force), so a scene can change the beads per cell without changing the
@@ -48,6 +54,8 @@ class BondEpiCellMembrane : public Bond {
   // a bond may reach this share of the ghost cutoff before the run stops
   static constexpr double kGhostShare = 0.8;
   std::vector<double> rmax;    // per bond type, from set_limits()
+  // Fills rmax at a run's setup (and when the bond types changed); every compute()
+  // calls it before eval().
   void set_limits();
   void set_type(int type, double k_one, double l0_one, double beads_one = 0.0);
 };

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* EpiCell2D cell-cell contacts: one local row per pair of different cells in contact at
    the last force evaluation (at least one bead pair within the pair cutoff of pair
    style epicell/contact), each pair reported once whatever the number of ranks.

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* The force law of pair_style epicell/contact for one bead pair, shared by the plain style
    (styles/pair_epicell_contact) and its KOKKOS variant (kokkos/pair_epicell_contact_kokkos),
    so the two compute the same numbers from one definition. Pure functions of a type pair's

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* EpiCell2D growth by division and death by local stress.
    Every `nevery` steps each living cell with area >= A_div divides through its area
    centroid: both daughters are rings of exactly N beads and N bonds (its arc of the

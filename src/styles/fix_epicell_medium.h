@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* EpiCell2D medium friction: the drag of the surrounding medium on every bead,
    F = -gamma_m v, with gamma_m per cell type from the parameter file (key gamma_m) or
    given per type. It is LAMMPS's fix viscous (which it extends: the same force, the same

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* EpiCell2D internal (growth) pressure: U = -P_c A_c per cell, with A_c the signed
    shoelace area of the cell's ring. The force on each bead is the exact gradient,
    F_i = (P/2) (y_{i+1} - y_{i-1}, x_{i-1} - x_{i+1}). Every bead carries its cell's

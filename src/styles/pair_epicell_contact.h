@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 /* EpiCell2D cell-cell contact between beads of different cells:
      repulsion   r < rR:        U = (kR/2)(rR - r)^2
      adhesion    rR <= r < rA:  attractive tent force, zero at rR and rA, peak kA (rA - rR)/2

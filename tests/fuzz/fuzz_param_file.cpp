@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // libFuzzer harness: any text given to the parameter-file parser either parses, with every
 // value finite and every key one the styles read, or raises ParamError; never a crash,
 // a hang or another exception. Built and run by tools/fuzz/run.sh.

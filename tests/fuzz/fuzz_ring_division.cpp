@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // libFuzzer harness: the division geometry on arbitrary rings, cut points, angles, gaps and
 // bead counts either refuses (ok = false) or returns two simple counter-clockwise rings of
 // exactly n finite beads; never a crash, a hang, NaN beads or an invalid daughter. The

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // A LAMMPS instance with the EpiCell2D plugin loaded, for in-process tests.
 #ifndef EPICELL_TEST_LAMMPS_SESSION_H
 #define EPICELL_TEST_LAMMPS_SESSION_H

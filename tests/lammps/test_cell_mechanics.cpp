@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Membrane springs and internal pressure: forces are exact gradients of the energy,
 // an isolated cell obeys the discrete Laplace law, and fix nve conserves energy.
 #include "cell_scene.h"

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Computes epicell/cell, epicell/contact and epicell/strain: polygon values against
 // analytic rings, orientation of an elliptical ring, contact forces against LAMMPS's own
 // compute group/group and against the walls that squeeze two cells, friction against the

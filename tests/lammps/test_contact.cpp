@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Pair style epicell/contact: conservative forces are exact gradients, friction
 // conserves momentum and only dissipates, newton on/off agree, cells pressed together
 // at their largest pressure do not interpenetrate.

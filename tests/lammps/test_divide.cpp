@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // fix epicell/divide: every division leaves two valid rings of N beads and N bonds,
 // Hertwig's rule cuts across the long axis, restarts continue exactly, dead cells lose
 // their pressure, collapse, and can be removed.

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // pair_style epicell/contact/kk and fix epicell/medium/kk (KOKKOS, LAMMPS run with -k on -sf
 // kk) against the plain styles: forces, energy, pressure and contact tallies to round-off,
 // and the same divisions and trajectory over a growing run in which the KOKKOS atom style,

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // fix epicell/medium: the medium drag -gamma_m v with gamma_m from the parameter file.
 // Against fix viscous (the same trajectory bit for bit), against the analytic terminal
 // velocity F / gamma of a cell pulled at constant force (per type), and its input errors.

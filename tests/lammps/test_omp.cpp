@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // The /omp styles (bond epicell/membrane/omp, pair epicell/contact/omp, fix
 // epicell/pressure/omp, fix epicell/medium/omp) on 2 threads against the serial styles: forces, energy, virial and
 // contact tallies to round-off, and the same divisions and trajectory over a growing run.

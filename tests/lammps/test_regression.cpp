@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // Regression tests of the EpiCell2D force styles, in the style of LAMMPS's
 // unittest/force-styles (test_pair_style.cpp, test_bond_style.cpp, test_fix_timestep.cpp):
 // one fixed configuration, stored reference energies, virials and forces per style, and

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // No silently wrong result: a second setup on the same step, inputs that break the cell
 // molecule convention, state that a data file or a restart under another fix ID would
 // drop, settings that contradict the model, and the new tags of divisions of cells with

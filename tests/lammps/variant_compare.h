@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // The checks that an accelerated variant of the styles (/omp threads, /kk KOKKOS) gives the
 // plain styles' numbers: one evaluation of a pressed, sliding seven-cell cluster (forces,
 // energy, pressure, contact tallies to round-off) and a growing run (the same divisions,

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Runs LAMMPS with the plugin under mpirun; paths come from CTest's environment, also
 PYTHONPATH=<checkout>/tools for this checkout's epicell2d (never a copy installed
 elsewhere, which may be older than the code under test)."""

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Computes epicell/cell, epicell/contact and epicell/strain report the same rows on 1
 and 4 ranks (newton on and off), each cell and each cell pair exactly once, with cells
 cut by processor and periodic boundaries."""

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Forces, energies and short trajectories agree between 1, 2 and 4 MPI ranks, with
 rings cut by periodic and processor boundaries, for every EpiCell2D force term."""
 from pathlib import Path

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """write_data and read_data of the per-cell state on 4 ranks: every rank agrees on which
 fix writes the shared section (a disagreement deadlocked write_data), and the state read
 back on 4 ranks equals the state written, bead by bead."""

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Division in parallel: the same division events and positions on 1, 2 and 4 ranks
 for a cell that starts across the periodic and processor boundaries, and a tissue grown
 past 256 cells with every atom and bond accounted for."""

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Input errors on several ranks: the message reaches the log (with the output redirected,
 as long runs have it) and names the cell and the remedy, the same on 1 and 4 ranks."""
 import os

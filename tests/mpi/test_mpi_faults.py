@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Long runs that survive faults, on 4 ranks: a run killed with SIGKILL continues from
 its last restart file exactly as an uninterrupted run that paused there, and a run split
 on a reneighbouring step (a setup that re-sorts the atoms on the step of the last

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """pair_style epicell/contact/kk (LAMMPS run with -k on -sf kk: the KOKKOS atom style,
 integrator and enforce2d next to the plugin's host styles) on 1, 2 and 4 MPI ranks
 against the plain styles on 1 rank: forces, energies, pressures and trajectories to

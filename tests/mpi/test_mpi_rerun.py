@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """rerun of a tissue's own dump: LAMMPS's rerun moves the atoms the system has and drops the
 frame's others without a word, so after a division the cells it gives are wrong (78 cells
 and 120 contacts became 24 and 2). The styles compare each frame's atoms with the system's:

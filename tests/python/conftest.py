@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The tests run this checkout's epicell2d (tools/epicell2d), found through PYTHONPATH
 (tests/CMakeLists.txt sets PYTHONPATH=<checkout>/tools): never a copy installed
 elsewhere, which may be older than the code under test."""

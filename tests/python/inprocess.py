@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Runs a command line's ``main(argv)`` in this process as the program would run:
 standard output and error captured, the exit status from its return value or from
 SystemExit (a message in SystemExit goes to standard error with status 1, as Python

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Synthetic LAMMPS dumps for the analysis tests: per-bead (`dump custom`)
 and contact (`dump local`) files written in LAMMPS's own text layout, from
 rings whose geometry the tests know exactly."""

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Analyses of tools/epicell2d on synthetic data built with known answers:
 the Gaussian-core + exponential-tail fit of P(F), the snapshot drawing (one
 polygon per cell, colours by class), the long-axis and interface-orientation

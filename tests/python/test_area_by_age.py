@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """tools/report/area_by_age.py on a dump whose cells' ages and areas are known."""
 
 import importlib.util

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Ring geometry, cell placement and LAMMPS file writing of tools/epicell2d and
 epicell-cells (epicell2d.cli.cells.main, called in this process; the last tests run
 tools/epicell-cells as a program). Files are written, parsed back and checked for the

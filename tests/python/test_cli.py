@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """End to end: epicell-analyse (epicell2d.cli.analyse.main, called in this process)
 on synthetic dumps and logs; every subcommand writes its picture and its numbers
 (STEM.csv, STEM.json), and the numbers are the ones the synthetic data was built with.

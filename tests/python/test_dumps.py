@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Readers of tools/epicell2d: LAMMPS dumps (custom and local, plain and gzip,
 streamed over frames), the rebuilding and unwrapping of cell rings from them,
 and the thermo tables of log files. Synthetic files are written in LAMMPS's

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The examples' sizes: examples/data/make.sh rewrites the committed starting
 cells exactly, and each tissue scene's `-var size quick|paper` starts from the
 cell counts and runs for the division cycles its README gives (the paper's

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The dump reader on files LAMMPS writes itself: a data file of two ring
 cells from epicell2d.lammpsio, one across the periodic boundary, is read by
 LAMMPS and dumped (plain and gzip) at run 0; the rings and areas read back

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The package builds and installs the ecosystem's way, offline: tools/pyproject.toml
 with Debian's setuptools (pip --no-build-isolation --no-index --no-deps) into a fresh
 virtual environment, which then has both console scripts and the whole package. The

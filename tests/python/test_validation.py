@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The validation report's measures (tools/report/validation.py) on inputs with
 known answers, and its handling of scenes that were not run."""
 

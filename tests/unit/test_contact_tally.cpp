@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // ContactTally (src/cells/contact_tally.h): the flat per-cell-pair table of the pair style's
 // contact tally. It must sum as a std::unordered_map does on any sequence of cell-pair keys,
 // through growth and through clear() (which keeps its storage for the next tallied step).

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // The native-dump frame scanner that rerun's frame check reads dumps with: frames found by
 // step, skipped, left for later, and their atom sets compared.
 #include "params/dump_frame.h"

@@ -1,3 +1,9 @@
+/* ----------------------------------------------------------------------
+   EpiCell2D for LAMMPS: growing 2D epithelial tissue as rings of beads.
+   Copyright (2026) the EpiCell2D developers. This software is distributed
+   under the GNU General Public License, version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
 // IdIndex (src/cells/id_index.h): the open-addressing ID -> slot table of the per-cell
 // loops. It must agree with std::unordered_map on any sequence of IDs, through growth.
 #include "cells/id_index.h"

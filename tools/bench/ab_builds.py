@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Two builds of the plugin side by side: the per-step cost of an ordinary step and of a
 step that writes a dump of compute epicell/contact, in interleaved rounds (the order of
 the two builds alternates), on the confluent tissue of tools/bench/scale.py.

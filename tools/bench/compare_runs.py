@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Distances between finished scene runs on what the paper reports, as tools/bench/fidelity.py
 measures them: living cells against time (largest relative gap), and the areas of living
 cells and the contact forces of the last frame (two-sample Kolmogorov-Smirnov statistics),

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The division cycle of an isolated cell under each growth law: the time from a
 rest-size ring (50 um^2, just born) to its first division (A >= A_div = 100 um^2, checked
 every 20 steps), against the medium friction gamma_m. A benchmark-style script (prints a

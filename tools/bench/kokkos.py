@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """pair_style epicell/contact/kk against the plain styles, side by side: the mixture scene
 (examples/mixture, growing and dividing, outputs included) in interleaved rounds under
 

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The two mechanical checks of the speed-against-accuracy axes, per method setting: the
 Laplace area of an isolated stiff cell and the contact force between two stiff cells
 pressed together. A benchmark-style script (prints a table, writes a CSV), not a test:

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Bytes each MPI rank sends, measured with a small PMPI interposer (helper of scale.py).
 
 Debian has no MPI profiling tool without the network (no mpiP package), so this module

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Which cheaper method settings leave the paper's answers unchanged, judged over several
 seeds by a permutation test. A benchmark-style script (prints a table, writes a CSV and a
 chart), not a test:

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Where a scene's time goes (issue 15, item 4: the profile of a paper scene that misses
 10 minutes): runs the scene's own input script (examples/SCENE/in.SCENE, as
 tools/bench/step_cost.py does) for --steps steps on --ranks MPI ranks under `perf record`,

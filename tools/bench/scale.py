@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Scale benchmark (issue 15, items 1 and 2): the cost of a time step, its memory and its
 communication for confluent tissues of about 10^3, 10^4 and 10^5 cells of 76 beads. A
 benchmark (prints tables, writes a CSV and a chart), not a test:

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The largest stable time step of the model against its stiff and dissipative
 parameters, measured by bisection and drawn over the theoretical limits. A
 benchmark-style script (prints a table, writes a CSV and a chart), not a test:

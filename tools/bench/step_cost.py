@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Cost of a time step in the shipped tissue scenes: runs each scene's own input script
 (examples/SCENE/in.SCENE at -var size quick|paper) for a fixed number of steps on 1 and
 more MPI ranks, and prints wall time per step, nanoseconds per bead-step and LAMMPS's

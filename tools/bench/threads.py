@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """OpenMP threads against MPI ranks on the quick mixture. A benchmark-style script
 (prints a table, writes a CSV), not a test:
 

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Speed against accuracy of the time step: runs one small tissue scene (a 4 x 4 patch of
 stiff and soft cells pressed together, growing, with friction) for the same simulated
 time at several time steps, and charts the error of the final configuration against the

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The division cycle of the scenes: the doubling time of a young open tissue, against
 the medium friction gamma_m. A benchmark-style script (prints a table, writes a CSV),
 not a test:

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """EpiCell2D tools: ring-cell geometry, LAMMPS input files, and analysis of LAMMPS output.
 
 Modules:

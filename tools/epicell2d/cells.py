@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Ring-cell geometry and placement of cells in a 2D tissue.
 
 A cell is a closed ring of ``n`` beads on a circle of rest radius ``radius``

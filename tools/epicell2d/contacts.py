@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Cell-cell contacts from ``dump local`` rows: one row per pair of cells in
 contact, two columns with the cells' molecule IDs and one with the contact
 force magnitude (nN).

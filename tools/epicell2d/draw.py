@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Pictures of the tissue and of its distributions (matplotlib, no pyplot:
 figures are drawn off-screen on the Agg canvas, so no display is needed).
 

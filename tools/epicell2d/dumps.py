@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Readers for LAMMPS text output: ``dump custom`` and ``dump local`` frames
 (plain or gzip) and the thermo tables of a log file.
 

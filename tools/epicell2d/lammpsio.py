@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """LAMMPS molecule templates and data files for ring cells (atom_style bond, units micro).
 
 Bead-order convention (shared with ``epicell2d.cells`` and the plugin): within

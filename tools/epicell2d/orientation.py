@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Orientation of cells relative to an interface with cells of another type
 (the Bischofs-Schwarz analysis of cell orientation near a boundary).
 

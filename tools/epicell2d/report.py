@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Numbers of an analysis written next to its picture: ``STEM.csv`` (one
 table, one column per key) and ``STEM.json`` (a summary), where STEM is the
 picture's path without its extension."""

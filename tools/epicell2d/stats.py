@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Histograms and fits for the tissue distributions.
 
 Contact-force distribution: ``fit_gauss_exp`` fits the normalised histogram

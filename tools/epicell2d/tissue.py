@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Cells rebuilt from a per-bead dump frame: rings, areas, centroids, types.
 
 Each cell is one LAMMPS molecule (``mol``). Bead tags of a cell increase

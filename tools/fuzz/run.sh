@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # Fuzzes the pure-C++ input paths with libFuzzer (clang, Debian's package): the parameter
 # file parser and the division geometry (cut, re-sample, shape) that turns whatever ring a
 # data file holds into daughters. A benchmark-style script, not a CI test:

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Area against pressure of isolated cells (examples/single-cell) next to the discrete
 Laplace law A(P) of a ring of N harmonic springs, and the relative deviation."""
 import argparse

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The area distribution of a tissue's living cells by their age: the experiment behind the
 area claim's reason in examples/VALIDATION-paper.md (the paper's peak just below A_div
 against ours well below it, because most living cells are young).

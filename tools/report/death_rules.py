@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Screen death rules on finished runs: which living cells each rule would kill, and where.
 
     PYTHONPATH=tools /usr/bin/python3 tools/report/death_rules.py RUN_FOLDER [RUN_FOLDER ...] [-o table.md]

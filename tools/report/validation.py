@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Holds the scenes' results against the paper's claims, claim by claim, and writes
 examples/VALIDATION.md (numbers, verdicts, and the pictures examples/run.sh drew).
 

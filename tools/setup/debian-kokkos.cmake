@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # Included into LAMMPS's CMake project (CMAKE_PROJECT_INCLUDE) when tools/setup/setup.sh
 # builds the KOKKOS variant against Debian's Kokkos (libtrilinos-kokkos-dev 13.2, Kokkos
 # 3.4.01). Debian's KokkosConfig.cmake computes its install prefix one directory too high

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # Builds the plugin against the cached LAMMPS and prints "<lmp> <plugin>" for scripts.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)

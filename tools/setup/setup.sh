@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # Installs every Debian package the project needs and builds a LAMMPS with the
 # PLUGIN package from Debian's own source package, cached outside the repository.
 # Installs a copy of the Python package epicell2d (tools/epicell2d: import epicell2d,

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Invariants of a grown tissue in a LAMMPS data file written by write_data with the
 EpiCell2D fixes (atom_style bond, newton_bond on), for tools/soak/soak.sh:
 

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 # Soak run (not a unit test): grows a tissue past 5000 cells on 4 MPI ranks through a
 # restart and a write_data/read_data round trip, and checks every invariant at each stop
 # (tools/soak/check.py): one CCW ring of N beads and N bonds per cell, unique IDs, the fix's

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The command lines of the package, each a module with ``main(argv=None)``:
 
   analyse  epicell-analyse: pictures and numbers from LAMMPS dumps and logs

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Analyse EpiCell2D LAMMPS output (units micro: µm, µs, pg, nN).
 
   epicell-analyse snapshot DUMP     picture (or movie) of the cells of a frame

@@ -1,3 +1,5 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Write LAMMPS input files of EpiCell2D ring cells (units micro: µm, pg).
 
   epicell-cells molecule [options]   molecule template of one ring cell
