@@ -93,14 +93,14 @@ echo "[$scene/$size] in $out" >&2
 
 tissue_pictures() {    # $1: tag for file names
   analyse snapshot beads.dump.gz --frame 0 --unit10 -o "$1-initial.png" > /dev/null
-  analyse snapshot beads.dump.gz --unit10 --alive 'c_cell[3]' -o "$1-types.png" > /dev/null
-  analyse snapshot beads.dump.gz --unit10 --color-by 'c_cell[16]' --vmin 0 --vmax 600 \
+  analyse snapshot beads.dump.gz --unit10 --alive cell:alive -o "$1-types.png" > /dev/null
+  analyse snapshot beads.dump.gz --unit10 --color-by cell:fmean --vmin 0 --vmax 600 \
     --label 'mean contact force (nN)' --mark-type 1 -o "$1-force.png" > /dev/null
-  analyse areas beads.dump.gz --alive 'c_cell[3]' -o "$1-areas.png"
+  analyse areas beads.dump.gz --alive cell:alive -o "$1-areas.png"
   # the last 10 frames pool enough contacts for the fits at the quick size
   analyse forces contacts.dump.gz --dump beads.dump.gz --frame=-10: -o "$1-forces.png"
   # time from the log's v_time column (us), right for any -var dt
-  analyse growth --log log.lammps --columns 'f_div[6]' 'f_div[8]' --labels stiff soft \
+  analyse growth --log log.lammps --columns divide-vector:living:1 divide-vector:living:2 --labels stiff soft \
     --time-column v_time --time-label 'time (us)' -o "$1-growth.png" > /dev/null
 }
 

@@ -30,6 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
+from epicell2d import columns
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import scale  # noqa: E402  (the tissue, LAMMPS runner and log parser beside this script)
 
@@ -42,10 +44,10 @@ run {steps}
 thermo_style custom step atoms cpu
 thermo_modify format float %.7f
 thermo 1
-dump contacts all local 2 contacts.dump c_contact[1] c_contact[2] c_contact[3] c_contact[4] c_contact[5] c_contact[8] c_contact[9]
+dump contacts all local 2 contacts.dump {' '.join(columns.contact(n) for n in ('a', 'b', 'fx', 'fy', 'fmag', 'contacts', 'length'))}
 run {contact_steps}
 undump contacts
-compute sumf all reduce sum c_contact[4]
+compute sumf all reduce sum {columns.contact('fy')}
 fix sumf all ave/time 2 1 2 c_sumf
 run {contact_steps}
 unfix sumf

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from epicell2d import dumps
+from epicell2d import columns, dumps
 from fidelity import distances
 
 
@@ -27,10 +27,10 @@ def load(folder):
     thermo = dumps.read_log(folder / "log.lammps")[-1]
     cells = list(dumps.read_local(folder / "cells.dump.gz", -1))[0].columns
     contacts = list(dumps.read_local(folder / "contacts.dump.gz", -1))[0].columns
-    alive = np.asarray(cells["c_cell[3]"]) > 0
-    return {"time": thermo["v_time"].tolist(), "living": thermo["f_div[1]"].tolist(),
-            "areas": np.asarray(cells["c_cell[4]"])[alive].tolist(),
-            "forces": np.asarray(contacts["c_contact[5]"]).tolist()}
+    alive = np.asarray(cells[columns.cell("alive")]) > 0
+    return {"time": thermo["v_time"].tolist(), "living": thermo[columns.divide("living")].tolist(),
+            "areas": np.asarray(cells[columns.cell("area")])[alive].tolist(),
+            "forces": np.asarray(contacts[columns.contact("fmag")]).tolist()}
 
 
 def ks_critical(n, m, alpha=0.05):

@@ -21,6 +21,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from epicell2d import columns
+
 ROOT = Path(__file__).resolve().parents[2]
 PARAMS = ROOT / "potentials" / "epicell2d.params"
 
@@ -45,10 +47,10 @@ fix medium all viscous {gamma}
 fix 2d all enforce2d
 timestep 0.005
 thermo 100000
-variable first equal f_div[3]
+variable first equal {divisions}
 fix stop all halt 20 v_first > 0.5 error continue
 run {steps}
-print "CYCLE $(step*dt) $(f_div[3])"
+print "CYCLE $(step*dt) $({divisions})"
 """
 
 LAWS = {"constant P=100": "type * 100.0", "constant P=90": "type * 90.0", "constant P=150": "type * 150.0",
@@ -73,7 +75,8 @@ def cycle(lmp, plugin, kind, law, gamma, steps):
     with tempfile.TemporaryDirectory() as tmp:
         mol = ROOT / "examples" / "single-cell" / f"{kind}.mol"
         Path(tmp, "in.cycle").write_text(SCRIPT.format(plugin=plugin, mol=mol, params=PARAMS,
-                                                       law=law, gamma=gamma, steps=steps))
+                                                       law=law, gamma=gamma, steps=steps,
+                                                       divisions=columns.divide("divisions")))
         res = subprocess.run([lmp, "-in", "in.cycle", "-screen", "none", "-log", "log"],
                              cwd=tmp, capture_output=True, text=True)
         log = Path(tmp, "log").read_text()

@@ -44,7 +44,7 @@ import numpy as np
 from scipy import stats as sps
 
 from division_cycle import plugin_and_lmp
-from epicell2d import dumps
+from epicell2d import columns, dumps
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -193,15 +193,15 @@ def run(lmp, plugin, scene, setting, cycles, ranks, size="quick"):
         bead_steps = float(np.trapz(atoms, step))
         cells = list(dumps.read_local(Path(tmp, "cells.dump.gz"), -1))[0].columns
         contacts = list(dumps.read_local(Path(tmp, "contacts.dump.gz"), -1))[0].columns
-        alive = np.asarray(cells["c_cell[3]"]) > 0
+        alive = np.asarray(cells[columns.cell("alive")]) > 0
         return {"failed": False, "loop_s": loop_s, "steps": steps, "wall_s": wall,
                 "s_per_cycle": loop_s / cycles, "ns_per_bead_step": 1e9 * loop_s * ranks / bead_steps,
-                "time": thermo["v_time"].tolist(), "living": thermo["f_div[1]"].tolist(),
-                "dead": float(thermo["f_div[2]"][-1]),
+                "time": thermo["v_time"].tolist(), "living": thermo[columns.divide("living")].tolist(),
+                "dead": float(thermo[columns.divide("dead")][-1]),
                 "dangerous_builds": int(dangerous.group(1)) if dangerous else None,
-                "areas": np.asarray(cells["c_cell[4]"])[alive].tolist(),
-                "types": np.asarray(cells["c_cell[2]"])[alive].astype(int).tolist(),
-                "forces": np.asarray(contacts["c_contact[5]"]).tolist()}
+                "areas": np.asarray(cells[columns.cell("area")])[alive].tolist(),
+                "types": np.asarray(cells[columns.cell("type")])[alive].astype(int).tolist(),
+                "forces": np.asarray(contacts[columns.contact("fmag")]).tolist()}
 
 
 def distances(a, b):

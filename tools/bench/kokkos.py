@@ -33,6 +33,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import scale  # noqa: E402  (LAMMPS runner and log parser)
+from epicell2d import columns  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 KOKKOS = ("-k", "on", "-sf", "kk")
@@ -49,7 +50,7 @@ variable size index {size}
 variable cycles index {cycles}
 variable mu index {mu}
 include {ex / 'mixture' / 'in.mixture'}
-print "CELLS $(f_div[1]) $(f_div[3])"
+print "CELLS $({columns.divide('living')}) $({columns.divide('divisions')})"
 """
 
 

@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from division_cycle import plugin_and_lmp
-from epicell2d import dumps
+from epicell2d import columns, dumps
 from fidelity import PARAMS, l0, scaled_params
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -89,8 +89,8 @@ fix 2d all enforce2d
 timestep {s['dt']}
 compute cell all epicell/cell pressure p
 compute contact all epicell/contact
-compute area all reduce max c_cell[4]
-compute force all reduce max c_contact[5]
+compute area all reduce max {columns.cell('area')}
+compute force all reduce max {columns.contact('fmag')}
 variable time equal step*dt
 thermo_style custom step v_time c_area c_force
 thermo {every}

@@ -99,7 +99,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import mpi_bytes  # noqa: E402  (the interposer beside this script)
 
-from epicell2d import cells, lammpsio  # noqa: E402
+from epicell2d import cells, columns, lammpsio  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 CACHE = Path("/tmp/epicell-scale")
@@ -309,13 +309,13 @@ def base_tissue(lmp, plugin, params, mu, equil):
         t0 = time.time()
         with tempfile.TemporaryDirectory() as tmp:
             script = header(plugin, params, raw, (1, 1), mu, 10 ** 9,
-                            extra=f"thermo_style custom step atoms pe ke f_p[4] cpu\nthermo {equil // 10}\n"
+                            extra=f"thermo_style custom step atoms pe ke {columns.pressure('area')} cpu\nthermo {equil // 10}\n"
                                   f"run {equil}\nwrite_data {data}.tmp nocoeff nofix\n")
             text, _, _ = lammps(lmp, script, 1, tmp, "equil", rss=False)
         os.replace(f"{data}.tmp", data)
         th = parse_runs(text)[-1]["thermo"]
         print(f"scale: relaxed the base tissue ({equil} steps, {time.time() - t0:.0f} s): total area "
-              f"{th['f_p[4]'][0]:.0f} -> {th['f_p[4]'][-1]:.0f} um^2, KE {th['KinEng'][-1]:.3g}", flush=True)
+              f"{th[columns.pressure('area')][0]:.0f} -> {th[columns.pressure('area')][-1]:.0f} um^2, KE {th['KinEng'][-1]:.3g}", flush=True)
     return data, cell_areas(data)
 
 
@@ -374,10 +374,10 @@ unfix div
 run {w}
 unfix div
 {divide_fix(params, 10 ** 9)}
-dump contacts all local {k_out} contacts.dump c_contact[1] c_contact[2] c_contact[3] c_contact[4] c_contact[5] c_contact[8] c_contact[9]
+dump contacts all local {k_out} contacts.dump {' '.join(columns.contact(n) for n in ('a', 'b', 'fx', 'fy', 'fmag', 'contacts', 'length'))}
 run {w}
 undump contacts
-compute tally all reduce sum c_contact[5]
+compute tally all reduce sum {columns.contact('fmag')}
 fix tally all ave/time {k_out} 1 {k_out} c_tally
 run {w}
 unfix tally
@@ -603,7 +603,7 @@ def contact_rows(path):
 # ---------------------------------------------------------------------------------------
 # item 2: parallel runs
 
-END = "f_div[1] f_div[3] f_p[4]"
+END = " ".join([columns.divide("living"), columns.divide("divisions"), columns.pressure("area")])
 
 
 def scaling_run(lmp, plugin, params, data, rep, mu, adiv, steps, ranks, where, name):
@@ -613,8 +613,10 @@ def scaling_run(lmp, plugin, params, data, rep, mu, adiv, steps, ranks, where, n
     text, wall, peaks = lammps(lmp, script, ranks, where, name)
     r = parse_runs(text)[-1]
     t = r["thermo"]
-    end = {k: t[k][-1] for k in ("Atoms", "PotEng", "KinEng", "E_bond", "E_vdwl", "f_div[1]", "f_div[3]",
-                                  "f_p[4]")}
+    end = {k: t[k][-1] for k in ("Atoms", "PotEng", "KinEng", "E_bond", "E_vdwl")}
+    end.update({name: t[key][-1] for name, key in (("living", columns.divide("living")),
+                                                   ("divisions", columns.divide("divisions")),
+                                                   ("area", columns.pressure("area")))})
     return r, end, wall, peaks
 
 
@@ -652,12 +654,12 @@ def division_comm_study(lmp, plugin, params, data, mu, sizes, adiv, ranks, steps
         for name, head in variants.items():
             where = Path(work) / f"dcomm-{size}-{name}"
             where.mkdir(parents=True)
-            script = head + f"thermo_style custom step atoms f_div[3] cpu\nthermo {nsteps}\nrun {nsteps}\n"
+            script = head + f"thermo_style custom step atoms {columns.divide('divisions')} cpu\nthermo {nsteps}\nrun {nsteps}\n"
             text, wall, _ = lammps(lmp, script, ranks, where, "dcomm", preload=lib, rss=False)
             r = parse_runs(text)[-1]
             counts = mpi_bytes.loop_counts(str(where / "dcomm.mpi"), ranks, r["loop"], spans=True)
             got[name] = {"bytes": [c["p2p_bytes"] + c["coll_bytes"] for c in counts],
-                         "divisions": int(r["thermo"]["f_div[3]"][-1]), "atoms": r["atoms"],
+                         "divisions": int(r["thermo"][columns.divide("divisions")][-1]), "atoms": r["atoms"],
                          "nghost": r.get("Nghost_ave", float("nan"))}
             shutil.rmtree(where)
         mean = {k: statistics.mean(v["bytes"]) for k, v in got.items()}
@@ -1004,9 +1006,9 @@ def main(argv=None):
                        "mem_lammps_MB": r["mem_max"], "rss_MB": max(peaks),
                        "nghost_ave": r.get("Nghost_ave"), "cells_per_group": rep[0] * rep[1] * 1024,
                        "meaningful": "yes" if ranks <= os.cpu_count() else "no (oversubscribed)",
-                       "end_atoms": int(end["Atoms"]), "end_living": int(end["f_div[1]"]),
-                       "end_divisions": int(end["f_div[3]"]), "end_pe": end["PotEng"], "end_ke": end["KinEng"],
-                       "end_area": end["f_p[4]"], "wall_s": wall, **ctx}
+                       "end_atoms": int(end["Atoms"]), "end_living": int(end["living"]),
+                       "end_divisions": int(end["divisions"]), "end_pe": end["PotEng"], "end_ke": end["KinEng"],
+                       "end_area": end["area"], "wall_s": wall, **ctx}
                 rows.append(row)
                 if kind == "strong" and ranks == 1:
                     w = dict(row, kind="weak")

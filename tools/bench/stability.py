@@ -38,6 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from division_cycle import plugin_and_lmp
+from epicell2d import columns
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -70,11 +71,11 @@ fix p all epicell/pressure file {params} stiff soft
 {integrator}
 fix 2d all enforce2d
 timestep {dt}
-thermo_style custom step f_p[4]
+thermo_style custom step {area}
 thermo_modify format float %.10g
 thermo {steps}
 run {steps}
-print "AREA $(f_p[4]/f_p[1])"
+print "AREA $({area}/{cells})"
 """
 
 
@@ -97,6 +98,7 @@ def mean_area(lmp, plugin, data, folder, values, dt, span, integrator):
     steps = max(1, round(span / dt))
     fixes = INTEGRATORS[integrator].format(gamma=values["gamma"], damp=MASS / values["gamma"])
     Path(folder, "in.stab").write_text(SCRIPT.format(
+        area=columns.pressure("area"), cells=columns.pressure("cells"),
         plugin=plugin, data=data, params=params, kR=values["kR"], mu=values["mu"], dt=dt,
         steps=steps, integrator=fixes))
     res = subprocess.run([lmp, "-in", "in.stab", "-screen", "none", "-log", "log"], cwd=folder,

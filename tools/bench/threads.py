@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from division_cycle import plugin_and_lmp
-from epicell2d import dumps
+from epicell2d import columns, dumps
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -63,7 +63,7 @@ def run(lmp, plugin, ranks, threads, cycles):
                 sections[name] = float(m.group(2) if name != "Other" else m.group(1))
         bead_steps = float(np.trapz(thermo["Atoms"], thermo["Step"]))
         return {"loop_s": float(loop.group(1)), "bead_steps": bead_steps,
-                "living": int(thermo["f_div[1]"][-1]), "divisions": int(thermo["f_div[3]"][-1]),
+                "living": int(thermo[columns.divide("living")][-1]), "divisions": int(thermo[columns.divide("divisions")][-1]),
                 "omp_threads": int(used[-1]) if used else 0, **sections}
 
 

@@ -24,7 +24,8 @@ from pathlib import Path
 import numpy as np
 
 from division_cycle import plugin_and_lmp, write_csv
-from epicell2d import dumps
+from epicell2d import columns, dumps
+from epicell2d.celltypes import SOFT
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -48,7 +49,7 @@ def doubling(lmp, plugin, size, gamma, ranks):
         if res.returncode != 0 or not log.exists():
             sys.exit(f"LAMMPS failed at gamma_m = {gamma}:\n{res.stderr[-2000:]}")
         thermo = dumps.read_log(log)[-1]
-    time, soft = thermo["v_time"], thermo["f_div[8]"]
+    time, soft = thermo["v_time"], thermo[columns.divide("living", ctype=SOFT)]
     keep = time >= FIRST_US * scale
     slope = np.polyfit(time[keep], np.log(soft[keep]), 1)[0]
     return np.log(2) / slope, int(soft[0]), int(soft[-1]), float(time[-1])

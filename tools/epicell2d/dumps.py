@@ -9,7 +9,7 @@ selected (``select``); the others are skipped as text.
 
 A frame is a ``Frame``: ``timestep``, ``box`` (a ``Box``), ``columns`` (dict
 of column name -> (n,) array, names exactly as the dump header prints them,
-e.g. ``c_cell[8]``), ``kind`` ("atoms" for ``dump custom``, "entries" for
+e.g. ``c_cell[k]``: ``epicell2d.columns`` names the EpiCell2D ones), ``kind`` ("atoms" for ``dump custom``, "entries" for
 ``dump local``), ``index`` (0-based position in the file) and ``time`` (from
 ``dump_modify time yes``, else None).
 """

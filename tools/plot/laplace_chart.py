@@ -7,7 +7,7 @@ import argparse
 
 import numpy as np
 
-from epicell2d import dumps
+from epicell2d import columns, dumps
 
 
 def laplace_area(pressure, K, l0, n):
@@ -39,7 +39,7 @@ def main(argv=None):
         kind, path = spec.split("=", 1)
         K = args.K[k] if args.K else {"stiff": 4000.0, "soft": 1000.0}[kind]
         thermo = dumps.read_log(path)[-1]
-        p, area = thermo["f_p[2]"], thermo["f_p[4]"]
+        p, area = thermo[columns.pressure("mean_pressure")], thermo[columns.pressure("area")]
         theory = laplace_area(p, K, l0, args.beads)
         colour = {"stiff": "tab:red", "soft": "tab:blue"}.get(kind, None)
         grid = np.linspace(0, p.max(), 300)

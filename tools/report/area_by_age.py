@@ -8,12 +8,13 @@ against ours well below it, because most living cells are young).
     PYTHONPATH=tools /usr/bin/python3 tools/report/area_by_age.py LINEAGE_DUMP \\
         [--dt 0.005] [--cycle 70] [--adiv 100] [--markdown]
 
-LINEAGE_DUMP: a `dump custom` frame with the columns id mol type f_DIV[3] f_DIV[5]
-c_CELL[4] (fix epicell/divide's per-atom birth step and alive flag, compute epicell/cell's
-per-atom area), e.g. written after a scene by
+LINEAGE_DUMP: a `dump custom` frame with the columns id mol type, fix epicell/divide's
+per-atom birth step and alive flag and compute epicell/cell's per-atom area
+(epicell2d.columns: divide("birth", per_atom=True), divide("alive", per_atom=True),
+cell("area", ID)), e.g. written after a scene by
 
     compute agecell all epicell/cell pressure p lineage div
-    dump lineage all custom 1 lineage.dump id mol type f_div[3] f_div[5] c_agecell[4]
+    dump lineage all custom 1 lineage.dump id mol type <those three columns>
     run 0
 
 Per age class (in division cycles since the cell's birth; cells of the starting tissue
@@ -27,16 +28,18 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from epicell2d import dumps  # noqa: E402
+from epicell2d import columns, dumps  # noqa: E402
 
 CLASSES = [(0.0, 0.25), (0.25, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, np.inf)]
 
 
-def column(frame, prefix, index):
-    """The one column named like prefix_X[index] (f_div[3], c_cell[4], ...)."""
-    names = [n for n in frame.columns if n.startswith(prefix) and n.endswith(f"[{index}]")]
+def column(frame, prefix, table, name):
+    """The one column of ``table`` named ``name`` under any fix (prefix f_) or compute (c_)
+    ID: whichever prefix_ID[k] the dump holds, k from the schema."""
+    k = columns.index(table, name)
+    names = [n for n in frame.columns if n.startswith(prefix) and n.endswith(f"[{k}]")]
     if len(names) != 1:
-        raise SystemExit(f"area_by_age: want one column {prefix}*[{index}], the dump has "
+        raise SystemExit(f"area_by_age: want one column {prefix}*[{k}] ({name}), the dump has "
                          f"{sorted(frame.columns)}")
     return frame.columns[names[0]]
 
@@ -45,8 +48,10 @@ def cells_of(frame):
     """Per cell (one row per molecule ID): type, birth step, alive, area."""
     mol = frame.columns["mol"]
     _, first = np.unique(mol, return_index=True)
-    return {"type": frame.columns["type"][first], "birth": column(frame, "f_", 3)[first],
-            "alive": column(frame, "f_", 5)[first] > 0.5, "area": column(frame, "c_", 4)[first]}
+    return {"type": frame.columns["type"][first],
+            "birth": column(frame, "f_", columns.DIVIDE_ATOM, "birth")[first],
+            "alive": column(frame, "f_", columns.DIVIDE_ATOM, "alive")[first] > 0.5,
+            "area": column(frame, "c_", columns.CELL, "area")[first]}
 
 
 def mode(areas, width=5.0):

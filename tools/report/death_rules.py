@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from epicell2d import dumps
+from epicell2d import columns, dumps
 from epicell2d.celltypes import SOFT, STIFF
 
 # rule name -> (measure, comparison, thresholds)
@@ -45,21 +45,21 @@ def frames_of(folder, dt=0.005):
     for k, (c, q) in enumerate(zip(cells, contacts)):
         if k == 0:    # the starting cells: at rest, no contact tally history
             continue
-        col = {name: np.asarray(v) for name, v in c.columns.items()}
-        ids = col["c_cell[1]"].astype(int)
-        types = col["c_cell[2]"].astype(int)
+        col = {name: np.asarray(v) for name, v in columns.named(c.columns, "cell", columns.CELL).items()}
+        ids = col["id"].astype(int)
+        types = col["type"].astype(int)
         type_of = dict(zip(ids.tolist(), types.tolist()))
-        a = np.asarray(q.columns["c_contact[1]"]).astype(int)
-        b = np.asarray(q.columns["c_contact[2]"]).astype(int)
+        a = np.asarray(q.columns[columns.contact("a")]).astype(int)
+        b = np.asarray(q.columns[columns.contact("b")]).astype(int)
         mixed = [x != y for x, y in zip((type_of.get(i, 0) for i in a.tolist()),
                                         (type_of.get(j, 0) for j in b.tolist()))]
         interface = set(a[mixed].tolist()) | set(b[mixed].tolist())
-        alive = col["c_cell[3]"] > 0
+        alive = col["alive"] > 0
         out.append({"time": c.timestep * dt, "id": ids[alive], "type": types[alive],
                     "interface": np.array([i in interface for i in ids[alive].tolist()], bool),
-                    "area": col["c_cell[4]"][alive], "strain": col["c_cell[13]"][alive],
-                    "aspect": col["c_cell[12]"][alive],
-                    "pressure": (col["c_cell[15]"] / col["c_cell[5]"])[alive]})
+                    "area": col["area"][alive], "strain": col["strain"][alive],
+                    "aspect": col["aspect"][alive],
+                    "pressure": (col["ftotal"] / col["perimeter"])[alive]})
     return out
 
 

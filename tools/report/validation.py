@@ -23,15 +23,15 @@ from pathlib import Path
 
 import numpy as np
 
-from epicell2d import contacts as contact_rules, dumps, stats
+from epicell2d import columns, contacts as contact_rules, dumps, stats
 from epicell2d.celltypes import SOFT, STIFF
 
 ROOT = Path(__file__).resolve().parents[2]
 
-CELL = {"id": "c_cell[1]", "type": "c_cell[2]", "alive": "c_cell[3]", "area": "c_cell[4]",
-        "perimeter": "c_cell[5]", "pressure": "c_cell[6]", "aspect": "c_cell[12]", "strain": "c_cell[13]", "ftotal": "c_cell[15]",
-        "fmean": "c_cell[16]"}
-CONTACT = {"a": "c_contact[1]", "b": "c_contact[2]", "fmag": "c_contact[5]", "length": "c_contact[9]"}
+# the per-cell and contact columns the claims use, by name (epicell2d.columns)
+CELL = {name: columns.cell(name) for name in ("id", "type", "alive", "area", "perimeter", "pressure",
+                                              "aspect", "strain", "ftotal", "fmean")}
+CONTACT = {name: columns.contact(name) for name in ("a", "b", "fmag", "length")}
 
 
 def last(frames):
@@ -221,7 +221,7 @@ def mitotic_index(run, cycle):
     in the last MITOSIS x cycle (stats.mitotic_index)."""
     thermo = run["thermo"]
     time = thermo["v_time"]
-    index = stats.mitotic_index(time, thermo["f_div[3]"], thermo["f_div[1]"], MITOSIS * cycle)
+    index = stats.mitotic_index(time, thermo[columns.divide("divisions")], thermo[columns.divide("living")], MITOSIS * cycle)
     recent = (time >= time[-1] - cycle) & np.isfinite(index)
     return float(np.mean(index[recent])) if recent.any() else float("nan")
 
@@ -582,8 +582,8 @@ def orientation_reason(size):
 def tumour_rows(folders, t0, t200):
     rows = []
     tu = folders[0].parent
-    s0 = int(t0["thermo"]["f_div[8]"][-1])
-    s200 = int(t200["thermo"]["f_div[8]"][-1])
+    s0 = int(t0["thermo"][columns.divide("living", ctype=SOFT)][-1])
+    s200 = int(t200["thermo"][columns.divide("living", ctype=SOFT)][-1])
     rows.append((CLAIMS["tumour"][0],
                  f"soft cells at the end: {s0} (mu = 0) against {s200} (mu = 200)",
                  verdict(clearly_more(s0, s200), s0 > s200), picture(tu / "mu0", "mu0-types.png"),

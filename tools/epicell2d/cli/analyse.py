@@ -21,7 +21,7 @@ import sys
 
 import numpy as np
 
-from .. import contacts, dumps, report, tissue
+from .. import columns, contacts, dumps, report, tissue
 
 # matplotlib and scipy take a second to load: main() imports these after the
 # arguments are parsed, so that --help and option errors answer at once
@@ -642,12 +642,24 @@ def run_orientation(args):
     finish(args, fig, table, summary)
 
 
+# the options that name a dump column
+COLUMN_OPTIONS = {"color_by", "membrane", "alive", "cells", "force", "living", "columns"} | \
+    {f"col_{role}" for role in tissue.ROLES}
+
+
 def main(argv=None):
     """The command line: ``argv`` without the program name (default: sys.argv[1:]).
     Returns 0; option errors and analysis errors raise SystemExit with the message."""
     global draw, orientation, stats
     parser = build_parser()
     args = parser.parse_args(None if argv is None else [str(a) for a in argv])
+    try:    # every column option also takes KIND:NAME (cell:alive, epicell2d.columns.resolve)
+        for key, value in vars(args).items():
+            if key in COLUMN_OPTIONS and value is not None:
+                setattr(args, key, [columns.resolve(v) for v in value] if isinstance(value, list)
+                        else columns.resolve(value))
+    except KeyError as error:
+        sys.exit(f"epicell-analyse {args.command}: {error.args[0]}")
     from .. import draw, orientation, stats
     try:
         args.run(args)
