@@ -71,6 +71,24 @@ inline void expect_error(LammpsSession &s, const std::string &command, const cha
   expect_error(s, command, std::vector<std::string>{needle});
 }
 
+// A number out of double range (1e400) in a command: LAMMPS 29 Sep 2021 passes it on as inf
+// and the style refuses it (`needle`); newer LAMMPS (4 Feb 2025) refuses it itself, "...
+// is out of range", a clear error too. Either is a pass.
+inline void expect_number_refused(LammpsSession &s, const std::string &command,
+                                  const std::string &needle)
+{
+  try {
+    s.cmd(command);
+    ADD_FAILURE() << "no error for: " << command;
+  } catch (std::runtime_error &e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(what.find(needle) != std::string::npos ||
+                what.find("out of range") != std::string::npos)
+        << "error for '" << command << "' mentions neither '" << needle
+        << "' nor LAMMPS's 'out of range': " << what;
+  }
+}
+
 // Gives every local bead a velocity of 0.3 um/us that varies with its tag: a moving scene
 // whose friction and medium forces are not zero.
 inline void stir(LammpsSession &s)

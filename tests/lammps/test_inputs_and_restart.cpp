@@ -197,7 +197,7 @@ TEST(Inputs, BadInputGivesErrorsThatNameCommandArgumentAndRemedy)
   s.cmds(box_commands(30.0, 2, false));
   add_cell(s, 1, 0.0, 0.0);
   expect_error(s, "bond_coeff 1 -5 0.33", "K must be >= 0");
-  expect_error(s, "bond_coeff 1 1e400 0.33", "K must be >= 0 and finite");
+  expect_number_refused(s, "bond_coeff 1 1e400 0.33", "K must be >= 0 and finite");
   expect_error(s, "bond_coeff 1 1000 0", "l0 must be > 0");
   expect_error(s, "bond_coeff * file " + params + " stiff", "one cell-type name per bond type");
   expect_error(s, "bond_coeff * file " + params + " stiff squishy", "'squishy'");
@@ -208,7 +208,7 @@ TEST(Inputs, BadInputGivesErrorsThatNameCommandArgumentAndRemedy)
   expect_error(s, "fix p all epicell/pressure", "type T P");
   expect_error(s, "fix p all epicell/pressure type 1 0 100 0.5", "law ramp type T P0 Pmax rate");
   expect_error(s, "fix p all epicell/pressure type 1 -5", "pressure must be >= 0");
-  expect_error(s, "fix p all epicell/pressure type 1 1e400", "finite");
+  expect_number_refused(s, "fix p all epicell/pressure type 1 1e400", "finite");
   expect_error(s, "fix p all epicell/pressure law sometimes type 1 5", "unknown growth law");
   // two laws: one error that names both (before, one form said "Expected floating point
   // parameter instead of 'law'" and another offered as remedy the text already written)

@@ -552,7 +552,7 @@ TEST(BadInput, ParameterFilesAndCoefficientsNameWhatIsMissing)
   expect_error(s, "bond_coeff * file " + file + " c", {"'c'", "whole number >= 3", "75.5"});
   s.cmd("pair_style epicell/contact");
   expect_error(s, "pair_coeff * * file " + file + " a", {"kA but no range rA", "pair a a rA"});
-  expect_error(s, "pair_coeff 1 1 1e400 0.5 100 0.75 0", {"must be finite"});
+  expect_number_refused(s, "pair_coeff 1 1 1e400 0.5 100 0.75 0", "must be finite");
 }
 
 // A parameter file in micro units read under 'units real' ran without a word, its numbers

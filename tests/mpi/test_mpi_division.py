@@ -19,7 +19,7 @@ PARAMS = POTENTIALS / "epicell2d.params"
 
 
 def growth_script(data_file, steps, rate, nevery, extra="", law="ramp", reserve=True):
-    """reserve=False leaves out read_data's extra/.../per/atom room, which LAMMPS 7 Jan 2022
+    """reserve=False leaves out read_data's extra/.../per/atom room, which LAMMPS 29 Sep 2021 update 2
     cannot allocate under KOKKOS (-k on; doc/kokkos.md); the ring data files already hold
     the 1 bond and 6 special neighbours per bead that divisions need."""
     room = " extra/bond/per/atom 2 extra/special/per/atom 6" if reserve else ""

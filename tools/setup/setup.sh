@@ -43,7 +43,7 @@ packages=(build-essential cmake dpkg-dev libopenmpi-dev openmpi-bin
 kokkos=${EPICELL_KOKKOS:-1}
 case "$kokkos" in 0|1) ;; *) echo "setup.sh: EPICELL_KOKKOS must be 0 or 1, not '$kokkos'" >&2; exit 2 ;; esac
 # Debian ships Kokkos inside Trilinos: its KokkosConfig.cmake gives LAMMPS's EXTERNAL_KOKKOS
-# the Kokkos::kokkos target (version 3.4.01, the one LAMMPS 7 Jan 2022 asks for)
+# the Kokkos::kokkos target (version 3.4.01, the one LAMMPS 29 Sep 2021 update 2 asks for)
 [ "$kokkos" = 1 ] && packages+=(libtrilinos-kokkos-dev)
 
 missing=()
@@ -189,6 +189,17 @@ version=$(apt-cache madison lammps 2>/dev/null \
       if (d[1] == s || d[1] == s "-security" || d[1] == s "-updates") { gsub(/ /, "", $2); print $2 } }' \
   | sort -V | tail -1)
 [ -n "$version" ] || { echo "setup.sh: no LAMMPS source package found for suite '$suite'; check the deb-src entry $src_list" >&2; exit 1; }
+# Debian's Kokkos (3.4.01, the one LAMMPS 29 Sep 2021 update 2 asks for with
+# EXTERNAL_KOKKOS) is too old for later LAMMPS (4 Feb 2025 asks for 4.5.01): without an
+# explicit EPICELL_KOKKOS=1, such a LAMMPS is built without KOKKOS, and the set-up says so
+lammps_date=${version:0:8}
+if [ "$kokkos" = 1 ] && [ -z "${EPICELL_KOKKOS:-}" ] && [[ "$lammps_date" =~ ^[0-9]{8}$ ]] \
+    && [ "$lammps_date" -gt 20220107 ]; then
+  log "LAMMPS $version needs a newer Kokkos than Debian's 3.4.01 (libtrilinos-kokkos-dev):" \
+    "building it without KOKKOS, so the plugin has no /kk styles (EPICELL_KOKKOS=0 says so" \
+    "without this message; EPICELL_KOKKOS=1 tries anyway)"
+  kokkos=0
+fi
 # bump when the build recipe below changes, so that stale caches are not reused
 recipe=2
 variant=
