@@ -4,7 +4,7 @@
    under the GNU General Public License, version 2 (see LICENSE).
 ------------------------------------------------------------------------- */
 
-// The cell molecule convention (README), checked: every ring geometry in the plugin
+// The cell molecule convention (doc/epicell_cell_molecule.rst), checked: every ring geometry in the plugin
 // (pressure forces, friction tangents, areas, divisions) relies on it, and a file that
 // breaks it gives wrong numbers rather than a crash. So the styles check it at the setup
 // of every run and stop with an error that names the cell and the remedy.

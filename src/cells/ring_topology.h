@@ -6,7 +6,7 @@
 
 // Ring neighbours of every local bead, from LAMMPS's own special (1-2) lists.
 //
-// Cell molecule convention (see README): the beads of one cell have consecutive atom
+// Cell molecule convention (doc/epicell_cell_molecule.rst): the beads of one cell have consecutive atom
 // tags that increase counter-clockwise around the ring, with one wrap-around from the
 // largest tag back to the smallest. So of a bead's two 1-2 partners the one with tag+1,
 // or else the one that is not tag-1, comes next. This needs no global information and

@@ -506,7 +506,7 @@ void PairEpiCellContact::init_style()
 // Velocity Verlet integrates the friction between sliding membranes explicitly: a bead
 // facing z beads of the other membrane (z = 2 sqrt(rA^2 - rR^2) / l0 within reach) relaxes
 // their relative velocity in m / (z mu), and a longer time step overshoots and grows. The
-// stability chart (README, "Stability") measured the largest stable step at this limit
+// stability chart (doc/performance.md, "Stability") measured the largest stable step at this limit
 // (0.0205 us at mu = 200 against 0.0195 predicted), so a step above it is reported before
 // the run, rather than left to the blow-up check.
 void PairEpiCellContact::warn_friction_time_step()
@@ -543,7 +543,7 @@ void PairEpiCellContact::warn_friction_time_step()
                    "{}: timestep {} us is above the friction stability limit m / (z mu) = {:.4g} "
                    "us of atom types {} {} (bead mass {:.4g} pg, mu = {} ug/s, z = {:.3g} facing "
                    "beads): sliding membranes overshoot and the run may blow up; use a timestep "
-                   "of at most {:.3g} us (README, Stability)",
+                   "of at most {:.3g} us (doc/performance.md, Stability)",
                    cmd, update->dt, limit, ti, tj, m, mu[ti][tj], z, 0.5 * limit);
 }
 

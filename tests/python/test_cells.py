@@ -117,7 +117,7 @@ def test_ring_is_ccw_with_equal_bonds(n):
 
 
 def test_rest_length_and_bead_mass():
-    assert cells.rest_length(R0, N) == pytest.approx(0.3306, abs=5e-5)  # MODEL.md's l0
+    assert cells.rest_length(R0, N) == pytest.approx(0.3306, abs=5e-5)  # doc/model.rst's l0
     assert cells.rest_length(R0, N) == pytest.approx(np.linalg.norm(np.diff(cells.ring(N, R0)[:2], axis=0)))
     assert cells.bead_mass(1000.0, N) * N == pytest.approx(1000.0)
 

@@ -10,7 +10,7 @@ with the KS value that sampling alone exceeds 5% of the time for those sample si
 
 Each of A, B, ... is a run folder of examples/run.sh (log.lammps, cells.dump.gz,
 contacts.dump.gz); the runs are compared in pairs (A with B, C with D, ...). Used for the
-paper-size friction scene at two time steps (README, "Speed against accuracy").
+paper-size friction scene at two time steps (doc/performance.md).
 """
 import argparse
 import sys

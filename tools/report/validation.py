@@ -507,7 +507,7 @@ def areas_reason(mu0, mu200):
             f"at mu = 0 by contact pressure: {classes}; their median contact pressure "
             f"{np.nanmedian(mu0['cp'][live_soft]):.0f} nN/um), so the mode sits where the tissue's "
             f"confinement holds its cells, below the paper's peak just under A_div: a free soft ring passes A_div "
-            f"at an effective pressure of 24 nN/um (MODEL.md), so at P = 100 only under a load of 76 nN/um or "
+            f"at an effective pressure of 24 nN/um (doc/model.rst), so at P = 100 only under a load of 76 nN/um or "
             f"less. Measured by cell age on the paper "
             f"friction run (mu = 0): 63% of the living cells were born more than two division cycles "
             f"before its end, with an area mode of 60-65 um^2 (examples/STUDY-growth-law.md, section 7). The "
