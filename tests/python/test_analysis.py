@@ -244,3 +244,23 @@ def test_mitotic_index_of_exponential_growth():
     # no division, no index; a dead tissue gives NaN, not a division by zero
     assert np.all(stats.mitotic_index(t, np.zeros_like(t), n, w)[t >= w] == 0)
     assert np.isnan(stats.mitotic_index(t, np.zeros_like(t), np.zeros_like(t), w)).all()
+
+
+def test_pictures_are_saved_as_exact_palette_pngs(tmp_path):
+    """draw.write_figure stores a PNG as a palette image of at most 256 colours (a third of
+    matplotlib's RGBA file, so that committed pictures stay small); flat colours, such as
+    the cell types', come out exactly."""
+    from PIL import Image
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Rectangle
+    fig = Figure(figsize=(2, 2))
+    ax = fig.add_axes([0, 0, 1, 1])
+    ax.add_patch(Rectangle((0, 0), 0.5, 1, color=(1.0, 0.0, 0.0)))
+    ax.set_axis_off()
+    path = tmp_path / "flat.png"
+    draw.write_figure(fig, path, dpi=50)
+    with Image.open(path) as image:
+        assert image.mode == "P"
+        rgb = image.convert("RGB")
+        assert rgb.getpixel((10, 50)) == (255, 0, 0)
+        assert rgb.getpixel((90, 50)) == (255, 255, 255)

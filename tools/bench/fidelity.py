@@ -251,7 +251,8 @@ def save_chart(fig, axes, title, path, top=0.95):
     fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=len(labels))
     fig.suptitle(title, fontsize=10)
     fig.tight_layout(rect=(0, 0.07, 1, top))
-    fig.savefig(path, dpi=110)
+    from epicell2d.draw import write_figure  # a 256-colour PNG
+    write_figure(fig, path, dpi=110)
     print(f"wrote {path}")
 
 

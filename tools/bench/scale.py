@@ -839,7 +839,8 @@ def chart(rows, comm_rows, png, mu, note):
     fig.suptitle(f"EpiCell2D scale benchmark: confluent periodic tissue, N = 76, mu = {mu:g}, dt 0.005 us "
                  f"(tools/bench/scale.py)\n{note}", fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
-    fig.savefig(png, dpi=110)
+    from epicell2d.draw import write_figure  # a 256-colour PNG
+    write_figure(fig, png, dpi=110)
     plt.close(fig)
 
 

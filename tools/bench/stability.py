@@ -185,7 +185,8 @@ def chart(rows, path):
     fig.suptitle("largest stable time step: measured (bisection, 7 cells, mu = 200 unless scanned; "
                  "tools/bench/stability.py) over the theoretical limits", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    from epicell2d.draw import write_figure  # a 256-colour PNG
+    write_figure(fig, path, dpi=110)
     print(f"wrote {path}")
 
 

@@ -146,7 +146,8 @@ def main(argv=None):
     ax.set_title(f"time step: accuracy against speed (reference dt = {rows[0][0]:g} us)", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(args.output, dpi=130)
+    from epicell2d.draw import write_figure  # a 256-colour PNG
+    write_figure(fig, args.output, dpi=130)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@ types take the next colours of matplotlib's tab10 cycle. Lengths are in µm,
 or in units of 10 µm (``scale=0.1``) as in the paper's figures.
 """
 
+import io
 import shutil
 import subprocess
 from pathlib import Path
@@ -191,8 +192,40 @@ def _type_legend(ax, cells, alive, types_shown):
 
 
 def write_figure(fig, path, dpi=200):
-    """Save as PNG, PDF, SVG ... by the file extension."""
-    fig.savefig(path, dpi=dpi)
+    """Save as PNG, PDF, SVG ... by the file extension; a PNG as a 256-colour palette
+    image (save_png)."""
+    if Path(path).suffix.lower() == ".png":
+        save_png(fig, path, dpi)
+    else:
+        fig.savefig(path, dpi=dpi)
+
+
+def save_png(fig, path, dpi=200):
+    """A figure as a PNG of at most 256 colours, without dithering: the plots' flat colours,
+    lines and text stay exact, and the file is about a third of matplotlib's RGBA one."""
+    buffer = io.BytesIO()
+    fig.savefig(buffer, dpi=dpi, format="png")
+    buffer.seek(0)
+    shrink_png(buffer, path)
+
+
+def shrink_png(source, path):
+    """Re-encodes a PNG (a path or file object) as a 256-colour palette image at `path`
+    (Pillow, which matplotlib brings; without it the file is copied as it is)."""
+    try:
+        from PIL import Image
+    except ImportError:    # pragma: no cover - matplotlib depends on Pillow
+        data = source.read() if hasattr(source, "read") else Path(source).read_bytes()
+        Path(path).write_bytes(data)
+        return
+    from PIL import features
+    with Image.open(source) as image:
+        rgb = image.convert("RGB")
+    # libimagequant (in Debian's Pillow) keeps colour bars smooth; median cut bands them
+    method = (Image.Quantize.LIBIMAGEQUANT if features.check_feature("libimagequant")
+              else Image.Quantize.MEDIANCUT)
+    quantized = rgb.quantize(colors=256, method=method, dither=Image.Dither.NONE)
+    quantized.save(path, format="PNG", optimize=True)
 
 
 def ffmpeg_path():

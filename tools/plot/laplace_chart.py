@@ -57,7 +57,8 @@ def main(argv=None):
     dev.set_ylabel("simulation - theory (%)")
     dev.axhline(0, color="k", lw=0.5)
     fig.tight_layout()
-    fig.savefig(args.output, dpi=130)
+    from epicell2d.draw import write_figure  # a 256-colour PNG
+    write_figure(fig, args.output, dpi=130)
     for kind, K, pmax, worst in rows:
         print(f"{kind}: K = {K:g} nN/um, up to P = {pmax:g} nN/um, largest |deviation| = "
               f"{100 * worst:.3f} %")

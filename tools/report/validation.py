@@ -294,8 +294,19 @@ def keep(folder, logname, wanted=()):
     target.mkdir(parents=True, exist_ok=True)
     for png in folder.glob("*.png"):
         if png.name in wanted or (target / png.name).exists():
-            shutil.copy2(png, target / png.name)
+            if not kept_elsewhere(png, target):
+                shutil.copy2(png, target / png.name)
     shutil.copy2(folder / "log.lammps", target / logname)
+
+
+def kept_elsewhere(png, target):
+    """True when another expected/ folder already holds this picture byte for byte (the
+    quick friction scene at mu = 0 is the quick mixture): the report links that copy."""
+    data = png.read_bytes()
+    for other in (ROOT / "examples").glob("*/expected/**/*.png"):
+        if other.parent != target and other.stat().st_size == len(data) and other.read_bytes() == data:
+            return True
+    return False
 
 
 def pictures_to_keep(rows, names):
