@@ -9,7 +9,6 @@
 #include "cells/cell_reduce.h"
 #include "cells/id_index.h"
 #include "cells/ring_topology.h"
-#include "styles/pair_epicell_contact.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -62,16 +61,16 @@ namespace {
 
   bool complete_pair(const IdIndex &complete, std::uint64_t key)
   {
-    // the inverse of PairEpiCellContact::contact_key
-    return complete.find(static_cast<tagint>(key >> 32)) == 1 ||
-        complete.find(static_cast<tagint>(key & 0xffffffffu)) == 1;
+    // the inverse of contact_key
+    return complete.find(static_cast<tagint>(first_cell(key))) == 1 ||
+        complete.find(static_cast<tagint>(second_cell(key))) == 1;
   }
 
-  CellContact make_contact(std::uint64_t key, const PairEpiCellContact::ContactSum &s, double extra)
+  CellContact make_contact(std::uint64_t key, const ContactSum &s, double extra)
   {
     CellContact c;
-    c.a = static_cast<tagint>(key >> 32);
-    c.b = static_cast<tagint>(key & 0xffffffffu);
+    c.a = static_cast<tagint>(first_cell(key));
+    c.b = static_cast<tagint>(second_cell(key));
     c.fc[0] = s.fc[0];
     c.fc[1] = s.fc[1];
     c.ff[0] = s.ff[0];
@@ -84,14 +83,14 @@ namespace {
   // cell_contacts, with the cells complete on this rank given (complete_cells); with
   // `shared_only`, the pairs of two incomplete cells only (the others the caller reads
   // from the tally itself)
-  std::vector<CellContact> contacts_of(LAMMPS *lmp, const PairEpiCellContact &pair, bigint step,
+  std::vector<CellContact> contacts_of(LAMMPS *lmp, const ContactTallySource &pair, bigint step,
                                        const char *who, const KeyTable<double> *extra,
                                        const IdIndex &complete, bool shared_only = false)
   {
     enum { FCX, FCY, FFX, FFY, NCONTACT, RANK, EXTRA };
     const int width = extra ? EXTRA + 1 : EXTRA;    // the caller's column travels if given
     const double me = lmp->comm->me;
-    const PairEpiCellContact::ContactMap &tally = pair.contact_tally(step, who);
+    const ContactTally &tally = pair.contact_tally(step, who);
     const auto extra_of = [extra](std::uint64_t key) {
       const double *e = extra ? extra->find(key) : nullptr;
       return e ? *e : 0.0;
@@ -135,7 +134,7 @@ namespace {
     for (const auto &kv : reduce_by_key(lmp, shared, width, combine)) {
       const auto &v = kv.second;
       if (v[RANK] != me || v[NCONTACT] == 0.0) continue;
-      PairEpiCellContact::ContactSum s;
+      ContactSum s;
       s.fc[0] = v[FCX];
       s.fc[1] = v[FCY];
       s.ff[0] = v[FFX];
@@ -150,22 +149,14 @@ namespace {
   }
 }    // namespace
 
-std::vector<CellContact> cell_contacts(LAMMPS *lmp, const PairEpiCellContact &pair, bigint step,
+std::vector<CellContact> cell_contacts(LAMMPS *lmp, const ContactTallySource &pair, bigint step,
                                        const char *who, const KeyTable<double> *extra)
 {
   return contacts_of(lmp, pair, step, who, extra, complete_cells(lmp, who));
 }
 
-PairEpiCellContact *find_contact_pair(LAMMPS *lmp)
-{
-  // LAMMPS deletes force before modify: a compute's destructor may find none
-  if (!lmp->force) return nullptr;
-  // the style or its /omp variant, alone or in pair_style hybrid
-  return dynamic_cast<PairEpiCellContact *>(lmp->force->pair_match("^epicell/contact", 0));
-}
-
 std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
-                                                                    const PairEpiCellContact &pair,
+                                                                    const ContactTallySource &pair,
                                                                     const CellMap &cells,
                                                                     bigint step, const char *who)
 {
@@ -197,8 +188,8 @@ std::unordered_map<tagint, std::array<double, 2>> cell_contact_sums(LAMMPS *lmp,
   for (const auto &kv : pair.contact_tally(step, who))
     if (kv.second.contacts > 0 && complete_pair(complete, kv.first)) {
       const double f = std::hypot(kv.second.fc[0], kv.second.fc[1]);
-      add(static_cast<tagint>(kv.first >> 32), f);
-      add(static_cast<tagint>(kv.first & 0xffffffffu), f);
+      add(static_cast<tagint>(first_cell(kv.first)), f);
+      add(static_cast<tagint>(second_cell(kv.first)), f);
     }
   for (const auto &c : contacts_of(lmp, pair, step, who, nullptr, complete, true)) {
     const double f = std::hypot(c.fc[0], c.fc[1]);

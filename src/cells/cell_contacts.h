@@ -21,11 +21,18 @@
 #include <unordered_map>
 #include <vector>
 
-namespace LAMMPS_NS {
-class PairEpiCellContact;
-}
-
 namespace EpiCell {
+
+// What the functions below read: a per-cell-pair contact tally of a force evaluation
+// (pair style epicell/contact implements it). `who` names the caller in the error when
+// the evaluation at `step` was not tallied.
+class ContactTallySource {
+ public:
+  virtual const ContactTally &contact_tally(LAMMPS_NS::bigint step, const char *who) const = 0;
+
+ protected:
+  ~ContactTallySource() = default;
+};
 
 // A pair of cells in contact with the totals of pair style epicell/contact's tally, on
 // cell a from cell b, plus the total of a caller column.
@@ -38,21 +45,17 @@ struct CellContact {
 
 // Every cell pair in contact at the force evaluation of `step`, each on exactly one rank
 // (the lowest-numbered rank that holds a share of its sums), with one more column summed
-// over ranks per cell-pair key (PairEpiCellContact::contact_key) from `extra` when given.
+// over ranks per cell-pair key (contact_key) from `extra` when given.
 // That rank holds beads of both cells. An error naming `who` if that evaluation was not
 // tallied. Collective.
-std::vector<CellContact> cell_contacts(LAMMPS_NS::LAMMPS *lmp,
-                                       const LAMMPS_NS::PairEpiCellContact &pair,
+std::vector<CellContact> cell_contacts(LAMMPS_NS::LAMMPS *lmp, const ContactTallySource &pair,
                                        LAMMPS_NS::bigint step, const char *who,
                                        const KeyTable<double> *extra = nullptr);
-
-// The pair style epicell/contact in use (alone or in pair hybrid), or nullptr.
-LAMMPS_NS::PairEpiCellContact *find_contact_pair(LAMMPS_NS::LAMMPS *lmp);
 
 // For every cell in `cells`: the sum over the cells b it touches of |F_ab| (conservative
 // force) and their number, at the force evaluation of `step`. Collective.
 std::unordered_map<LAMMPS_NS::tagint, std::array<double, 2>>
-cell_contact_sums(LAMMPS_NS::LAMMPS *lmp, const LAMMPS_NS::PairEpiCellContact &pair,
+cell_contact_sums(LAMMPS_NS::LAMMPS *lmp, const ContactTallySource &pair,
                   const CellMap &cells, LAMMPS_NS::bigint step, const char *who);
 
 }    // namespace EpiCell

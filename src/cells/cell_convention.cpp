@@ -10,6 +10,7 @@
 #include "cells/cell_sums.h"
 #include "cells/epicell_error.h"
 #include "cells/ring_topology.h"
+#include "compat/epicell_compat.h"
 #include "params/dump_frame.h"
 
 #include "atom.h"
@@ -233,8 +234,7 @@ void check_no_other_fix_on_its_cells(LAMMPS *lmp, const std::string &who, int ig
   Modify *modify = lmp->modify;
   const std::string pattern = std::string("^") + family;
   const int groupbit = lmp->group->bitmask[igroup];
-  for (int k = 0; k < modify->nfix; k++) {
-    const Fix *other = modify->fix[k];
+  for (const Fix *other : all_fixes(modify)) {
     if (other == self || other == allowed || !utils::strmatch(other->style, pattern)) continue;
     const bigint shared = shared_beads(lmp, groupbit, other);
     if (shared == 0) continue;

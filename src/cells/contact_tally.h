@@ -108,6 +108,24 @@ template <class T> class KeyTable {
 
 using ContactTally = KeyTable<ContactSum>;
 
+// The key of a pair of cells (molecule IDs a != b): the lower ID in the high half, the
+// higher in the low one, exact for IDs up to 2^32 - 1 (pair epicell/contact refuses larger
+// ones); first_cell() and second_cell() invert it.
+inline std::uint64_t contact_key(std::int64_t a, std::int64_t b)
+{
+  const std::uint64_t lo = static_cast<std::uint64_t>(a < b ? a : b);
+  const std::uint64_t hi = static_cast<std::uint64_t>(a < b ? b : a);
+  return (lo << 32) | (hi & 0xffffffffu);
+}
+inline std::int64_t first_cell(std::uint64_t key)
+{
+  return static_cast<std::int64_t>(key >> 32);
+}
+inline std::int64_t second_cell(std::uint64_t key)
+{
+  return static_cast<std::int64_t>(key & 0xffffffffu);
+}
+
 }    // namespace EpiCell
 
 #endif

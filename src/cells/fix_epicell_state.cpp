@@ -6,6 +6,8 @@
 
 #include "cells/fix_epicell_state.h"
 
+#include "compat/epicell_compat.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -24,8 +26,8 @@ namespace {
 std::vector<FixEpiCellState *> state_fixes(Modify *modify)
 {
   std::vector<FixEpiCellState *> out;
-  for (int k = 0; k < modify->nfix; k++)
-    if (auto *f = dynamic_cast<FixEpiCellState *>(modify->fix[k])) out.push_back(f);
+  for (Fix *fix : EpiCell::all_fixes(modify))
+    if (auto *f = dynamic_cast<FixEpiCellState *>(fix)) out.push_back(f);
   return out;
 }
 
@@ -143,22 +145,12 @@ int FixEpiCellState::maxsize_restart()
   return ncols + 1;
 }
 
-namespace {
-// Modify keeps the fix state read from a restart file in protected members; a pointer to
-// a member named through a derived class reads them without changing LAMMPS.
-struct RestartLists : Modify {
-  static int Modify::*n_peratom() { return &RestartLists::nfix_restart_peratom; }
-  static int Modify::*n_global() { return &RestartLists::nfix_restart_global; }
-  static char **Modify::*ids_peratom() { return &RestartLists::id_restart_peratom; }
-  static char **Modify::*styles_peratom() { return &RestartLists::style_restart_peratom; }
-  static char **Modify::*ids_global() { return &RestartLists::id_restart_global; }
-  static char **Modify::*styles_global() { return &RestartLists::style_restart_global; }
-};
-}    // namespace
 
 void FixEpiCellState::require_restart_id()
 {
-  const auto check = [this](int n, char **ids, char **styles, const char *what) {
+  const auto check = [this](const EpiCell::RestartFixList &list, const char *what) {
+    const int n = list.n;
+    char **ids = list.ids, **styles = list.styles;
     bool mine = false, other = false;
     std::string others;
     for (int k = 0; k < n; k++) {
@@ -177,11 +169,8 @@ void FixEpiCellState::require_restart_id()
                  "afresh)",
                  style, what, style, others, id);
   };
-  Modify &m = *modify;
-  check(m.*RestartLists::n_peratom(), m.*RestartLists::ids_peratom(),
-        m.*RestartLists::styles_peratom(), "per-cell");
-  check(m.*RestartLists::n_global(), m.*RestartLists::ids_global(),
-        m.*RestartLists::styles_global(), "global");
+  check(EpiCell::restart_fixes_peratom(modify), "per-cell");
+  check(EpiCell::restart_fixes_global(modify), "global");
 }
 
 void FixEpiCellState::write_restart(FILE *fp)

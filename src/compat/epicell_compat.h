@@ -31,6 +31,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #ifndef EPICELL_LAMMPS_VERSION
 #error "EPICELL_LAMMPS_VERSION must be defined by the build system"
@@ -69,6 +70,13 @@ namespace detail {
   template <class M>
   struct has_get_fix_by_id<
       M, std::void_t<decltype(std::declval<M &>().get_fix_by_id(std::string()))>> : std::true_type {
+  };
+
+  template <class M, class = void> struct has_get_fix_list : std::false_type {
+  };
+  template <class M>
+  struct has_get_fix_list<M, std::void_t<decltype(std::declval<M &>().get_fix_list())>> :
+      std::true_type {
   };
 
   template <class M, class = void> struct has_get_compute_by_id : std::false_type {
@@ -170,6 +178,67 @@ inline LAMMPS_NS::Fix *find_fix(M *modify, const std::string &id)
     return i < 0 ? nullptr : modify->fix[i];
   }
 }
+
+// Every fix, in the order defined: Modify::get_fix_list() where it exists (4 Feb 2025),
+// else Modify's public fix[] array (29 Sep 2021, where get_fix_list() is absent).
+template <class M = LAMMPS_NS::Modify> inline std::vector<LAMMPS_NS::Fix *> all_fixes(M *modify)
+{
+  if constexpr (detail::has_get_fix_list<M>::value) {
+    const auto &list = modify->get_fix_list();
+    return std::vector<LAMMPS_NS::Fix *>(list.begin(), list.end());
+  } else {
+    return std::vector<LAMMPS_NS::Fix *>(modify->fix, modify->fix + modify->nfix);
+  }
+}
+
+// The fix state a restart file holds, for fixes not yet defined: Modify keeps it in
+// protected members (nfix_restart_global/peratom, id_/style_restart_global/peratom; the
+// same names in 29 Sep 2021 and 4 Feb 2025). A pointer to a member named through a
+// derived class reads them without changing LAMMPS.
+struct RestartFixList {
+  int n;
+  char **ids, **styles;
+};
+namespace detail {
+  struct RestartLists : LAMMPS_NS::Modify {
+    static int LAMMPS_NS::Modify::*n_peratom() { return &RestartLists::nfix_restart_peratom; }
+    static int LAMMPS_NS::Modify::*n_global() { return &RestartLists::nfix_restart_global; }
+    static char **LAMMPS_NS::Modify::*ids_peratom() { return &RestartLists::id_restart_peratom; }
+    static char **LAMMPS_NS::Modify::*styles_peratom()
+    {
+      return &RestartLists::style_restart_peratom;
+    }
+    static char **LAMMPS_NS::Modify::*ids_global() { return &RestartLists::id_restart_global; }
+    static char **LAMMPS_NS::Modify::*styles_global()
+    {
+      return &RestartLists::style_restart_global;
+    }
+  };
+}    // namespace detail
+inline RestartFixList restart_fixes_peratom(LAMMPS_NS::Modify *m)
+{
+  return {m->*detail::RestartLists::n_peratom(), m->*detail::RestartLists::ids_peratom(),
+          m->*detail::RestartLists::styles_peratom()};
+}
+inline RestartFixList restart_fixes_global(LAMMPS_NS::Modify *m)
+{
+  return {m->*detail::RestartLists::n_global(), m->*detail::RestartLists::ids_global(),
+          m->*detail::RestartLists::styles_global()};
+}
+
+// The argument list of 'fix ID group viscous 0.0' built from a fix's own first three
+// arguments: fix epicell/medium is a FixViscous whose per-type drags it sets itself.
+// FixViscous(lmp, narg, arg) takes 'ID group viscous gamma [scale T ratio ...]' in 29 Sep
+// 2021 and 4 Feb 2025 alike. A temporary: it lives until the base constructor returns.
+class ViscousArgs {
+ public:
+  explicit ViscousArgs(char **arg) : args_{arg[0], arg[1], arg[2], zero_} {}
+  char **data() { return args_; }
+
+ private:
+  char zero_[4] = {'0', '.', '0', '\0'};
+  char *args_[4];
+};
 
 template <class M = LAMMPS_NS::Modify>
 inline LAMMPS_NS::Compute *find_compute(M *modify, const std::string &id)

@@ -259,7 +259,8 @@ namespace Ring {
   // endpoint ahead of `through` along d, for `b` the one behind. Beads then run
   // along the inherited arc, and the last beads lie on the new membrane.
   //
-  // Contact: with contact > 0 (the bead contact distance, r_R), a neighbour's
+  // Contact: with contact > 0 (the bead contact distance: fix epicell/divide passes its
+  // 'gap'), a neighbour's
   // bead resting against the mother sits in a valley, `contact` away from two
   // of its beads. Evenly spaced daughter beads on the mother's straight edges
   // would sit up to c - sqrt(c^2 - s^2/4) inside its reach (0.06 um, 600 nN per

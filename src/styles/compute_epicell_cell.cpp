@@ -64,7 +64,7 @@ ComputeEpiCellCell::ComputeEpiCellCell(LAMMPS *lmp, int narg, char **arg) :
 
 ComputeEpiCellCell::~ComputeEpiCellCell()
 {
-  if (auto *p = EpiCell::find_contact_pair(lmp)) p->remove_contact_tally(this);
+  if (auto *p = PairEpiCellContact::find(lmp)) p->remove_contact_tally(this);
   memory->destroy(array_atom);
   memory->destroy(array_local);
   delete ring;
@@ -113,7 +113,7 @@ void ComputeEpiCellCell::init()
                  cmd, lineage_id);
   }
 
-  pair = EpiCell::find_contact_pair(lmp);
+  pair = PairEpiCellContact::find(lmp);
   if (pair)
     pair->add_contact_tally(this, [this](bigint step) {
       return matchstep(step) != 0;

@@ -72,7 +72,7 @@ ComputeEpiCellContact::ComputeEpiCellContact(LAMMPS *lmp, int narg, char **arg) 
 
 ComputeEpiCellContact::~ComputeEpiCellContact()
 {
-  if (auto *p = EpiCell::find_contact_pair(lmp)) p->remove_contact_tally(this);
+  if (auto *p = PairEpiCellContact::find(lmp)) p->remove_contact_tally(this);
   memory->destroy(array_local);
   memory->destroy(touch);
   delete ring;
@@ -81,7 +81,7 @@ ComputeEpiCellContact::~ComputeEpiCellContact()
 void ComputeEpiCellContact::init()
 {
   EpiCell::require_2d(lmp, cmd);
-  pair = EpiCell::find_contact_pair(lmp);
+  pair = PairEpiCellContact::find(lmp);
   if (!pair)
     error->all(FLERR,
                "{}: needs pair_style epicell/contact (alone or in pair_style hybrid), "

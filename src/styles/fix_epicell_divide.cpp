@@ -376,7 +376,7 @@ int FixEpiCellDivide::parse_plane(int narg, char **arg, int iarg)
 
 FixEpiCellDivide::~FixEpiCellDivide()
 {
-  if (auto *pair = EpiCell::find_contact_pair(lmp)) pair->remove_contact_tally(this);
+  if (auto *pair = PairEpiCellContact::find(lmp)) pair->remove_contact_tally(this);
   delete[] pressure_id;
   delete ring;
 }
@@ -455,7 +455,7 @@ void FixEpiCellDivide::init()
                                            "a cell would be checked, divided and killed twice",
                                            "give each cell one epicell/divide fix", this);
 
-  contact_pair = EpiCell::find_contact_pair(lmp);
+  contact_pair = PairEpiCellContact::find(lmp);
   if (any_pressure_death()) {
     if (!contact_pair)
       error->all(FLERR,

@@ -9,6 +9,7 @@
 #include "cells/epicell_error.h"
 #include "cells/cell_convention.h"
 #include "cells/epicell_params.h"
+#include "compat/epicell_compat.h"
 #include "params/param_file.h"
 
 #include "atom.h"
@@ -23,26 +24,13 @@ using namespace LAMMPS_NS;
 
 static const char cmd[] = "fix epicell/medium";
 
-namespace {
-// fix viscous's own arguments for a drag of 0 on every type: the values come after
-char zero[] = "0.0";
-char **viscous_args(char **arg)
-{
-  static char *args[4];
-  args[0] = arg[0];
-  args[1] = arg[1];
-  args[2] = arg[2];
-  args[3] = zero;
-  return args;
-}
-}    // namespace
 
 /* fix ID group epicell/medium keyword values ...
      type T gamma                    per type (or range of types): drag per bead, ug/s
      file PARAMS name1 ... nameNt    the same from a parameter file (key gamma_m)
    Units: gamma mass/time (ug/s in units micro); the force on a bead is -gamma v. */
 FixEpiCellMedium::FixEpiCellMedium(LAMMPS *lmp, int narg, char **arg) :
-    FixViscous(lmp, 4, viscous_args(arg))
+    FixViscous(lmp, 4, EpiCell::ViscousArgs(arg).data())
 {
   if (narg < 5)
     error->all(FLERR,
@@ -98,8 +86,7 @@ void FixEpiCellMedium::init()
       "make the groups disjoint",
       this);
   // fix viscous on the same beads may be meant (extra damping while relaxing): a warning
-  for (int k = 0; k < modify->nfix; k++) {
-    const Fix *other = modify->fix[k];
+  for (const Fix *other : EpiCell::all_fixes(modify)) {
     if (other == this || !utils::strmatch(other->style, "^viscous")) continue;
     const bigint shared = EpiCell::shared_beads(lmp, groupbit, other);
     if (shared > 0 && comm->me == 0)

@@ -66,8 +66,15 @@ PairEpiCellContact::~PairEpiCellContact()
 
 std::uint64_t PairEpiCellContact::contact_key(tagint a, tagint b)
 {
-  const std::uint64_t lo = a < b ? a : b, hi = a < b ? b : a;
-  return (lo << 32) | (hi & 0xffffffffu);
+  return EpiCell::contact_key(a, b);
+}
+
+PairEpiCellContact *PairEpiCellContact::find(LAMMPS *lmp)
+{
+  // LAMMPS deletes force before modify: a compute's destructor may find none
+  if (!lmp->force) return nullptr;
+  // the style or its /omp variant, alone or in pair_style hybrid
+  return dynamic_cast<PairEpiCellContact *>(lmp->force->pair_match("^epicell/contact", 0));
 }
 
 void PairEpiCellContact::require_key_cells(LAMMPS *lmp, std::int64_t largest, const char *who)

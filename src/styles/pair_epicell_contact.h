@@ -21,6 +21,7 @@ PairStyle(epicell/contact,PairEpiCellContact);
 #ifndef EPICELL_PAIR_CONTACT_H
 #define EPICELL_PAIR_CONTACT_H
 
+#include "cells/cell_contacts.h"
 #include "cells/contact_tally.h"
 #include "styles/contact_law.h"
 
@@ -39,7 +40,7 @@ class RingTopology;
 
 namespace LAMMPS_NS {
 
-class PairEpiCellContact : public Pair {
+class PairEpiCellContact : public Pair, public EpiCell::ContactTallySource {
  public:
   // Per cell pair, keyed by contact_key(a, b): the forces on the lower-ID cell from the
   // other, summed over their bead contacts (cells/contact_tally.h).
@@ -81,7 +82,10 @@ class PairEpiCellContact : public Pair {
   void remove_contact_tally(const void *requester) { tally_requesters.erase(requester); }
   // The tally of the force evaluation at `step`; an error that names `who` and the remedy
   // if that evaluation was not tallied (nobody had asked for that step).
-  const ContactMap &contact_tally(bigint step, const char *who) const;
+  const ContactMap &contact_tally(bigint step, const char *who) const override;
+  // The pair style epicell/contact in use (or its /omp, /kk variant, alone or in pair
+  // hybrid), or nullptr.
+  static PairEpiCellContact *find(LAMMPS *lmp);
   // Two cell IDs in 64 bits, the lower in the high half: exact for IDs up to
   // kMaxKeyCell. With 32-bit tags (smallbig, smallsmall) every ID fits; under bigbig the
   // pair's setup and fix epicell/divide stop before a cell ID beyond it exists.
