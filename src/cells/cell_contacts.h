@@ -55,8 +55,8 @@ std::vector<CellContact> cell_contacts(LAMMPS_NS::LAMMPS *lmp, const ContactTall
 // For every cell in `cells`: the sum over the cells b it touches of |F_ab| (conservative
 // force) and their number, at the force evaluation of `step`. Collective.
 std::unordered_map<LAMMPS_NS::tagint, std::array<double, 2>>
-cell_contact_sums(LAMMPS_NS::LAMMPS *lmp, const ContactTallySource &pair,
-                  const CellMap &cells, LAMMPS_NS::bigint step, const char *who);
+cell_contact_sums(LAMMPS_NS::LAMMPS *lmp, const ContactTallySource &pair, const CellMap &cells,
+                  LAMMPS_NS::bigint step, const char *who);
 
 }    // namespace EpiCell
 

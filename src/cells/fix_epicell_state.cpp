@@ -145,7 +145,6 @@ int FixEpiCellState::maxsize_restart()
   return ncols + 1;
 }
 
-
 void FixEpiCellState::require_restart_id()
 {
   const auto check = [this](const EpiCell::RestartFixList &list, const char *what) {

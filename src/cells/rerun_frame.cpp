@@ -146,7 +146,7 @@ void check_rerun_frame(LAMMPS *lmp, const char *style)
 
   // rerun file1 file2 ... keyword values ... dump fields ... [format native]
   static const std::set<std::string> keywords = {"first", "last", "every", "skip",
-                                                 "start", "stop",  "post",  "dump"};
+                                                 "start", "stop", "post",  "dump"};
   std::vector<std::string> files;
   int k = 0;
   for (; k < input->narg && !keywords.count(input->arg[k]); k++) files.push_back(input->arg[k]);
@@ -219,8 +219,7 @@ void check_rerun_frame(LAMMPS *lmp, const char *style)
                "itself, or analyse the dump with the Python tools (tools/epicell-analyse, "
                "epicell2d.dumps); rerun works on frames with the system's atoms",
                style, step, frame.atoms, frame.max_id, system.atoms, system.max_id,
-               system.atoms == frame.atoms && system.max_id == frame.max_id ? " (other IDs)"
-                                                                            : ""));
+               system.atoms == frame.atoms && system.max_id == frame.max_id ? " (other IDs)" : ""));
 }
 
 }    // namespace EpiCell

@@ -15,9 +15,9 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "math_const.h"
 #include "memory.h"
 #include "neighbor.h"
-#include "math_const.h"
 #include "update.h"
 
 #include <algorithm>

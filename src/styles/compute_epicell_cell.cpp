@@ -6,9 +6,9 @@
 
 #include "styles/compute_epicell_cell.h"
 
-#include "cells/epicell_error.h"
 #include "cells/cell_contacts.h"
 #include "cells/cell_convention.h"
+#include "cells/epicell_error.h"
 #include "cells/ring_topology.h"
 #include "compat/epicell_compat.h"
 #include "geometry/ring_geometry.h"

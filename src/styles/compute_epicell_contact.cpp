@@ -8,9 +8,9 @@
 
 #include "compat/epicell_compat.h"
 
-#include "cells/epicell_error.h"
 #include "cells/cell_contacts.h"
 #include "cells/cell_sums.h"
+#include "cells/epicell_error.h"
 #include "cells/id_index.h"
 #include "cells/ring_topology.h"
 #include "styles/pair_epicell_contact.h"

@@ -6,9 +6,9 @@
 
 #include "styles/compute_epicell_strain.h"
 
+#include "cells/cell_sums.h"
 #include "cells/epicell_error.h"
 #include "cells/rerun_frame.h"
-#include "cells/cell_sums.h"
 #include "cells/ring_topology.h"
 #include "geometry/ring_geometry.h"
 

@@ -6,10 +6,10 @@
 
 #include "styles/fix_epicell_divide.h"
 
-#include "cells/epicell_error.h"
 #include "cells/cell_contacts.h"
 #include "cells/cell_convention.h"
 #include "cells/cell_sums.h"
+#include "cells/epicell_error.h"
 #include "cells/epicell_params.h"
 #include "cells/id_index.h"
 #include "cells/ring_topology.h"

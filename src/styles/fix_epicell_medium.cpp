@@ -6,8 +6,8 @@
 
 #include "styles/fix_epicell_medium.h"
 
-#include "cells/epicell_error.h"
 #include "cells/cell_convention.h"
+#include "cells/epicell_error.h"
 #include "cells/epicell_params.h"
 #include "compat/epicell_compat.h"
 #include "params/param_file.h"
@@ -23,7 +23,6 @@
 using namespace LAMMPS_NS;
 
 static const char cmd[] = "fix epicell/medium";
-
 
 /* fix ID group epicell/medium keyword values ...
      type T gamma                    per type (or range of types): drag per bead, ug/s

@@ -8,8 +8,8 @@
 
 #include "cells/cell_convention.h"
 #include "cells/epicell_error.h"
-#include "cells/rerun_frame.h"
 #include "cells/epicell_params.h"
+#include "cells/rerun_frame.h"
 #include "cells/ring_topology.h"
 #include "compat/epicell_compat.h"
 #include "geometry/ring_geometry.h"

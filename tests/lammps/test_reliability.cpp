@@ -13,6 +13,7 @@
 #include "compat/epicell_compat.h"
 #include "styles/compute_epicell_cell.h"
 #include "styles/fix_epicell_divide.h"
+#include "styles/pair_epicell_contact.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -831,3 +832,4 @@ TEST(BadInput, CellsPlacedOverlappingAreNamedAtSetup)
   for (double gap : {8.4, 12.0})
     EXPECT_EQ(setup_log(gap).find("membranes of cells"), std::string::npos) << gap;
 }
+

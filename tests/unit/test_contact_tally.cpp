@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <vector>
 #include <random>
 
 using EpiCell::ContactSum;
@@ -110,4 +111,22 @@ TEST(ContactTally, ClearForgetsEveryKeyAndKeepsTheStorage)
   // a re-added key starts from zero
   EXPECT_EQ(tally[key_of(1, 2)].contacts, 0);
   EXPECT_EQ(tally.size(), 1u);
+}
+
+// The key holds two cell IDs exactly up to 2^32 - 1 each (pair epicell/contact refuses
+// larger IDs under LAMMPS_SIZES=bigbig): distinct pairs give distinct keys, in either
+// order the same one, and first_cell/second_cell give the IDs back.
+TEST(ContactKey, IsExactAndInvertibleUpToTheLargestCellIdItHolds)
+{
+  const std::int64_t top = 0xffffffffLL;
+  const std::vector<std::pair<std::int64_t, std::int64_t>> pairs = {
+      {1, 2}, {1, top}, {top - 1, top}, {2, top}, {1LL << 31, (1LL << 31) + 1}, {7, top}};
+  std::map<std::uint64_t, std::pair<std::int64_t, std::int64_t>> seen;
+  for (const auto &p : pairs) {
+    const std::uint64_t key = EpiCell::contact_key(p.first, p.second);
+    EXPECT_EQ(key, EpiCell::contact_key(p.second, p.first));
+    EXPECT_EQ(EpiCell::first_cell(key), std::min(p.first, p.second));
+    EXPECT_EQ(EpiCell::second_cell(key), std::max(p.first, p.second));
+    EXPECT_TRUE(seen.emplace(key, p).second) << p.first << " " << p.second;
+  }
 }
