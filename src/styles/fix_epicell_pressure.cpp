@@ -18,8 +18,10 @@
 #include "error.h"
 #include "group.h"
 #include "memory.h"
+#include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -244,6 +246,36 @@ void FixEpiCellPressure::setup(int vflag)
 {
   EpiCell::check_cell_convention(lmp, *ring, igroup, cmd);
   post_force(vflag);
+  check_first_step();
+}
+
+// A time step so large that a bead leaves its neighbours behind in the first step: the
+// next neighbour build would stop at LAMMPS's "Bond atoms missing" (LAMMPS 4 Feb 2025 builds
+// on that step, before any style sees the stretched bond). The setup's forces and
+// velocities predict the step's move, v dt + f dt^2 / m; more than half the ghost cutoff
+// is a blow-up. Setup only: no cost per step (later blow-ups grow over steps, and the
+// bond style stops them).
+void FixEpiCellPressure::check_first_step()
+{
+  const double dt = update->dt;
+  const double limit = 0.5 * std::max(neighbor->cutneighmax, comm->cutghostuser);
+  double **v = atom->v, **f = atom->f;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    const double dx = (v[i][0] + f[i][0] * dt / m) * dt, dy = (v[i][1] + f[i][1] * dt / m) * dt;
+    const double move = std::sqrt(dx * dx + dy * dy);
+    if (!(move <= limit))
+      EpiCell::stop_one(
+          lmp, FLERR,
+          fmt::format("{}: atom {} (cell {}) would move {:.3g} um in the first step of this run "
+                      "(force {:.4g} nN, mass {:.4g} pg), more than half the ghost cutoff "
+                      "{:.4g} um: the simulation is blowing up. Reduce the time step (now {} "
+                      "us; doc/performance.md, Stability, shows where it fails) or the "
+                      "pressure or contact stiffness",
+                      cmd, atom->tag[i], atom->molecule[i], move,
+                      std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1]), m, 2.0 * limit, dt));
+  }
 }
 
 void FixEpiCellPressure::min_setup(int vflag)

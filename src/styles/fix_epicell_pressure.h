@@ -67,6 +67,7 @@ class FixEpiCellPressure : public FixEpiCellState {
   EpiCell::Ring::Vec2 pressure_force(int i, double **x) const;
   // stops the run: bead i has a non-finite position (a blow-up)
   [[noreturn]] void non_finite(int i);
+  void check_first_step();
 
  private:
   Law law;

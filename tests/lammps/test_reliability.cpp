@@ -477,8 +477,10 @@ TEST(BlowUp, TooLargeATimeStepOrPressureIsDiagnosed)
     LammpsSession s;
     pressed_pair(s, "type * 100");
     s.cmd("timestep 1.0");
-    expect_error(s, "run 200 post no", {"epicell/membrane", "is blowing up",
-                                        "Reduce the time step (now 1 us"});
+    // stopped at the setup, before the first step leaves bond partners behind (LAMMPS
+    // 4 Feb 2025 then stopped at "Bond atoms 1 2 missing" before any style saw the bond)
+    expect_error(s, "run 200 post no", {"fix epicell/pressure", "in the first step of this run",
+                                        "is blowing up", "Reduce the time step (now 1 us"});
   }
   {
     LammpsSession s;
