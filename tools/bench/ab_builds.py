@@ -24,16 +24,13 @@ for, as in scale.py). One rank, OMP_NUM_THREADS=1.
 import argparse
 import shutil
 import statistics
-import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from epicell2d import columns
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import scale  # noqa: E402  (the tissue, LAMMPS runner and log parser beside this script)
+import scale  # the tissue beside this script (its folder is on the import path)
+from epicell2d import bench, columns
 
 
 def script(plugin, params, data, rep, mu, steps, contact_steps, adiv, window):
@@ -69,7 +66,7 @@ def measure(lmp, plugin, args, data, work, name, adiv):
     text, _, _ = scale.lammps(lmp, script(plugin, args.params, data, scale.SIZES[args.size], args.mu,
                                           args.steps, args.contact_steps, adiv, args.window),
                               1, work, name, rss=False)
-    runs = scale.parse_runs(text)
+    runs = bench.parse_runs(text)
     plain, dumped, reduced, checked, window = runs[-5:]
     ordinary = 1e3 * plain["loop"] / plain["steps"]
 

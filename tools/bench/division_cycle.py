@@ -14,14 +14,12 @@ model). Under the ramp the cycle is set by the
 rate (the cell follows the quasi-static Laplace law); under a constant pressure above the
 soft ring's critical 82.7 nN/um it is set by gamma_m alone (no equilibrium to slow it)."""
 import argparse
-import csv
 import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-from epicell2d import columns
+from epicell2d import bench, columns
 
 ROOT = Path(__file__).resolve().parents[2]
 PARAMS = ROOT / "potentials" / "epicell2d.params"
@@ -57,31 +55,15 @@ LAWS = {"constant P=100": "type * 100.0", "constant P=90": "type * 90.0", "const
         "ramp 0->100 at 0.025": "law ramp type * 0.0 100.0 0.025"}
 
 
-def plugin_and_lmp():
-    out = subprocess.run(["bash", str(ROOT / "tools/setup/plugin.sh")], capture_output=True,
-                         text=True, check=True).stdout.split()
-    return out[0], out[1]
-
-
-def write_csv(rows, path):
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    print(f"wrote {path}")
-
-
 def cycle(lmp, plugin, kind, law, gamma, steps):
     with tempfile.TemporaryDirectory() as tmp:
         mol = ROOT / "examples" / "single-cell" / f"{kind}.mol"
-        Path(tmp, "in.cycle").write_text(SCRIPT.format(plugin=plugin, mol=mol, params=PARAMS,
-                                                       law=law, gamma=gamma, steps=steps,
-                                                       divisions=columns.divide("divisions")))
-        res = subprocess.run([lmp, "-in", "in.cycle", "-screen", "none", "-log", "log"],
-                             cwd=tmp, capture_output=True, text=True)
-        log = Path(tmp, "log").read_text()
+        script = SCRIPT.format(plugin=plugin, mol=mol, params=PARAMS, law=law, gamma=gamma,
+                               steps=steps, divisions=columns.divide("divisions"))
+        r = bench.run(lmp, script, 1, tmp, "cycle", check=False)
+        log = r.log
         m = re.search(r"^CYCLE (\S+) (\S+)", log, re.M)
-        if res.returncode != 0 or not m:
+        if r.returncode != 0 or not m:
             sys.exit(f"LAMMPS failed for {kind} {law} gamma={gamma}:\n{log[-2000:]}")
         t, divided = float(m.group(1)), float(m.group(2))
         return t if divided > 0.5 else float("inf")
@@ -91,7 +73,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", default=str(ROOT / "examples" / "charts" / "division_cycle.csv"))
     a = ap.parse_args()
-    lmp, plugin = plugin_and_lmp()
+    lmp, plugin = bench.lammps_and_plugin()
     rows = []
     for name, law in LAWS.items():
         gammas = [50.0, 100.0, 200.0] if name == "constant P=100" else [100.0]
@@ -102,7 +84,7 @@ def main():
                 rows.append({"law": name, "cell": kind, "gamma_m": g, "cycle_us": t})
                 print(f"{name:22s} {kind:5s} gamma_m={g:5.0f} ug/s: first division after "
                       f"{t:8.1f} us")
-    write_csv(rows, a.out)
+    bench.write_csv(rows, a.out)
 
 
 if __name__ == "__main__":

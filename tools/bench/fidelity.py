@@ -37,14 +37,12 @@ import re
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 from scipy import stats as sps
 
-from division_cycle import plugin_and_lmp
-from epicell2d import columns, dumps
+from epicell2d import bench, columns, dumps
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -166,25 +164,19 @@ def run(lmp, plugin, scene, setting, cycles, ranks, size="quick"):
                       "-var", "gamma", str(100.0 * l0(s["beads"]) / l0(76))]
         every = max(1, round(s["frame"] / s["dt"]))
         check = max(1, round(s["check"] / s["dt"]))
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), lmp,
-               "-in", str(ROOT / "examples" / scene / f"in.{scene}"), "-screen", "none",
-               "-log", "log.lammps", "-var", "plugin", plugin, "-var", "params", str(params),
-               "-var", "common", str(ROOT / "examples" / "common"),
-               "-var", "data_dir", str(ROOT / "examples" / "data"), "-var", "size", size,
-               "-var", "cycles", str(cycles), "-var", "seed", str(s["seed"]),
-               "-var", "dt", str(s["dt"]), "-var", "check", str(check),
-               "-var", "skin", str(s["skin"]), "-var", "self", s["self"],
-               "-var", "every", str(every)] + extra
+        variables = dict(cycles=cycles, seed=s["seed"], dt=s["dt"], check=check, skin=s["skin"],
+                         self=s["self"], every=every)
         if "rebuild" in s:   # not in DEFAULT, so that earlier runs' cache keys stay valid
-            cmd += ["-var", "rebuild", str(s["rebuild"])]
-        start = time.time()
-        res = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
-        wall = time.time() - start
-        log = Path(tmp, "log.lammps")
-        text = log.read_text(errors="replace") if log.exists() else ""
+            variables["rebuild"] = s["rebuild"]
+        script, switches = bench.scene(scene, plugin, size=size, params=params, **variables)
+        r = bench.run(lmp, script, ranks, tmp, "log", switches=switches + tuple(extra),
+                      check=False)
+        wall = r.wall
+        log = Path(tmp, "log.log")
+        text = r.log
         loop = re.search(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps", text, re.M)
-        if res.returncode != 0 or not loop:
-            tail = (text or res.stderr)[-600:]
+        if r.returncode != 0 or not loop:
+            tail = text[-600:]
             return {"failed": True, "why": tail.strip().splitlines()[-1] if tail.strip() else "no log"}
         thermo = dumps.read_log(log)[-1]
         dangerous = re.search(r"^Dangerous builds = (\d+)", text, re.M)
@@ -267,7 +259,7 @@ def main():
                     help="folder of finished runs to reuse ('' for none; timings then come from "
                          "several invocations: keep the machine idle for all)")
     a = ap.parse_args()
-    lmp, plugin = plugin_and_lmp()
+    lmp, plugin = bench.lammps_and_plugin()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
 

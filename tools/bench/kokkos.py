@@ -31,9 +31,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import scale  # noqa: E402  (LAMMPS runner and log parser)
-from epicell2d import columns  # noqa: E402
+import scale  # the tissue beside this script (its folder is on the import path)
+from epicell2d import bench, columns
 
 ROOT = Path(__file__).resolve().parents[2]
 KOKKOS = ("-k", "on", "-sf", "kk")
@@ -88,7 +87,7 @@ def main(argv=None):
             with tempfile.TemporaryDirectory() as tmp:
                 text, wall, _ = scale.lammps(exe, scene(so, args.size, args.cycles, args.mu),
                                              args.ranks, tmp, name, rss=False, switches=switches)
-            runs = scale.parse_runs(text)
+            runs = bench.parse_runs(text)
             row = {"config": name, "round": r, "ranks": args.ranks, "size": args.size,
                    "cycles": args.cycles, "mu": args.mu,
                    "loop_s": sum(x["loop"] for x in runs), "pair_s": sum(x["Pair"] for x in runs),

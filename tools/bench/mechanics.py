@@ -28,8 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from division_cycle import plugin_and_lmp
-from epicell2d import columns, dumps
+from epicell2d import bench, columns, dumps
 from fidelity import PARAMS, l0, scaled_params
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -107,20 +106,18 @@ def run(lmp, plugin, s, cells, microseconds):
         subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells"), "molecule",
                         "--n", str(s["beads"]), "--type", "1", "-o", str(mol)], check=True,
                        capture_output=True)
-        Path(tmp, "in.mech").write_text(script(s, params, mol, cells, microseconds))
-        res = subprocess.run([lmp, "-in", "in.mech", "-var", "plugin", plugin, "-screen", "none",
-                              "-log", "log.lammps"], cwd=tmp, capture_output=True, text=True)
-        text = Path(tmp, "log.lammps").read_text(errors="replace")
-        if res.returncode != 0 or not re.search(r"^Loop time", text, re.M):
-            raise RuntimeError(f"{s}: LAMMPS failed: {text[-800:]}")
-        return dumps.read_log(Path(tmp, "log.lammps"))[-1]
+        r = bench.run(lmp, script(s, params, mol, cells, microseconds), 1, tmp, "mech",
+                      switches=("-var", "plugin", plugin), check=False)
+        if r.returncode != 0 or not re.search(r"^Loop time", r.log, re.M):
+            raise RuntimeError(f"{s}: LAMMPS failed: {r.log[-800:]}")
+        return dumps.read_log(Path(tmp, "mech.log"))[-1]
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", default=str(ROOT / "examples" / "charts"))
     a = ap.parse_args()
-    lmp, plugin = plugin_and_lmp()
+    lmp, plugin = bench.lammps_and_plugin()
     rows = []
     for label, change in SETTINGS:
         s = dict(DEFAULT, **change)

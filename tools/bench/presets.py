@@ -41,7 +41,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats as sps
 
-from division_cycle import plugin_and_lmp
+from epicell2d import bench
 from fidelity import REFERENCE, cached_run, save_chart
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -162,7 +162,7 @@ def main():
     ap.add_argument("--cache", default="/tmp/epicell-presets-cache",
                     help="folder of finished runs to reuse ('' for none)")
     a = ap.parse_args()
-    lmp, plugin = plugin_and_lmp()
+    lmp, plugin = bench.lammps_and_plugin()
     seeds = [2020 + i for i in range(max(a.ref_seeds, a.seeds))]
     # the tumour's claim is about its soft cells: their number at the end is a measure there
     measures = MEASURES + (("soft",) if a.scene == "tumour" else ())

@@ -21,12 +21,11 @@ import argparse
 import csv
 import re
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import step_cost  # noqa: E402  (the scene command and LAMMPS's timing breakdown)
+import step_cost  # the scene command beside this script (its folder is on the import path)
+from epicell2d import bench
 
 # (group, pattern on "dso symbol"): the first match names a sample's group
 GROUPS = (
@@ -77,7 +76,7 @@ def main(argv=None):
     ap.add_argument("--plugin", help="plugin to load (default: build it with tools/setup/plugin.sh)")
     ap.add_argument("--csv", help="write the groups and the top functions here")
     args = ap.parse_args(argv)
-    lmp, plugin = step_cost.lmp_and_plugin()
+    lmp, plugin = bench.lammps_and_plugin()
     plugin = args.plugin or plugin
     with tempfile.TemporaryDirectory() as where:
         cmd, log = step_cost.scene_command(lmp, plugin, args.scene, args.size, args.steps, args.ranks, where)
@@ -96,7 +95,7 @@ def main(argv=None):
           f"{timing['atoms']:,} beads at the end: {timing['seconds']:.1f} s loop, {timing['us_per_step']:.0f} us "
           "per step")
     print("LAMMPS's timing breakdown (s, average over ranks): " +
-          ", ".join(f"{s} {timing[s]:.2f}" for s in step_cost.SECTIONS))
+          ", ".join(f"{s} {timing[s]:.2f}" for s in bench.SECTIONS))
     print("\nshare of the lmp processes' samples by group:")
     for g, v in sorted(groups.items(), key=lambda kv: -kv[1]):
         print(f"  {v:5.1f}%  {g}")
@@ -114,7 +113,7 @@ def main(argv=None):
                 w.writerow(["group", g, f"{v:.3f}", "", *meta])
             for share, _, dso, sym in sorted(rows, reverse=True)[:args.top]:
                 w.writerow(["function", sym, f"{100.0 * share / total:.3f}", dso, *meta])
-            for s in step_cost.SECTIONS:
+            for s in bench.SECTIONS:
                 w.writerow(["lammps_section", s, f"{100.0 * timing[s] / timing['seconds']:.3f}", "", *meta])
         print(f"profile: wrote {args.csv}")
 

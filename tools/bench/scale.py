@@ -88,7 +88,6 @@ import os
 import re
 import shutil
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
@@ -96,14 +95,12 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import mpi_bytes  # noqa: E402  (the interposer beside this script)
-
-from epicell2d import cells, columns, lammpsio  # noqa: E402
+import mpi_bytes  # the interposer beside this script (its folder is on the import path)
+from epicell2d import bench, cells, columns, lammpsio
 
 ROOT = Path(__file__).resolve().parents[2]
 CACHE = Path("/tmp/epicell-scale")
-SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
+SECTIONS = bench.SECTIONS
 N_BEADS, R0, GAP = 76, 4.0, 0.5
 LATTICE = (32, 32)                       # the base tissue: 1024 cells
 SIZES = {"1e3": (1, 1), "1e4": (3, 3), "1e5": (10, 10)}
@@ -116,12 +113,7 @@ GOALS = {"linear": 0.10, "bytes_per_bead": 1000.0, "division_steps": 3.0, "conta
 # LAMMPS and its logs
 
 def lmp_and_plugin(args):
-    if args.lmp and args.plugin:
-        lmp, plugin = args.lmp, args.plugin
-    else:
-        out = subprocess.run(["bash", str(ROOT / "tools" / "setup" / "plugin.sh")], check=True,
-                             capture_output=True, text=True).stdout.split()
-        lmp, plugin = args.lmp or out[0], args.plugin or out[1]
+    lmp, plugin = bench.lammps_and_plugin(args.lmp, args.plugin)
     # a private copy: others may rebuild build/ while this benchmark runs
     copy = Path("/tmp/scale-plugin.so")
     if Path(plugin).resolve() != copy.resolve():
@@ -129,10 +121,7 @@ def lmp_and_plugin(args):
     return lmp, str(copy), plugin
 
 
-def others_running():
-    """Command lines of lmp processes that are not ours (none of ours runs when called)."""
-    res = subprocess.run(["pgrep", "-a", "-x", "lmp"], capture_output=True, text=True)
-    return [line for line in res.stdout.splitlines() if line.strip()]
+others_running = bench.others_running
 
 
 def wait_for_idle(minutes):
@@ -157,74 +146,17 @@ def end_beads(row):
     return int(float(v)) if v not in (None, "") else int(float(row["beads"]))
 
 
-def parse_runs(text):
-    """One dict per `run` of a LAMMPS log: memory, thermo, loop, breakdown, ghosts."""
-    runs = []
-    starts = [m.start() for m in re.finditer(r"^Per MPI rank memory allocation", text, re.M)]
-    for k, s in enumerate(starts):
-        chunk = text[s:starts[k + 1] if k + 1 < len(starts) else len(text)]
-        r = {}
-        m = re.search(r"= ([0-9.]+) \| ([0-9.]+) \| ([0-9.]+) Mbytes", chunk)
-        r["mem_min"], r["mem_avg"], r["mem_max"] = map(float, m.groups())
-        lines = chunk.splitlines()
-        head = next(i for i, line in enumerate(lines) if line.split()[:1] == ["Step"])
-        cols = lines[head].split()
-        rows = []
-        for line in lines[head + 1:]:
-            if line.startswith("Loop time"):
-                break
-            w = line.split()
-            if len(w) == len(cols):
-                try:
-                    rows.append([float(v) for v in w])
-                except ValueError:
-                    pass
-        r["thermo"] = {c: np.array([row[i] for row in rows]) for i, c in enumerate(cols)}
-        loop = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms",
-                         chunk)
-        r["loop"], r["procs"], r["steps"], r["atoms"] = float(loop[1]), int(loop[2]), int(loop[3]), \
-            int(loop[4])
-        for name in SECTIONS:
-            m = re.search(rf"^{name}\s*\|([^|]*)\|([^|]*)\|([^|]*)\|", chunk, re.M)
-            r[name] = float(m[2]) if m and m[2].strip() else 0.0
-        for key in ("Nlocal", "Nghost", "Neighs"):
-            m = re.search(rf"^{key}:\s+(\S+) ave\s+(\S+) max\s+(\S+) min", chunk, re.M)
-            if m:
-                r[key + "_ave"], r[key + "_max"], r[key + "_min"] = map(float, m.groups())
-        m = re.search(r"Neighbor list builds = (\d+)", chunk)
-        r["builds"] = int(m[1]) if m else 0
-        runs.append(r)
-    return runs
+parse_runs = bench.parse_runs
 
 
 def lammps(lmp, script, ranks, where, name, preload=None, rss=True, switches=()):
-    """Run a LAMMPS input on `ranks` ranks in folder `where` (more lmp command-line
-    `switches`, e.g. -k on -sf kk); returns (log text, wall s, peak RSS per rank in MB)."""
-    where = Path(where)
-    (where / f"{name}.in").write_text(script)
-    log = where / f"{name}.log"
-    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "-x", "OMP_NUM_THREADS=1"]
-    if ranks > os.cpu_count():
-        cmd += ["--bind-to", "none"]
-    if preload:
-        cmd += ["-x", f"LD_PRELOAD={preload}", "-x", f"MPIBYTES_PREFIX={where / name}.mpi"]
-    inner = [lmp, "-in", f"{name}.in", "-log", str(log), "-screen", "none", *switches]
-    if rss:
-        inner = ["sh", "-c", f'exec /usr/bin/time -f %M -o {where / name}.rss.$OMPI_COMM_WORLD_RANK "$0" "$@"',
-                 *inner]
-    t0 = time.time()
-    res = subprocess.run(cmd + inner, cwd=where, capture_output=True, text=True,
-                         env=dict(os.environ, OMP_NUM_THREADS="1"))
-    wall = time.time() - t0
-    text = log.read_text(errors="replace") if log.exists() else ""
-    if res.returncode != 0:
-        sys.exit(f"scale: LAMMPS failed ({name}, {ranks} ranks):\n{text[-2500:]}\n{res.stderr[-1500:]}")
-    peaks = []
-    if rss:
-        for r in range(ranks):
-            words = (where / f"{name}.rss.{r}").read_text().split()
-            peaks.append(int(words[-1]) / 1024.0)
-    return text, wall, peaks
+    """Run a LAMMPS input on `ranks` ranks in folder `where` (epicell2d.bench.run); returns
+    (log text, wall s, peak RSS per rank in MB); a failed run stops the benchmark."""
+    try:
+        r = bench.run(lmp, script, ranks, where, name, switches=switches, rss=rss, preload=preload)
+    except bench.BenchError as error:
+        sys.exit(f"scale: {error}")
+    return r.log, r.wall, r.peaks
 
 
 def setup_times(text):
@@ -1099,14 +1031,7 @@ def replace_rows(path, kind, new_rows, note):
 
 
 def write_csv(rows, path):
-    keys = []
-    for r in rows:
-        keys += [k for k in r if k not in keys]
-    with open(path, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=keys)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    bench.write_csv(rows, path, float_format=".6g")
 
 
 def read_csv(path):

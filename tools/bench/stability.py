@@ -37,8 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from division_cycle import plugin_and_lmp
-from epicell2d import columns
+from epicell2d import bench, columns
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -97,17 +96,15 @@ def mean_area(lmp, plugin, data, folder, values, dt, span, integrator):
     params = params_copy(folder, values["K"], values["P"])
     steps = max(1, round(span / dt))
     fixes = INTEGRATORS[integrator].format(gamma=values["gamma"], damp=MASS / values["gamma"])
-    Path(folder, "in.stab").write_text(SCRIPT.format(
+    script = SCRIPT.format(
         area=columns.pressure("area"), cells=columns.pressure("cells"),
         plugin=plugin, data=data, params=params, kR=values["kR"], mu=values["mu"], dt=dt,
-        steps=steps, integrator=fixes))
-    res = subprocess.run([lmp, "-in", "in.stab", "-screen", "none", "-log", "log"], cwd=folder,
-                         capture_output=True, text=True)
-    log = Path(folder, "log").read_text(errors="replace") if Path(folder, "log").exists() else ""
-    for line in log.splitlines():
+        steps=steps, integrator=fixes)
+    r = bench.run(lmp, script, 1, folder, "stab", check=False)
+    for line in r.log.splitlines():
         if line.startswith("AREA "):
             area = float(line.split()[1])
-            return area if res.returncode == 0 and math.isfinite(area) else None
+            return area if r.returncode == 0 and math.isfinite(area) else None
     return None
 
 
@@ -203,7 +200,7 @@ def main():
                     for r in csv.DictReader(f)]
         chart(rows, Path(a.out) / "stability.png")
         return
-    lmp, plugin = plugin_and_lmp()
+    lmp, plugin = bench.lammps_and_plugin()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         data = Path(tmp, "cells.data")

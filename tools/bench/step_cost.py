@@ -18,19 +18,14 @@ field, growth and division checks; a grown tissue costs about the same per bead.
 import argparse
 import csv
 import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
+from epicell2d import bench
+
 ROOT = Path(__file__).resolve().parents[2]
-SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
-
-
-def lmp_and_plugin():
-    out = subprocess.run(["bash", str(ROOT / "tools" / "setup" / "plugin.sh")], check=True,
-                         capture_output=True, text=True).stdout.split()
-    return out[0], out[1]
+SECTIONS = bench.SECTIONS
 
 
 CYCLE_US, DT_US = 70.0, 0.005    # the scenes' division cycle and time step (examples/*/in.*)
@@ -39,22 +34,23 @@ CYCLE_US, DT_US = 70.0, 0.005    # the scenes' division cycle and time step (exa
 def scene_command(lmp, plugin, scene, size, steps, ranks, where):
     """The mpirun command that runs examples/SCENE/in.SCENE at `size` for `steps` steps
     (its `cycles` variable set to steps dt / cycle) with frames only past the end, from the
-    scratch folder `where` (the script's paths given absolute); and its log's path."""
-    script = ROOT / "examples" / scene / f"in.{scene}"
+    scratch folder `where` (epicell2d.bench.scene gives the paths absolute); and its log's
+    path. profile.py runs the same command under perf."""
     cycles = steps * DT_US / CYCLE_US    # the scripts run cycles * cycle / dt steps
-    log = Path(where) / f"{scene}-{ranks}.log"
-    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), lmp, "-in", str(script),
-           "-var", "plugin", plugin, "-var", "size", size, "-var", "cycles", f"{cycles:.12g}",
-           "-var", "every", str(10 * steps), "-log", str(log), "-screen", "none"]
-    cmd += ["-var", "common", str(ROOT / "examples" / "common"), "-var", "data_dir", str(ROOT / "examples" / "data"),
-            "-var", "params", str(ROOT / "potentials" / "epicell2d.params")]
+    script, switches = bench.scene(scene, plugin, size=size, cycles=cycles, every=10 * steps)
+    name = f"{scene}-{ranks}"
+    (Path(where) / f"{name}.in").write_text(script)
+    log = Path(where) / f"{name}.log"
+    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), lmp,
+           "-in", f"{name}.in", *switches, "-log", str(log), "-screen", "none"]
     return cmd, log
 
 
 def run(lmp, plugin, scene, size, steps, ranks, where):
-    cmd, log = scene_command(lmp, plugin, scene, size, steps, ranks, where)
-    subprocess.run(cmd, cwd=where, check=True)
-    return timing_row(log, scene, size, ranks, steps)
+    cycles = steps * DT_US / CYCLE_US
+    script, switches = bench.scene(scene, plugin, size=size, cycles=cycles, every=10 * steps)
+    r = bench.run(lmp, script, ranks, where, f"{scene}-{ranks}", switches=switches)
+    return timing_row(r.folder / f"{scene}-{ranks}.log", scene, size, ranks, steps)
 
 
 def timing_row(log, scene, size, ranks, steps):
@@ -84,7 +80,7 @@ def main(argv=None):
     ap.add_argument("--plugin", help="plugin to load (default: build it with tools/setup/plugin.sh)")
     ap.add_argument("-o", "--output", default="step_cost.csv")
     args = ap.parse_args(argv)
-    lmp, plugin = lmp_and_plugin()
+    lmp, plugin = bench.lammps_and_plugin()
     plugin = args.plugin or plugin
     rows = []
     with tempfile.TemporaryDirectory() as where:

@@ -16,16 +16,14 @@ invocation on an otherwise idle machine.
 """
 import argparse
 import csv
-import os
 import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from division_cycle import plugin_and_lmp
+from epicell2d import bench
 from epicell2d import columns, dumps
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -37,27 +35,19 @@ CONFIGS = [("1 rank", 1, 0), ("1 rank x 2 threads", 1, 2), ("2 ranks", 2, 0)]
 
 def run(lmp, plugin, ranks, threads, cycles):
     with tempfile.TemporaryDirectory() as tmp:
-        # --bind-to none: OpenMPI binds each rank to one core, where its threads would queue
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-np", str(ranks), "-x",
-               f"OMP_NUM_THREADS={max(threads, 1)}", lmp,
-               "-in", str(ROOT / "examples" / "mixture" / "in.mixture"), "-screen", "none",
-               "-log", "log.lammps", "-var", "plugin", plugin,
-               "-var", "params", str(ROOT / "potentials" / "epicell2d.params"),
-               "-var", "common", str(ROOT / "examples" / "common"),
-               "-var", "data_dir", str(ROOT / "examples" / "data"), "-var", "size", "quick",
-               "-var", "cycles", str(cycles)]
+        script, switches = bench.scene("mixture", plugin, size="quick", cycles=cycles)
         if threads:
-            cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
-        res = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True,
-                             env=dict(os.environ, OMP_NUM_THREADS=str(max(threads, 1))))
-        text = Path(tmp, "log.lammps").read_text(errors="replace")
+            switches += ("-sf", "omp", "-pk", "omp", str(threads))
+        r = bench.run(lmp, script, ranks, tmp, "mixture", switches=switches, threads=max(threads, 1),
+                      check=False)
+        text = r.log
         loop = re.search(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps", text, re.M)
-        if res.returncode != 0 or not loop:
-            sys.exit(f"LAMMPS failed ({ranks} ranks, {threads} threads):\n{text[-1500:]}{res.stderr[-800:]}")
+        if r.returncode != 0 or not loop:
+            sys.exit(f"LAMMPS failed ({ranks} ranks, {threads} threads):\n{text[-1500:]}")
         used = re.findall(r"using (\d+) OpenMP thread", text)
-        thermo = dumps.read_log(Path(tmp, "log.lammps"))[-1]
+        thermo = dumps.read_log(Path(tmp, "mixture.log"))[-1]
         sections = {}
-        for name in ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other"):
+        for name in bench.SECTIONS:
             m = re.search(rf"^{name}\s+\|\s*(\S+)\s*\|\s*(\S+)", text, re.M)
             if m:
                 sections[name] = float(m.group(2) if name != "Other" else m.group(1))
@@ -72,7 +62,7 @@ def main():
     ap.add_argument("--cycles", type=float, default=3.0)
     ap.add_argument("--out", default=str(ROOT / "examples" / "charts" / "threads.csv"))
     a = ap.parse_args()
-    lmp, plugin = plugin_and_lmp()
+    lmp, plugin = bench.lammps_and_plugin()
     rows = []
     for label, ranks, threads in CONFIGS:
         r = run(lmp, plugin, ranks, threads, a.cycles)

@@ -14,14 +14,13 @@ import argparse
 import csv
 import os
 import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from epicell2d import cells, lammpsio
+from epicell2d import bench, cells, lammpsio
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -69,13 +68,12 @@ def make_scene(folder):
 def run(lmp, plugin, folder, data, dt, time):
     folder.mkdir(parents=True, exist_ok=True)
     steps = int(round(time / dt))
-    (folder / "in.bench").write_text(SCRIPT.format(
+    script = SCRIPT.format(
         plugin=plugin, data=data, mass=cells.bead_mass(1000.0, 76), dt=dt, steps=steps,
-        params=ROOT / "potentials" / "epicell2d.params"))
-    res = subprocess.run([lmp, "-in", "in.bench", "-log", "log.lammps", "-screen", "none"],
-                         cwd=folder, capture_output=True, text=True)
-    log = (folder / "log.lammps").read_text() if (folder / "log.lammps").exists() else ""
-    if res.returncode != 0 or "ERROR" in log:
+        params=ROOT / "potentials" / "epicell2d.params")
+    r = bench.run(lmp, script, 1, folder, "bench", check=False)
+    log = r.log
+    if r.returncode != 0 or "ERROR" in log:
         return None, None
     loop = float(re.search(r"Loop time of ([0-9.eE+-]+) on", log).group(1))
     lines = (folder / "final.dump").read_text().splitlines()

@@ -16,14 +16,13 @@ time ln 2 / slope is the scenes' division cycle (examples/README.md). Time in th
 is viscous, so the cycle should be proportional to gamma_m: the script prints the ratio.
 """
 import argparse
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from division_cycle import plugin_and_lmp, write_csv
+from epicell2d import bench
 from epicell2d import columns, dumps
 from epicell2d.celltypes import SOFT
 
@@ -36,18 +35,12 @@ FIRST_US = 15.0      # the starting cells' synchronous first division at gamma_m
 def doubling(lmp, plugin, size, gamma, ranks):
     scale = gamma / 100.0
     with tempfile.TemporaryDirectory() as tmp:
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), lmp,
-               "-in", str(ROOT / "examples" / "mixture" / "in.mixture"), "-screen", "none",
-               "-log", "log.lammps", "-var", "plugin", plugin,
-               "-var", "params", str(ROOT / "potentials" / "epicell2d.params"),
-               "-var", "common", str(ROOT / "examples" / "common"),
-               "-var", "data_dir", str(ROOT / "examples" / "data"), "-var", "size", size,
-               "-var", "gamma", str(gamma), "-var", "cycles", "1",
-               "-var", "cycle", str(BASE_US * scale), "-var", "every", "1000"]
-        res = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
-        log = Path(tmp, "log.lammps")
-        if res.returncode != 0 or not log.exists():
-            sys.exit(f"LAMMPS failed at gamma_m = {gamma}:\n{res.stderr[-2000:]}")
+        script, switches = bench.scene("mixture", plugin, size=size, gamma=gamma, cycles=1,
+                                       cycle=BASE_US * scale, every=1000)
+        r = bench.run(lmp, script, ranks, tmp, "mixture", switches=switches, check=False)
+        log = Path(tmp, "mixture.log")
+        if r.returncode != 0 or not log.exists():
+            sys.exit(f"LAMMPS failed at gamma_m = {gamma}:\n{r.log[-2000:]}")
         thermo = dumps.read_log(log)[-1]
     time, soft = thermo["v_time"], thermo[columns.divide("living", ctype=SOFT)]
     keep = time >= FIRST_US * scale
@@ -61,7 +54,7 @@ def main():
     ap.add_argument("--ranks", type=int, default=2)
     ap.add_argument("--out", default=str(ROOT / "examples" / "charts" / "tissue_cycle.csv"))
     a = ap.parse_args()
-    lmp, plugin = plugin_and_lmp()
+    lmp, plugin = bench.lammps_and_plugin()
     rows = []
     for gamma in (50.0, 100.0, 200.0):
         t2, first, last, end = doubling(lmp, plugin, a.size, gamma, a.ranks)
@@ -70,7 +63,7 @@ def main():
                      "soft_end": last, "end_us": end})
         print(f"mixture {a.size}, gamma_m = {gamma:5.0f} ug/s: soft cells {first} -> {last} in {end:.0f} us, "
               f"doubling time {t2:6.1f} us ({t2 / gamma:.3f} us per ug/s)")
-    write_csv(rows, a.out)
+    bench.write_csv(rows, a.out)
 
 
 if __name__ == "__main__":
