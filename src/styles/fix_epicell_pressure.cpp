@@ -257,6 +257,7 @@ void FixEpiCellPressure::setup(int vflag)
 // bond style stops them).
 void FixEpiCellPressure::check_first_step()
 {
+  if (update->nsteps == 0) return;    // run 0 takes no step
   const double dt = update->dt;
   const double limit = 0.5 * std::max(neighbor->cutneighmax, comm->cutghostuser);
   double **v = atom->v, **f = atom->f;
