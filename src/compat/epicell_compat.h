@@ -72,10 +72,10 @@ namespace detail {
       M, std::void_t<decltype(std::declval<M &>().get_fix_by_id(std::string()))>> : std::true_type {
   };
 
-  template <class M, class = void> struct has_get_fix_list : std::false_type {
+  template <class M, class = void> struct has_get_fix_by_index : std::false_type {
   };
   template <class M>
-  struct has_get_fix_list<M, std::void_t<decltype(std::declval<M &>().get_fix_list())>> :
+  struct has_get_fix_by_index<M, std::void_t<decltype(std::declval<M &>().get_fix_by_index(0))>> :
       std::true_type {
   };
 
@@ -179,16 +179,22 @@ inline LAMMPS_NS::Fix *find_fix(M *modify, const std::string &id)
   }
 }
 
-// Every fix, in the order defined: Modify::get_fix_list() where it exists (4 Feb 2025),
-// else Modify's public fix[] array (29 Sep 2021, where get_fix_list() is absent).
+// Every fix, in the order defined: Modify::get_fix_by_index() where it exists (4 Feb
+// 2025), else Modify's public fix[] array (29 Sep 2021). Not Modify::get_fix_list(): in
+// 4 Feb 2025 it rebuilds the one vector it returns on every call, and write_data iterates
+// over that vector while it calls the fixes' data-section functions, which list the fixes
+// again (a call there invalidated write_data's loop: a segfault).
 template <class M = LAMMPS_NS::Modify> inline std::vector<LAMMPS_NS::Fix *> all_fixes(M *modify)
 {
-  if constexpr (detail::has_get_fix_list<M>::value) {
-    const auto &list = modify->get_fix_list();
-    return std::vector<LAMMPS_NS::Fix *>(list.begin(), list.end());
-  } else {
-    return std::vector<LAMMPS_NS::Fix *>(modify->fix, modify->fix + modify->nfix);
+  std::vector<LAMMPS_NS::Fix *> out;
+  out.reserve(modify->nfix);
+  for (int k = 0; k < modify->nfix; k++) {
+    if constexpr (detail::has_get_fix_by_index<M>::value)
+      out.push_back(modify->get_fix_by_index(k));
+    else
+      out.push_back(modify->fix[k]);
   }
+  return out;
 }
 
 // The fix state a restart file holds, for fixes not yet defined: Modify keeps it in
