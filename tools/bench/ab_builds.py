@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-import scale  # the tissue beside this script (its folder is on the import path)
+import scale_tissue as scale  # the scale benchmark's tissue and runs, beside this script
 from epicell2d import bench, columns
 
 

@@ -31,7 +31,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-import scale  # the tissue beside this script (its folder is on the import path)
+import scale_tissue as scale  # the scale benchmark's tissue and runs, beside this script
 from epicell2d import bench, columns
 
 ROOT = Path(__file__).resolve().parents[2]

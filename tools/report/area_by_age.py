@@ -23,12 +23,10 @@ bins), the median and the share above 0.8 A_div; then the same for all living ce
 """
 import argparse
 import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from epicell2d import columns, dumps  # noqa: E402
+from epicell2d import columns, dumps
 
 CLASSES = [(0.0, 0.25), (0.25, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, np.inf)]
 

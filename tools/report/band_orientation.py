@@ -25,8 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from epicell2d import columns, dumps, orientation, tissue  # noqa: E402
+from epicell2d import columns, dumps, orientation, tissue
 
 ALIVE = columns.cell("alive")    # tissue.lmp's per-bead dump: compute epicell/cell's alive flag
 
