@@ -42,7 +42,8 @@ run 10
 run 20
 """
     r = bench.run(lmp, script, ranks=2, folder=tmp_path, name="tiny", rss=True)
-    assert r.returncode == 0 and r.wall > 0 and len(r.peaks) == 2
+    assert r.returncode == 0 and r.wall > 0 and len(r.peaks) == 2 and len(r.cpu) == 2
+    assert all(0.0 <= c <= 2 * r.wall + 1.0 for c in r.cpu), (r.cpu, r.wall)
     assert all(p > 1.0 for p in r.peaks), r.peaks    # MB per rank
     runs = bench.parse_runs(r.log)
     assert [x["steps"] for x in runs] == [10, 20]

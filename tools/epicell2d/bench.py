@@ -48,13 +48,14 @@ class Run(NamedTuple):
     peaks: list       # peak RSS per rank (MB), empty without rss
     folder: Path
     returncode: int   # mpirun's (0: the run ended normally)
+    cpu: list = []    # CPU seconds (user + system) per rank, with rss
 
 
 def run(lmp, script, ranks=1, folder=".", name="run", switches=(), rss=False, preload=None,
         env=None, threads=1, check=True):
     """Runs `script` (input text) in `folder` on `ranks` MPI ranks (mpirun, also for one)
     with `threads` OpenMP threads; more lmp command-line `switches` (e.g. -k on -sf kk);
-    `rss`: the peak RSS of each rank (GNU time); `preload`: a library preloaded into each
+    `rss`: the peak RSS and CPU time of each rank (GNU time); `preload`: a library preloaded into each
     rank (tools/bench/mpi_bytes.py). The input and log are folder/name.in and name.log.
     A failed run raises BenchError with the end of its log, unless check is False."""
     folder = Path(folder)
@@ -71,8 +72,8 @@ def run(lmp, script, ranks=1, folder=".", name="run", switches=(), rss=False, pr
     inner = [lmp, "-in", f"{name}.in", "-log", str(log), "-screen", "none", "-nocite", *switches]
     if rss:
         inner = ["sh", "-c",
-                 f'exec /usr/bin/time -f %M -o {folder / name}.rss.$OMPI_COMM_WORLD_RANK "$0" "$@"',
-                 *inner]
+                 f'exec /usr/bin/time -f "%U %S %M" -o {folder / name}.rss.$OMPI_COMM_WORLD_RANK '
+                 '"$0" "$@"', *inner]
     start = time.time()
     res = subprocess.run(cmd + inner, cwd=folder, capture_output=True, text=True,
                          env=dict(os.environ, OMP_NUM_THREADS=str(threads), **(env or {})))
@@ -81,12 +82,13 @@ def run(lmp, script, ranks=1, folder=".", name="run", switches=(), rss=False, pr
     if res.returncode != 0 and check:
         raise BenchError(f"LAMMPS failed ({name}, {ranks} ranks):\n{text[-2500:]}\n"
                          f"{res.stderr[-1500:]}")
-    peaks = []
+    peaks, cpu = [], []
     if rss and res.returncode == 0:
         for r in range(ranks):
             words = (folder / f"{name}.rss.{r}").read_text().split()
             peaks.append(int(words[-1]) / 1024.0)
-    return Run(text, wall, peaks, folder, res.returncode)
+            cpu.append(float(words[-3]) + float(words[-2]))
+    return Run(text, wall, peaks, folder, res.returncode, cpu)
 
 
 def scene(name, plugin, size="quick", params=None, **variables):

@@ -1,0 +1,38 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
+"""tools/report/ensemble.py: a scene over seeds, each seed its own placement and division
+planes, resumable, with the CPU time of each run."""
+import importlib.util
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+spec = importlib.util.spec_from_file_location("ensemble", ROOT / "tools" / "report" / "ensemble.py")
+ensemble = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(ensemble)
+
+
+def test_seeds_differ_resume_and_are_timed(tmp_path, capsys):
+    if not (os.environ.get("EPICELL_LMP") and os.environ.get("EPICELL_PLUGIN")):
+        pytest.skip("EPICELL_LMP / EPICELL_PLUGIN not set (run through ctest)")
+    out = tmp_path / "ens"
+    argv = ["mixture", "--seeds", "2", "--var", "cycles", "0.3", "--out", str(out), "--jobs", "2"]
+    assert ensemble.main(argv) == 0
+    runs = [json.loads((out / f"seed-{s}" / "run.json").read_text()) for s in (1, 2)]
+    for r in runs:
+        assert r["complete"] and r["steps"] == 4200 and r["cpu_s"] > 0 and r["peak_rss_mb"] > 1
+        assert r["placement"] == "seeded"
+    cells = [(out / f"seed-{s}" / "cells.data").read_text().split("Atoms", 1)[1] for s in (1, 2)]
+    assert cells[0] != cells[1], "each seed places its own cells"
+    assert (runs[0]["living"], runs[0]["divisions"]) != (runs[1]["living"], runs[1]["divisions"]) \
+        or runs[0]["wall_s"] != runs[1]["wall_s"]
+    index = json.loads((out / "ensemble.json").read_text())
+    assert index["complete"] == [1, 2]
+    # resumable: a third seed runs, the first two are taken as done
+    capsys.readouterr()
+    assert ensemble.main(argv[:2] + ["3"] + argv[3:]) == 0
+    said = capsys.readouterr().out
+    assert said.count("done before") == 2 and "seed 3: complete" in said

@@ -1,0 +1,149 @@
+#!/usr/bin/python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
+"""Runs one scene at one size over several seeds: the independent runs that the paper's
+claims are decided over (one run per scene is no test). A script, not a test:
+
+    PYTHONPATH=tools /usr/bin/python3 tools/report/ensemble.py SCENE [--size quick|paper]
+        [--seeds 5] [--first-seed 1] [--mu MU] [--fidelity paper|fast|faster]
+        [--jobs N] [--out DIR] [--var NAME VALUE ...]
+
+Each seed varies the division planes (`-var seed`) and, for the scenes whose cells are
+placed at random (mixture, friction), the initial placement too: the seed's own starting
+cells are written as examples/data/make.sh writes the scene's, with that seed. Up to
+--jobs runs go at once (default: the cores), each on one rank. The runs land in
+DIR/seed-S/ (default /tmp/epicell-ensembles/SCENE-SIZE[-muMU][-FIDELITY]; dumps stay out
+of the repository), each with run.json: the seed, the scene's settings, the CPU and wall
+time, the peak memory, the final counts. A seed whose run.json says complete is not run
+again, so a stopped ensemble resumes where it stopped; --force runs every seed afresh.
+The ensemble's index, DIR/ensemble.json, lists the seeds and their totals.
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from epicell2d import bench, columns, dumps
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENES = ("mixture", "friction", "tumour", "interface")
+# the random placements of examples/data/make.sh, by scene and size: (data file name,
+# epicell-cells data arguments without --seed)
+PLACED = {
+    ("mixture", "quick"): ("mixture", ["--layout", "random", "--count", "24", "--fraction-soft", "0.5",
+                                       "--region", "disc:34", "--box", "-300", "300", "-300", "300"]),
+    ("mixture", "paper"): ("mixture", ["--layout", "random", "--count", "100", "--fraction-soft", "0.5",
+                                       "--region", "disc:64", "--box", "-300", "300", "-300", "300"]),
+}
+PLACED[("friction", "quick")] = PLACED[("mixture", "quick")]
+PLACED[("friction", "paper")] = PLACED[("mixture", "paper")]
+
+
+def folder_name(scene, size, mu, fidelity):
+    name = f"{scene}-{size}"
+    if mu is not None:
+        name += f"-mu{mu:g}"
+    if fidelity != "paper":
+        name += f"-{fidelity}"
+    return name
+
+
+def placement(scene, size, seed, folder):
+    """The seed's own starting cells for a scene placed at random, else None (the scene's
+    committed cells: a deterministic layout)."""
+    if (scene, size) not in PLACED:
+        return None
+    _, args = PLACED[(scene, size)]
+    path = Path(folder) / "cells.data"
+    subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells"), "data", *args,
+                    "--seed", str(seed), "-o", str(path)], check=True, capture_output=True)
+    return path
+
+
+def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False):
+    """One seed's run in out/seed-S; returns its run.json record."""
+    folder = Path(out) / f"seed-{seed}"
+    record_path = folder / "run.json"
+    if record_path.exists() and not force:
+        record = json.loads(record_path.read_text())
+        if record.get("complete"):
+            return dict(record, skipped=True)
+    folder.mkdir(parents=True, exist_ok=True)
+    values = dict(variables, seed=seed)
+    data = placement(scene, size, seed, folder)
+    if data is not None:
+        values["data"] = data
+    script, switches = bench.scene(scene, plugin, size=size, **values)
+    r = bench.run(lmp, script, 1, folder, "log", switches=switches, rss=True, check=False)
+    record = {"scene": scene, "size": size, "seed": seed, "complete": False,
+              "variables": {k: str(v) for k, v in values.items()}, "wall_s": r.wall,
+              "cpu_s": sum(r.cpu), "peak_rss_mb": max(r.peaks) if r.peaks else None,
+              "placement": "seeded" if data is not None else "the scene's committed cells"}
+    if r.returncode == 0:
+        thermo = dumps.read_log(folder / "log.log")[-1]
+        record.update(complete=True, steps=int(thermo["Step"][-1]),
+                      living=int(thermo[columns.divide("living")][-1]),
+                      dead=int(thermo[columns.divide("dead")][-1]),
+                      divisions=int(thermo[columns.divide("divisions")][-1]))
+    else:
+        tail = r.log.strip().splitlines()[-3:] if r.log.strip() else ["no log"]
+        record["error"] = " / ".join(tail)
+    record_path.write_text(json.dumps(record, indent=1) + "\n")
+    return record
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scene", choices=SCENES)
+    ap.add_argument("--size", choices=("quick", "paper"), default="quick")
+    ap.add_argument("--seeds", type=int, default=5, help="number of seeds (default 5)")
+    ap.add_argument("--first-seed", type=int, default=1)
+    ap.add_argument("--mu", type=float, help="inter-membrane friction (ug/s; the scene's default)")
+    ap.add_argument("--fidelity", choices=("paper", "fast", "faster"), default="paper")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="runs at once")
+    ap.add_argument("--out", help="ensemble folder (default /tmp/epicell-ensembles/...)")
+    ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                    help="more scene variables, e.g. --var cycles 2")
+    ap.add_argument("--force", action="store_true", help="run every seed again")
+    ap.add_argument("--lmp")
+    ap.add_argument("--plugin")
+    args = ap.parse_args(argv)
+    if args.seeds < 1 or args.jobs < 1:
+        sys.exit("ensemble: --seeds and --jobs must be at least 1")
+    lmp, plugin = bench.lammps_and_plugin(args.lmp, args.plugin)
+    out = Path(args.out or Path("/tmp/epicell-ensembles") /
+               folder_name(args.scene, args.size, args.mu, args.fidelity))
+    out.mkdir(parents=True, exist_ok=True)
+    variables = dict(args.var)
+    if args.mu is not None:
+        variables["mu"] = args.mu
+    if args.fidelity != "paper":
+        variables["fidelity"] = args.fidelity
+    seeds = list(range(args.first_seed, args.first_seed + args.seeds))
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        jobs = {pool.submit(run_seed, lmp, plugin, args.scene, args.size, s, out, variables,
+                            args.force): s for s in seeds}
+        records = []
+        for done in concurrent.futures.as_completed(jobs):
+            r = done.result()
+            records.append(r)
+            state = "done before" if r.get("skipped") else ("complete" if r["complete"] else
+                                                             f"FAILED: {r.get('error')}")
+            print(f"ensemble: {args.scene} {args.size} seed {r['seed']}: {state} "
+                  f"(cpu {r['cpu_s']:.0f} s)", flush=True)
+    records.sort(key=lambda r: r["seed"])
+    index = {"scene": args.scene, "size": args.size, "variables": {k: str(v) for k, v in variables.items()},
+             "seeds": [r["seed"] for r in records],
+             "complete": [r["seed"] for r in records if r["complete"]],
+             "cpu_s": sum(r["cpu_s"] for r in records if r["complete"])}
+    (out / "ensemble.json").write_text(json.dumps(index, indent=1) + "\n")
+    print(f"ensemble: {len(index['complete'])} of {len(seeds)} seeds complete in {out}; "
+          f"CPU {index['cpu_s'] / 60:.1f} min in all", flush=True)
+    return 0 if len(index["complete"]) == len(seeds) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
