@@ -13,13 +13,18 @@ ROOT = Path(__file__).resolve().parents[2]
 spec = importlib.util.spec_from_file_location("ensemble", ROOT / "tools" / "report" / "ensemble.py")
 ensemble = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(ensemble)
+spec = importlib.util.spec_from_file_location("measures", ROOT / "tools" / "report" / "measures.py")
+measures = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(measures)
 
 
 def test_seeds_differ_resume_and_are_timed(tmp_path, capsys):
     if not (os.environ.get("EPICELL_LMP") and os.environ.get("EPICELL_PLUGIN")):
         pytest.skip("EPICELL_LMP / EPICELL_PLUGIN not set (run through ctest)")
     out = tmp_path / "ens"
-    argv = ["mixture", "--seeds", "2", "--var", "cycles", "0.3", "--out", str(out), "--jobs", "2"]
+    # 4200 steps with a frame every 2100: the last frame is the run's end
+    argv = ["mixture", "--seeds", "2", "--var", "cycles", "0.3", "--var", "every", "2100",
+            "--out", str(out), "--jobs", "2"]
     assert ensemble.main(argv) == 0
     runs = [json.loads((out / f"seed-{s}" / "run.json").read_text()) for s in (1, 2)]
     for r in runs:
@@ -36,3 +41,15 @@ def test_seeds_differ_resume_and_are_timed(tmp_path, capsys):
     assert ensemble.main(argv[:2] + ["3"] + argv[3:]) == 0
     said = capsys.readouterr().out
     assert said.count("done before") == 2 and "seed 3: complete" in said
+    # the per-seed measures of the verdict rules, one row per seed, from the last frames
+    table = tmp_path / "m.csv"
+    assert measures.main([str(out), "-o", str(table)]) == 0
+    import csv
+    rows = list(csv.DictReader(open(table)))
+    assert [int(r["seed"]) for r in rows] == [1, 2, 3]
+    for r in rows:
+        record = json.loads((out / f"seed-{r['seed']}" / "run.json").read_text())
+        assert int(r["living"]) == record["living"]
+        assert int(r["soft_living"]) + int(r["stiff_living"]) == record["living"]
+        assert 0.0 < float(r["soft_matrix"]) <= 1.0 and 0.0 < float(r["stiff_matrix"]) <= 1.0
+        assert -0.5 < float(r["porosity"]) < 1.0

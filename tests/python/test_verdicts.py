@@ -24,6 +24,12 @@ def test_intervals_cover_the_true_effect_as_often_as_they_claim():
     # 95% intervals: binomial sd of the coverage over 4000 trials is 0.0034
     assert 0.935 < hits / trials < 0.965, hits / trials
     assert 0.935 < two / trials < 0.965, two / trials
+    # the relative effect of two positive measures (cell counts): 200 against 160, +25%
+    rel = sum(
+        (lambda r: r.lo <= 0.25 <= r.hi)(verdicts.relative_interval(rng.normal(200.0, 20.0, 6),
+                                                                    rng.normal(160.0, 20.0, 6)))
+        for _ in range(trials))
+    assert 0.93 < rel / trials < 0.97, rel / trials
 
 
 def test_the_rule_follows_the_interval_and_the_paper_s_side():

@@ -71,6 +71,28 @@ def difference_interval(a, b, level=0.95):
     return Interval(d, d - half, d + half, n, se * math.sqrt(n), level, df)
 
 
+def relative_interval(a, b, level=0.95):
+    """mean(a) / mean(b) - 1 over two independent sets of seeds of a positive measure: the
+    delta method on log(mean a) - log(mean b), with Welch's degrees of freedom, mapped back
+    (the interval is not symmetric about the effect)."""
+    a, b = _values(a, "relative_interval a"), _values(b, "relative_interval b")
+    ma, mb = a.mean(), b.mean()
+    if not (ma > 0.0 and mb > 0.0):
+        raise ValueError(f"relative_interval: means must be positive ({ma}, {mb})")
+    va, vb = a.var(ddof=1) / (a.size * ma ** 2), b.var(ddof=1) / (b.size * mb ** 2)
+    se = math.sqrt(va + vb)
+    if se == 0.0:
+        df = a.size + b.size - 2
+    else:
+        df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1))
+    half = stats.t.ppf(0.5 + level / 2, df) * se
+    log_ratio = math.log(ma / mb)
+    n = min(a.size, b.size)
+    # spread on the relative scale near the effect, for seeds_needed
+    return Interval(math.exp(log_ratio) - 1.0, math.exp(log_ratio - half) - 1.0,
+                    math.exp(log_ratio + half) - 1.0, n, se * math.sqrt(n) * ma / mb, level, df)
+
+
 def verdict(interval, threshold, side):
     """The rule: the claim holds when the effect lies `side` ("above" or "below") of
     `threshold`."""
@@ -112,20 +134,24 @@ def control_ok(control_verdict):
 
 
 def decide(values, threshold, side, control=None, reference=None, control_reference=None,
-           level=0.95):
+           level=0.95, relative=False):
     """One claim: the verdict over `values` (one per seed), or over values minus
-    `reference` (a second condition's seeds) when given, and the same rule on the control's
-    seeds. Returns a dict ready for a report's JSON summary."""
-    effect = (difference_interval(values, reference, level) if reference is not None
-              else mean_interval(values, level))
+    `reference` (a second condition's seeds; with `relative`, mean(values) / mean(reference)
+    - 1) when given, and the same rule on the control's seeds. Returns a dict ready for a
+    report's JSON summary."""
+    def interval(v, ref):
+        if ref is None:
+            return mean_interval(v, level)
+        return relative_interval(v, ref, level) if relative else difference_interval(v, ref, level)
+
+    effect = interval(values, reference)
     out = {"seeds": effect.n, "effect": effect.effect, "lo": effect.lo, "hi": effect.hi,
            "level": level, "threshold": threshold, "side": side,
            "verdict": verdict(effect, threshold, side)}
     if out["verdict"] == "inconclusive":
         out["seeds_needed"] = seeds_needed(effect, threshold)
     if control is not None:
-        c = (difference_interval(control, control_reference, level)
-             if control_reference is not None else mean_interval(control, level))
+        c = interval(control, control_reference)
         out["control"] = {"seeds": c.n, "effect": c.effect, "lo": c.lo, "hi": c.hi,
                           "verdict": verdict(c, threshold, side)}
         out["control_ok"] = control_ok(out["control"]["verdict"])

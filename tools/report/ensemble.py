@@ -16,7 +16,10 @@ DIR/seed-S/ (default /tmp/epicell-ensembles/SCENE-SIZE[-muMU][-FIDELITY]; dumps 
 of the repository), each with run.json: the seed, the scene's settings, the CPU and wall
 time, the peak memory, the final counts. A seed whose run.json says complete is not run
 again, so a stopped ensemble resumes where it stopped; --force runs every seed afresh.
-The ensemble's index, DIR/ensemble.json, lists the seeds and their totals.
+The ensemble's index, DIR/ensemble.json, lists the seeds and their totals. The measures of
+the verdicts are taken from the last frame, which must be the run's end: give a dump
+interval that divides the run's steps (the scenes' default, 4000 steps, does not divide
+their 70,000 or 210,000; --var every 3500 does).
 """
 import argparse
 import concurrent.futures
