@@ -18,6 +18,18 @@ the repository.
   soft_matrix   share of the living soft cells in the largest connected group of living soft
                 cells, connected through contacts between them (dead cells are no bridge)
   stiff_matrix  the same for the living stiff cells
+  stiff_clustering  the share of the stiff cells' contacts (between living cells) that are
+                stiff-stiff, over the same share with the types shuffled among the same
+                living cells, minus 1: above 0, stiff cells touch each other more than chance
+  shuffled_stiff_clustering  the same with the types shuffled first (the control: its
+                expectation is 0)
+  stiff_force_excess  the mean per-cell contact force (compute epicell/cell's fmean) of the
+                living stiff cells with contacts over that of the living soft ones, minus 1
+  shuffled_force_excess  the same with the types shuffled once among those cells (the
+                control: its expectation is 0)
+
+The shuffles are seeded by the run's seed (the chance share averages 200 of them), so each
+run's values are reproducible.
 """
 import argparse
 import csv
@@ -30,7 +42,10 @@ import numpy as np
 from epicell2d import columns, dumps
 from epicell2d.celltypes import SOFT, STIFF
 
-MEASURES = ("living", "soft_living", "stiff_living", "porosity", "soft_matrix", "stiff_matrix")
+MEASURES = ("living", "soft_living", "stiff_living", "porosity", "soft_matrix", "stiff_matrix",
+            "stiff_clustering", "shuffled_stiff_clustering", "stiff_force_excess",
+            "shuffled_force_excess")
+SHUFFLES = 200
 
 
 def last(frames):
@@ -60,14 +75,37 @@ def largest_share(ids, a, b):
     return float(sizes.max() / len(parent))
 
 
+def stiff_contact_share(stiff, a, b):
+    """Share of the contacts with a stiff cell at one end that have stiff cells at both
+    (`stiff`: a set of cell IDs); nan without such contacts."""
+    sa = np.array([int(x) in stiff for x in a], bool)
+    sb = np.array([int(x) in stiff for x in b], bool)
+    touching = sa | sb
+    return float((sa & sb).sum() / touching.sum()) if touching.any() else float("nan")
+
+
+def clustering(ids, is_stiff, a, b, rng):
+    """stiff_contact_share over its mean with the types shuffled among `ids`, minus 1."""
+    share = stiff_contact_share(set(ids[is_stiff].tolist()), a, b)
+    chance = np.mean([stiff_contact_share(set(ids[rng.permutation(is_stiff)].tolist()), a, b)
+                      for _ in range(SHUFFLES)])
+    return share / chance - 1.0 if chance > 0 else float("nan")
+
+
+def force_excess(force, is_stiff):
+    soft = force[~is_stiff]
+    return float(force[is_stiff].mean() / soft.mean() - 1.0) if is_stiff.any() and soft.size and \
+        soft.mean() > 0 else float("nan")
+
+
 def hull_area(xy):
     from scipy.spatial import ConvexHull
     return float(ConvexHull(xy).volume)
 
 
-def measure(folder):
+def measure(folder, seed=0):
     """The measures of one run folder (cells.dump.gz, contacts.dump.gz, beads.dump.gz and
-    its log)."""
+    its log); `seed` seeds the shuffles."""
     folder = Path(folder)
     cells = last(dumps.read_local(folder / "cells.dump.gz")).columns
     contacts = last(dumps.read_local(folder / "contacts.dump.gz")).columns
@@ -86,6 +124,20 @@ def measure(folder):
         "soft_matrix": largest_share(ids[alive & (types == SOFT)], a, b),
         "stiff_matrix": largest_share(ids[alive & (types == STIFF)], a, b),
     }
+    # contacts between living cells only, and the living cells' types
+    living_ids = set(ids[alive].tolist())
+    keep = np.array([int(p) in living_ids and int(q) in living_ids for p, q in zip(a, b)], bool)
+    la, lb = a[keep], b[keep]
+    lid, lstiff = ids[alive], types[alive] == STIFF
+    rng = np.random.default_rng(seed)
+    out["stiff_clustering"] = clustering(lid, lstiff, la, lb, rng)
+    shuffled = rng.permutation(lstiff)
+    out["shuffled_stiff_clustering"] = clustering(lid, shuffled, la, lb, rng)
+    fmean = np.asarray(c["fmean"], float)[alive]
+    touching = np.asarray(c["contacts"], float)[alive] > 0
+    out["stiff_force_excess"] = force_excess(fmean[touching], lstiff[touching])
+    # one random labelling, as the observed one is: a draw of the null, with its spread
+    out["shuffled_force_excess"] = force_excess(fmean[touching], rng.permutation(lstiff[touching]))
     # the count the run itself printed, as a check on the frame read
     log = folder / "log.log" if (folder / "log.log").exists() else folder / "log.lammps"
     thermo = dumps.read_log(log)[-1]
@@ -108,7 +160,7 @@ def main(argv=None):
         index = json.loads((ens / "ensemble.json").read_text())
         name = ens.name
         for seed in index["complete"]:
-            row = {"ensemble": name, "seed": seed, **measure(ens / f"seed-{seed}")}
+            row = {"ensemble": name, "seed": seed, **measure(ens / f"seed-{seed}", seed)}
             record = json.loads((ens / f"seed-{seed}" / "run.json").read_text())
             row["cpu_s"] = record["cpu_s"]
             rows.append(row)
