@@ -51,6 +51,8 @@ def test_rules_applied_to_known_effects(tmp_path):
     matrix = claims["mixture-soft-matrix"]
     assert matrix["verdict"] == "reproduced" and matrix["control"]["verdict"] == "not reproduced"
     assert claims["tumour-growth"]["verdict"] == "not run"
+    # measures the table does not hold
+    assert claims["forces-on-stiff"]["verdict"] == "not measured"
     assert summary["cpu_s"] == 120.0
     text = page.read_text()
     assert "| more cells at mu = 0 than at mu = 200" in text and "reproduced" in text

@@ -55,6 +55,12 @@ def judge(claim, table, seeds, size, level):
     if missing:
         entry.update(verdict="not run", why=f"no seeds of {', '.join(missing)} in the data")
         return entry
+    wanted = [claim["measure"]] + ([claim["control"]["measure"]]
+                                   if claim["control"]["kind"] == "measure" else [])
+    absent = [m for m in wanted if not table[cond].get(m)]
+    if absent:
+        entry.update(verdict="not measured", why=f"the data have no {', '.join(absent)} of {cond}")
+        return entry
     values = table[cond][claim["measure"]]
     reference = table[ref][claim["measure"]] if ref else None
     control = claim["control"]
@@ -115,7 +121,10 @@ def page(summary, size):
             continue
         effect = "relative difference" if c["effect_kind"] == "relative" else "value"
         rel = f" of {c['condition']} against {c['reference']}" if c.get("reference") else f" in {c['condition']}"
-        verdict = c["verdict"] + (f" (about {fmt(c['seeds_needed'])} seeds would decide it)"
+        needed = c.get("seeds_needed")
+        verdict = c["verdict"] + ((f" (about {needed} seeds would decide it)" if needed is not None
+                                   and math.isfinite(needed) else " (the effect sits on the "
+                                   "threshold: more than 1000 seeds would be needed)")
                                   if c["verdict"] == "inconclusive" else "")
         ctl = c["control"]
         ok = "" if c["control_ok"] else " (so the claim's test does not decide)"
