@@ -118,3 +118,22 @@ def interior_cells(mols, centroids, i, j, max_gap_deg=115.0, box=None):
         gaps = np.diff(np.concatenate([angles, [angles[0] + 2 * np.pi]]))
         interior[k] = np.degrees(gaps.max()) < max_gap_deg
     return interior
+
+
+def components(ids, a, b, count=None):
+    """Connected components of the contact graph restricted to `ids`, as their sizes
+    (largest first); with `count`, a component's size is how many of `count` it holds."""
+    parent = {int(i): int(i) for i in ids}
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for p, q in zip(a.astype(int), b.astype(int)):
+        if p in parent and q in parent:
+            parent[find(p)] = find(q)
+    counted = set(int(i) for i in (ids if count is None else count))
+    roots = [find(i) for i in parent if i in counted]
+    return np.sort(np.unique(roots, return_counts=True)[1])[::-1] if roots else np.array([])

@@ -55,16 +55,19 @@ def mean_interval(values, level=0.95):
     return Interval(m, m - half, m + half, n, se * math.sqrt(n), level, n - 1)
 
 
+def _welch(va, vb, na, nb):
+    """Standard error and Welch-Satterthwaite degrees of freedom of two variances of means."""
+    se = math.sqrt(va + vb)
+    if se == 0.0:
+        return se, na + nb - 2
+    return se, (va + vb) ** 2 / (va ** 2 / (na - 1) + vb ** 2 / (nb - 1))
+
+
 def difference_interval(a, b, level=0.95):
     """mean(a) - mean(b) over two independent sets of seeds, Welch's t interval (no equal
     variances assumed)."""
     a, b = _values(a, "difference_interval a"), _values(b, "difference_interval b")
-    va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
-    se = math.sqrt(va + vb)
-    if se == 0.0:
-        df = a.size + b.size - 2
-    else:
-        df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1))
+    se, df = _welch(a.var(ddof=1) / a.size, b.var(ddof=1) / b.size, a.size, b.size)
     half = stats.t.ppf(0.5 + level / 2, df) * se
     d = float(a.mean() - b.mean())
     n = min(a.size, b.size)
@@ -79,12 +82,8 @@ def relative_interval(a, b, level=0.95):
     ma, mb = a.mean(), b.mean()
     if not (ma > 0.0 and mb > 0.0):
         raise ValueError(f"relative_interval: means must be positive ({ma}, {mb})")
-    va, vb = a.var(ddof=1) / (a.size * ma ** 2), b.var(ddof=1) / (b.size * mb ** 2)
-    se = math.sqrt(va + vb)
-    if se == 0.0:
-        df = a.size + b.size - 2
-    else:
-        df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1))
+    se, df = _welch(a.var(ddof=1) / (a.size * ma ** 2), b.var(ddof=1) / (b.size * mb ** 2),
+                    a.size, b.size)
     half = stats.t.ppf(0.5 + level / 2, df) * se
     log_ratio = math.log(ma / mb)
     n = min(a.size, b.size)

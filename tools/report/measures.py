@@ -41,6 +41,7 @@ import numpy as np
 
 from epicell2d import columns, dumps
 from epicell2d.celltypes import SOFT, STIFF
+from epicell2d.contacts import components
 
 MEASURES = ("living", "soft_living", "stiff_living", "porosity", "soft_matrix", "stiff_matrix",
             "stiff_clustering", "shuffled_stiff_clustering", "stiff_force_excess",
@@ -60,19 +61,7 @@ def largest_share(ids, a, b):
     two of them; nan without ids."""
     if len(ids) == 0:
         return float("nan")
-    parent = {int(i): int(i) for i in ids}
-
-    def find(x):
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
-    for p, q in zip(np.asarray(a, int), np.asarray(b, int)):
-        if p in parent and q in parent:
-            parent[find(p)] = find(q)
-    sizes = np.unique([find(i) for i in parent], return_counts=True)[1]
-    return float(sizes.max() / len(parent))
+    return float(components(ids, np.asarray(a), np.asarray(b))[0] / len(set(int(i) for i in ids)))
 
 
 def stiff_contact_share(stiff, a, b):

@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from epicell2d import columns, contacts as contact_rules, dumps, stats
+from epicell2d.contacts import components
 from epicell2d.celltypes import SOFT, STIFF
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -62,25 +63,6 @@ def load(folder):
     run["ta"] = np.array([types.get(int(a), 0) for a in run["a"]])
     run["tb"] = np.array([types.get(int(b), 0) for b in run["b"]])
     return run
-
-
-def components(ids, a, b, count=None):
-    """Connected components of the contact graph restricted to `ids`, as their sizes
-    (largest first); with `count`, a component's size is how many of `count` it holds."""
-    parent = {int(i): int(i) for i in ids}
-
-    def find(x):
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
-    for p, q in zip(a.astype(int), b.astype(int)):
-        if p in parent and q in parent:
-            parent[find(p)] = find(q)
-    counted = set(int(i) for i in (ids if count is None else count))
-    roots = [find(i) for i in parent if i in counted]
-    return np.sort(np.unique(roots, return_counts=True)[1])[::-1] if roots else np.array([])
 
 
 def porosity(run):
