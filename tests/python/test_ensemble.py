@@ -53,3 +53,14 @@ def test_seeds_differ_resume_and_are_timed(tmp_path, capsys):
         assert int(r["soft_living"]) + int(r["stiff_living"]) == record["living"]
         assert 0.0 < float(r["soft_matrix"]) <= 1.0 and 0.0 < float(r["stiff_matrix"]) <= 1.0
         assert -0.5 < float(r["porosity"]) < 1.0
+
+
+def test_a_seeds_placement_is_the_scenes_own_with_that_seed(tmp_path):
+    """ensemble.PLACED repeats examples/data/make.sh's arguments: with make.sh's seed (4) it
+    writes the committed starting cells, bead for bead."""
+    import gzip
+    for size in ("quick", "paper"):
+        made = ensemble.placement("mixture", size, 4, tmp_path).read_text()
+        committed = gzip.decompress((ROOT / "examples" / "data" / f"mixture-{size}.data.gz")
+                                    .read_bytes()).decode()
+        assert made.split("\n", 1)[1] == committed.split("\n", 1)[1], size

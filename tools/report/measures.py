@@ -49,13 +49,6 @@ MEASURES = ("living", "soft_living", "stiff_living", "porosity", "soft_matrix", 
 SHUFFLES = 200
 
 
-def last(frames):
-    out = None
-    for out in frames:
-        pass
-    return out
-
-
 def largest_share(ids, a, b):
     """Share of `ids` in their largest group connected by the contact pairs (a, b) between
     two of them; nan without ids."""
@@ -96,9 +89,10 @@ def measure(folder, seed=0):
     """The measures of one run folder (cells.dump.gz, contacts.dump.gz, beads.dump.gz and
     its log); `seed` seeds the shuffles."""
     folder = Path(folder)
-    cells = last(dumps.read_local(folder / "cells.dump.gz")).columns
-    contacts = last(dumps.read_local(folder / "contacts.dump.gz")).columns
-    beads = last(dumps.read_dump(folder / "beads.dump.gz")).columns
+    # the last frame of each (select -1, as the dump readers take it)
+    cells = next(dumps.read_local(folder / "cells.dump.gz", -1)).columns
+    contacts = next(dumps.read_local(folder / "contacts.dump.gz", -1)).columns
+    beads = next(dumps.read_dump(folder / "beads.dump.gz", -1)).columns
     c = columns.named(cells, "cell", columns.CELL)
     ids, types = np.asarray(c["id"], int), np.asarray(c["type"], int)
     alive, area = np.asarray(c["alive"]) > 0, np.asarray(c["area"], float)
