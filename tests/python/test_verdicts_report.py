@@ -177,3 +177,65 @@ def test_an_aa_control_is_the_condition_against_itself(tmp_path):
     assert quiet["control"]["seeds"] == 6 and quiet["control"]["split"] == 7 and quiet["control_ok"]
     noisy = run(120.0)
     assert noisy["control"]["verdict"] != "not reproduced" and not noisy["control_ok"]
+
+
+def _report(tmp_path, rules, rows, tag):
+    data = tmp_path / f"{tag}.csv"
+    write_table(data, rows)
+    (tmp_path / f"{tag}-rules.json").write_text(json.dumps(rules))
+    out = tmp_path / f"{tag}.json"
+    assert report.main(["--size", "quick", "--rules", str(tmp_path / f"{tag}-rules.json"), "--data", str(data),
+                        "--json", str(out), "--page", str(tmp_path / f"{tag}.md")]) == 0
+    return {c["id"]: c for c in json.loads(out.read_text())["claims"]}, (tmp_path / f"{tag}.md").read_text()
+
+
+def test_registered_seeds_decide_all_at_once(tmp_path):
+    """rules-v2's registered seeds: the claim is decided on exactly seeds 13-20 (the earlier
+    seeds, with the opposite effect, do not count), its 'aa' control splits them in half
+    (13-16 against 17-20), and with one registered seed missing the claim is not run, however
+    clear the others are (no look at a part of the seeds)."""
+    rules = {"level": 0.95, "seeds": {"quick": [13, 20]}, "claims": [
+        {"id": "count", "paper": "p", "measure": "living", "condition": "friction-mu0",
+         "reference": "friction-mu200", "effect": "relative", "side": "above", "threshold": 0.05,
+         "control": {"kind": "aa", "split": "half", "why": "w"}}]}
+    rng = np.random.default_rng(4)
+    rows = []
+    for seed in range(1, 21):
+        gain = 1.3 if seed >= 13 else 0.7      # the pilot seeds have the opposite effect
+        rows.append({"ensemble": "friction-quick-mu0", "seed": seed, "living": 1000 * gain + rng.normal(0, 5),
+                     "cpu_s": 1.0})
+        rows.append({"ensemble": "friction-quick-mu200", "seed": seed, "living": 1000 + rng.normal(0, 5),
+                     "cpu_s": 1.0})
+    claims, _ = _report(tmp_path, rules, rows, "all")
+    c = claims["count"]
+    assert c["verdict"] == "reproduced" and c["seeds"] == 8 and c["last_seed"] == 20
+    assert c["seeds_of"]["friction-quick-mu0"] == list(range(13, 21))
+    assert c["control"]["split"] == 17 and c["control"]["seeds"] == 4
+    assert c["control"]["verdict"] == "not reproduced" and c["control_ok"]
+    partial = [r for r in rows if not (r["ensemble"] == "friction-quick-mu200" and r["seed"] == 18)]
+    claims, _ = _report(tmp_path, rules, partial, "part")
+    assert claims["count"]["verdict"] == "not run" and "7 of 8" in claims["count"]["why"]
+
+
+def test_a_precondition_makes_a_claim_not_testable(tmp_path):
+    """A claim with a precondition (the stiff cells proliferate) is decided only where the
+    precondition is reproduced: a clustered-stiff table without stiff growth is 'not testable',
+    not 'reproduced', and the page counts it."""
+    pre = {"measure": "stiff_doublings", "side": "above", "threshold": 1.0, "why": "stiff cells must proliferate"}
+    rules = {"level": 0.95, "claims": [
+        {"id": "nets", "paper": "p", "measure": "stiff_nn_ratio", "condition": "friction-mu0", "effect": "value",
+         "side": "below", "threshold": 0.8, "precondition": pre,
+         "control": {"kind": "measure", "measure": "shuffled_stiff_nn_ratio", "why": "w"}}]}
+    rng = np.random.default_rng(8)
+
+    def rows(doublings):
+        return [{"ensemble": "friction-quick-mu0", "seed": s, "stiff_nn_ratio": 0.3 + rng.normal(0, 0.02),
+                 "shuffled_stiff_nn_ratio": 1.0 + rng.normal(0, 0.02),
+                 "stiff_doublings": doublings + rng.normal(0, 0.05), "cpu_s": 1.0} for s in range(1, 9)]
+    claims, text = _report(tmp_path, rules, rows(0.0), "flat")
+    c = claims["nets"]
+    assert c["verdict"] == "not testable" and c["precondition"]["verdict"] == "not reproduced"
+    assert "not testable (a precondition of the claim does not hold): 1" in text
+    claims, _ = _report(tmp_path, rules, rows(2.0), "grown")
+    c = claims["nets"]
+    assert c["verdict"] == "reproduced" and c["precondition"]["verdict"] == "reproduced" and c["control_ok"]

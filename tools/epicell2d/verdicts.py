@@ -226,9 +226,10 @@ def read_measures(path):
     return table, seeds
 
 
-def seeds_from(table, seeds, ensemble, first):
-    """The ensemble's measures restricted to seeds >= first: ({measure: values}, seeds)."""
-    keep = [k for k, s in enumerate(seeds[ensemble]) if s >= first]
+def seeds_from(table, seeds, ensemble, first, last=None):
+    """The ensemble's measures restricted to seeds >= first (and <= last, when given):
+    ({measure: values}, seeds)."""
+    keep = [k for k, s in enumerate(seeds[ensemble]) if s >= first and (last is None or s <= int(last))]
     return {m: [v[k] for k in keep] for m, v in table[ensemble].items()}, [seeds[ensemble][k] for k in keep]
 
 

@@ -62,6 +62,18 @@ inside, rows and the last frames are):
                 one, over its mean with the types shuffled among the living cells;
                 shuffled_stiff_nn_ratio the same for one shuffled labelling
 
+The measures of the second rules file (examples/verdicts/rules-v2.json):
+
+  tail_excess   tail_share minus gaussian_tail_share: the tail beyond a Gaussian truncated at
+                zero (about 3.0% beyond mean + 2 sd, not the untruncated 2.3%) of the same
+                mean and sd; exponential_tail_excess the same of the exponential sample
+  stiff_doublings  log2 of the living stiff cells at the end over the stiff cells of the
+                first frame: how far the stiff cells proliferated
+  stiff_load_excess  the mean contact pressure (ftotal / perimeter, nN/um) of the living stiff
+                cells with contacts over that of the soft ones, minus 1 (fmean, a force per
+                neighbour, grows with a cell's size; this does not); shuffled_load_excess with
+                the types shuffled once
+
 A measure a run cannot give (no such cells) is empty (nan): the report then says the claim
 was not measured. The shuffles are seeded by the run's seed (the chance share averages 200 of them), so each
 run's values are reproducible.
@@ -93,7 +105,9 @@ MEASURES = ("living", "soft_living", "stiff_living", "porosity", "soft_matrix", 
             "shuffled_stiff_boundary_force_excess", "soft_boundary_force_excess",
             "shuffled_soft_boundary_force_excess", "inside_over_far", "far_over_inside",
             "soft_at_stiff_force_excess", "shuffled_soft_at_stiff_force_excess",
-            "stiff_nn_ratio", "shuffled_stiff_nn_ratio")
+            "stiff_nn_ratio", "shuffled_stiff_nn_ratio",
+            "tail_excess", "exponential_tail_excess", "stiff_doublings", "stiff_load_excess",
+            "shuffled_load_excess")
 SHUFFLES = 200
 LAST_FRAMES = 5         # the last frames pooled for distributions (rules.json: last frames)
 A_DIV = 100.0           # um^2, the division area the area claims name
@@ -306,6 +320,21 @@ def later_measures(folder, seed, c, contacts, beads):
     out["tail_share"] = tail_share(force)
     out["gaussian_tail_share"] = tail_share(gaussian_sample(force.size, force.mean(), force.std(), rng))
     out["exponential_tail_share"] = tail_share(rng.exponential(force.mean(), force.size))
+    out["tail_excess"] = out["tail_share"] - out["gaussian_tail_share"]
+    out["exponential_tail_excess"] = out["exponential_tail_share"] - out["gaussian_tail_share"]
+    # how far the stiff cells proliferated: doublings of the living stiff cells since the start
+    first = columns.named(next(dumps.read_local(folder / "cells.dump.gz", 0)).columns, "cell", columns.CELL)
+    start = int(((np.asarray(first["alive"]) > 0) & (np.asarray(first["type"]) == STIFF)).sum())
+    now = int((alive & stiff).sum())
+    out["stiff_doublings"] = float(np.log2(now / start)) if start > 0 and now > 0 else NAN
+    # the load per membrane length (contact pressure: the sum of a cell's contact forces over
+    # its perimeter, nN/um), stiff over soft minus 1; free of the cells' sizes, which fmean is not
+    load = np.asarray(c["ftotal"], float) / np.asarray(c["perimeter"], float)
+    touch = alive & (np.asarray(c["contacts"], float) > 0)
+    out["stiff_load_excess"] = force_excess(load[touch], stiff[touch])
+    # its own generator, so the shuffles of the measures before it stay as they were
+    out["shuffled_load_excess"] = force_excess(
+        load[touch], np.random.default_rng(2000 + int(seed)).permutation(stiff[touch]))
     # orientation in rows 1 and 2, the last frames pooled
     rows = [[], [], [], []]
     for bf, cf, kf in zip(dumps.read_dump(folder / "beads.dump.gz", slice(-LAST_FRAMES, None)),

@@ -28,7 +28,7 @@ def ensemble_name(condition, size):
     return f"{scene}-{size}" + (f"-{rest}" if rest else "")
 
 
-def judge(claim, table, seeds, size, level):
+def judge(claim, table, seeds, size, level, registered=None):
     """One claim's entry of the summary. A claim's first_seed (rules.json) restricts it to the
     seeds from that one on; a control is another measure of the same runs ("measure"), the
     conditions exchanged ("swapped") or another condition in the claim's place
@@ -39,7 +39,9 @@ def judge(claim, table, seeds, size, level):
     ref = ensemble_name(claim["reference"], size) if claim.get("reference") else None
     control = claim["control"]
     c_cond = ensemble_name(control["condition"], size) if control["kind"] == "condition" else None
-    first = int(claim.get("first_seed", 1))
+    # the rules file's registered seeds for this size ("seeds": {"quick": [13, 24]}), unless the
+    # claim names its own first_seed / last_seed
+    first = int(claim.get("first_seed", registered[0] if registered else 1))
     entry = {"id": claim["id"], "paper": claim["paper"], "measure": claim["measure"],
              "condition": cond, "reference": ref, "effect_kind": claim["effect"],
              "first_seed": first}
@@ -48,12 +50,45 @@ def judge(claim, table, seeds, size, level):
     if (claim["effect"] == "value") != (ref is None):
         raise SystemExit(f"verdicts_report: claim {claim['id']}: effect {claim['effect']!r} "
                          f"{'needs' if ref is None else 'takes no'} reference")
-    picked = {e: verdicts.seeds_from(table, seeds, e, first) for e in (cond, ref, c_cond) if e and e in table}
+    last = claim.get("last_seed", registered[1] if registered else None)
+    picked = {e: verdicts.seeds_from(table, seeds, e, first, last) for e in (cond, ref, c_cond) if e and e in table}
+    if last is not None:
+        # the seeds were registered before the runs: the claim is decided on all of them or not
+        # at all (no look at a part of them, so no stopping when the interval happens to clear)
+        entry["last_seed"] = int(last)
+        registered = set(range(first, int(last) + 1))
+        short = [f"{e} ({len(set(picked.get(e, ({}, []))[1]))} of {len(registered)})"
+                 for e in (cond, ref) if e and set(picked.get(e, ({}, []))[1]) != registered]
+        if short:
+            entry.update(verdict="not run", why=f"not every registered seed {first}-{last} is in the "
+                         f"data: {', '.join(short)}")
+            return entry
     short = [e for e in (cond, ref) if e and len(picked.get(e, ({}, []))[1]) < 2]
     if short:
         entry.update(verdict="not run", why=f"fewer than 2 seeds from seed {first} of "
                      f"{', '.join(short)} in the data")
         return entry
+    pre = claim.get("precondition")
+    if pre is not None:
+        # what the claim presupposes (e.g. that stiff cells proliferate), decided as a value
+        # claim on the same seeds: unless it is reproduced, the claim is not testable
+        pre_cond = ensemble_name(pre.get("condition", claim["condition"]), size)
+        have = picked.get(pre_cond) or (verdicts.seeds_from(table, seeds, pre_cond, first, last)
+                                        if pre_cond in table else ({}, []))
+        vals = have[0].get(pre["measure"])
+        if not vals or len(vals) < 2 or not all(math.isfinite(v) for v in vals):
+            entry.update(verdict="not testable", why=f"its precondition ({pre['measure']} of "
+                         f"{pre_cond}) was not measured", precondition={"verdict": "not measured"})
+            return entry
+        iv = verdicts.mean_interval(vals, level)
+        pv = verdicts.verdict(iv, pre["threshold"], pre["side"])
+        entry["precondition"] = {"measure": pre["measure"], "condition": pre_cond, "side": pre["side"],
+                                 "threshold": pre["threshold"], "effect": iv.effect, "lo": iv.lo,
+                                 "hi": iv.hi, "verdict": pv, "why": pre["why"]}
+        if pv != "reproduced":
+            entry.update(verdict="not testable", why=f"{pre['why']}: {pre['measure']} "
+                         f"{iv.effect:.3g} [{iv.lo:.3g}, {iv.hi:.3g}] is not {pre['side']} {pre['threshold']:g}")
+            return entry
     m = claim["measure"]
     wanted = [(cond, m)] + ([(ref, m)] if ref else []) + \
         ([(cond, control["measure"])] if control["kind"] == "measure" else [])
@@ -90,8 +125,9 @@ def judge(claim, table, seeds, size, level):
     elif control["kind"] == "aa":
         # the same condition against itself on disjoint seeds: [first_seed, split) against
         # [split, ...), independent, with the claim's effect: the noise alone must not pass
-        split = int(control["split"])
-        own = verdicts.seeds_from(table, seeds, cond, first)
+        # "half": the first half of the registered seeds against the second
+        split = (first + (int(last) - first + 1) // 2) if control["split"] == "half" else int(control["split"])
+        own = verdicts.seeds_from(table, seeds, cond, first, last)
         early = [v for v, sd in zip(own[0][m], own[1]) if sd < split]
         late = [v for v, sd in zip(own[0][m], own[1]) if sd >= split]
         c_values, c_ref = (late, early) if len(early) >= 2 and len(late) >= 2 else (None, None)
@@ -116,7 +152,7 @@ def judge(claim, table, seeds, size, level):
     entry.update(out)
     entry["seeds_of"] = {cond: picked[cond][1], **({ref: picked[ref][1]} if ref else {})}
     if not usable:
-        why = (f"fewer than 2 seeds of {cond} on each side of seed {control['split']}" if aa and c_values is None
+        why = (f"fewer than 2 seeds of {cond} on each side of seed {split}" if aa and c_values is None
                else f"no seeds from seed {first} of {c_cond} in the data" if c_values is None
                else "a seed of the control has no value of the measure")
         entry["control"] = {"verdict": "not run", "why_not": why}
@@ -185,7 +221,12 @@ def page(summary, size):
     decided = [c for c in summary["claims"] if c.get("control_ok") and c["verdict"] in ("reproduced", "not reproduced")]
     lines += ["", f"Decided (reproduced or not, by a test whose control came out not reproduced): "
               f"{len(decided)} of {len(summary['claims'])} claims; of those reproduced: "
-              f"{sum(c['verdict'] == 'reproduced' for c in decided)}. CPU time of the runs: "
+              f"{sum(c['verdict'] == 'reproduced' for c in decided)}; not testable (a precondition "
+              f"of the claim does not hold): {sum(c['verdict'] == 'not testable' for c in summary['claims'])}. "
+              f"At the level of {summary['level']:.0%} per claim, about "
+              f"{len(summary['claims']) * (1 - summary['level']) / 2:.1f} of the {len(summary['claims'])} "
+              f"claims could come out reproduced with no effect at all (one-sided, each). "
+              f"CPU time of the runs: "
               f"{summary['cpu_s'] / 60:.1f} min.", ""]
     return "\n".join(lines)
 
@@ -196,7 +237,8 @@ def main(argv=None):
     summary = {"size": io["size"], "rules": io["rules_name"], "data": io["data_name"],
                "level": rules["level"],
                "cpu_s": sum(sum(m["cpu_s"]) for m in table.values()),
-               "claims": [judge(c, table, seeds, io["size"], rules["level"]) for c in rules["claims"]]}
+               "claims": [judge(c, table, seeds, io["size"], rules["level"],
+                                rules.get("seeds", {}).get(io["size"])) for c in rules["claims"]]}
     out_json, out_page = io["json"], io["page"]
     out_json.write_text(json.dumps(plain(summary), indent=1, allow_nan=False) + "\n")
     out_page.write_text(page(summary, io["size"]))

@@ -1,0 +1,55 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
+"""tools/report/design_check.py: the half-widths a design will have, against the t interval
+they stand for, and a design whose A/A control cannot fail flagged as such, with the least
+seed count at which it could."""
+import csv
+import importlib.util
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+
+ROOT = Path(__file__).resolve().parents[2]
+spec = importlib.util.spec_from_file_location("design_check", ROOT / "tools" / "report" / "design_check.py")
+design = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(design)
+
+
+def test_half_widths_are_t_intervals():
+    assert math.isclose(design.half_width(2.0, 9), stats.t.ppf(0.975, 8) * 2.0 / 3.0)
+    # Welch with equal spreads and counts: df = 2(n - 1)
+    assert math.isclose(design.half_width(1.0, 5, 1.0, 5), stats.t.ppf(0.975, 8) * math.sqrt(0.4))
+    assert design.least_n(lambda n: n >= 11, 4) == 12
+
+
+def test_an_aa_control_too_noisy_for_its_threshold_is_flagged(tmp_path):
+    rng = np.random.default_rng(2)
+    rows = []
+    for seed in range(1, 13):
+        for ens, mean in (("friction-quick-mu0", 1100.0), ("friction-quick-mu200", 1000.0)):
+            rows.append({"ensemble": ens, "seed": seed, "living": mean + rng.normal(0, 40.0), "cpu_s": 1})
+    pilot = tmp_path / "pilot.csv"
+    with open(pilot, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    claim = {"id": "count", "paper": "p", "measure": "living", "condition": "friction-mu0",
+             "reference": "friction-mu200", "effect": "relative", "side": "above", "threshold": 0.05,
+             "control": {"kind": "aa", "split": "half", "why": "w"}}
+    rules = tmp_path / "rules.json"
+    for n, fails in ((4, False), (40, True)):
+        rules.write_text(json.dumps({"level": 0.95, "seeds": {"quick": [13, 12 + n]}, "claims": [claim]}))
+        page = tmp_path / f"d{n}.md"
+        assert design.main(["--rules", str(rules), "--pilot", str(pilot), "--page", str(page)]) == 0
+        table, _ = design.verdicts.read_measures(pilot)
+        row = design.check(claim, table, "quick", n, 0.95)
+        assert row["control_can_fail"] is fails
+        # the control's half-width: about 4% spread over n/2 against n/2 seeds, relative to the mean
+        sd = np.std(table["friction-quick-mu0"]["living"], ddof=1)
+        want = design.half_width(sd, n // 2, sd, n - n // 2, 0.95, np.mean(table["friction-quick-mu200"]["living"]))
+        assert math.isclose(row["control_h"], want)
+        assert row["control_least_n"] is not None and (row["control_least_n"] <= n) is fails
+        assert ("**no**" in page.read_text()) is not fails
