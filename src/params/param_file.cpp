@@ -39,7 +39,8 @@ namespace {
   // The keys the styles read: a misspelt key would otherwise be ignored without a word.
   const std::set<std::string> cell_keys = {
       "beads", "radius", "K",    "modulus", "l0",     "mass",  "P",      "P0",
-      "Pmax",  "rate",   "Adiv", "Adeath",  "Pdeath", "dwell", "Xdeath", "gamma_m"};
+      "Pmax",  "rate",   "Aref", "alpha",   "Adiv",   "Adeath", "Pdeath", "dwell",
+      "Xdeath", "gamma_m"};
   const std::set<std::string> pair_keys = {"kR", "rR", "kA", "rA", "mu"};
 
   void require_known(const std::set<std::string> &known, const std::string &key,

@@ -7,6 +7,7 @@
 #include "styles/fix_epicell_pressure.h"
 
 #include "cells/cell_convention.h"
+#include "cells/cell_sums.h"
 #include "cells/epicell_error.h"
 #include "cells/epicell_params.h"
 #include "cells/ring_topology.h"
@@ -41,7 +42,14 @@ static const char cmd[] = "fix epicell/pressure";
                               whole tissue when the types share P0, Pmax and rate)
                                 type <T or range> <P0> <Pmax> <rate>
                                 file <params> <names>          (keys P0, Pmax, rate)
-   Units: pressure nN/um (2D), rate nN/um/us. A dead cell (fix epicell/divide) has P = 0. */
+     law area                 a pressure set by the cell's own area at every force evaluation,
+                              P_c = P_T (Aref_T / A_c)^alpha_T, the exact gradient of the energy
+                              U_c = -P_T Aref_T g(A_c / Aref_T), g(u) = (u^(1-alpha) - 1)/(1-alpha)
+                              (ln u at alpha = 1): a cell pushes less as it grows, more when squeezed
+                                type <T or range> <P> <Aref> <alpha>
+                                file <params> <names>          (keys P, Aref, alpha)
+   Units: pressure nN/um (2D), rate nN/um/us, Aref um^2. A dead cell (fix epicell/divide) has
+   P = 0. */
 FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
     FixEpiCellState(lmp, narg, arg, NSTATE), ring(nullptr), vector_step(-1), law(CONSTANT),
     tissue_time(0.0)
@@ -54,6 +62,8 @@ FixEpiCellPressure::FixEpiCellPressure(LAMMPS *lmp, int narg, char **arg) :
   p0.assign(ntypes + 1, 0.0);
   pmax.assign(ntypes + 1, 0.0);
   rate.assign(ntypes + 1, 0.0);
+  aref.assign(ntypes + 1, 0.0);
+  alpha.assign(ntypes + 1, 0.0);
   typeset.assign(ntypes + 1, 0);
 
   read_law(narg, arg);
@@ -81,7 +91,8 @@ void FixEpiCellPressure::read_law(int narg, char **arg)
   int given = -1;
   for (int k = 3; k < narg; k++) {
     if (strcmp(arg[k], "law") != 0) continue;
-    if (k + 1 >= narg) error->all(FLERR, "{}: 'law' needs constant, ramp, inherit or tissue", cmd);
+    if (k + 1 >= narg)
+      error->all(FLERR, "{}: 'law' needs constant, ramp, inherit, tissue or area", cmd);
     if (given >= 0)
       error->all(FLERR,
                  "{}: 'law' is given twice ('law {}' and 'law {}'); one fix has one growth law: "
@@ -97,9 +108,11 @@ void FixEpiCellPressure::read_law(int narg, char **arg)
       law = INHERIT;
     else if (name == "tissue")
       law = TISSUE;
+    else if (name == "area")
+      law = AREA;
     else
-      error->all(FLERR, "{}: unknown growth law '{}' (constant, ramp, inherit or tissue)", cmd,
-                 name);
+      error->all(FLERR, "{}: unknown growth law '{}' (constant, ramp, inherit, tissue or area)",
+                 cmd, name);
   }
 }
 
@@ -107,8 +120,8 @@ void FixEpiCellPressure::read_law(int narg, char **arg)
 void FixEpiCellPressure::parse_keywords(int narg, char **arg)
 {
   const int ntypes = atom->ntypes;
-  const bool constant = law == CONSTANT;
-  const char *usage = constant ? "type T P" : "type T P0 Pmax rate";
+  const bool constant = law == CONSTANT, by_area = law == AREA;
+  const char *usage = constant ? "type T P" : by_area ? "type T P Aref alpha" : "type T P0 Pmax rate";
 
   int iarg = 3;
   bool any = false;
@@ -118,14 +131,19 @@ void FixEpiCellPressure::parse_keywords(int narg, char **arg)
     } else if (strcmp(arg[iarg], "file") == 0) {
       iarg += EpiCell::parse_file_keyword(
           lmp, narg, arg, iarg, cmd,
-          [this, constant](int t, const EpiCell::ParamFile &params, const std::string &name) {
+          [this, constant, by_area](int t, const EpiCell::ParamFile &params,
+                                    const std::string &name) {
             // a key the file lacks keeps the value an earlier 'file' or 'type' gave the
             // type (layered files: the model's, then a scene's own); with none, it is an
             // error that names the key
             const auto value = [&](const char *key, double earlier) {
               return params.cell_has(name, key) || !typeset[t] ? params.cell(name, key) : earlier;
             };
-            if (constant) {
+            if (by_area) {
+              const double p = params.cell_has(name, "P") ? params.cell(name, "P")
+                                                          : value("Pmax", pmax[t]);
+              parse_area_type(t, t, p, value("Aref", aref[t]), value("alpha", alpha[t]));
+            } else if (constant) {
               const double p = params.cell_has(name, "P") ? params.cell(name, "P")
                                                           : value("Pmax", pmax[t]);
               parse_type(t, t, p, p, 0.0);
@@ -153,7 +171,10 @@ void FixEpiCellPressure::parse_keywords(int narg, char **arg)
         v[1] = v[0];
         v[2] = 0.0;
       }
-      parse_type(ilo, ihi, v[0], v[1], v[2]);
+      if (by_area)
+        parse_area_type(ilo, ihi, v[0], v[1], v[2]);
+      else
+        parse_type(ilo, ihi, v[0], v[1], v[2]);
       iarg += 2 + nvalues;
       any = true;
     } else {
@@ -193,8 +214,74 @@ void FixEpiCellPressure::parse_type(int ilo, int ihi, double p0_one, double pmax
   }
 }
 
+void FixEpiCellPressure::parse_area_type(int ilo, int ihi, double p_one, double aref_one,
+                                         double alpha_one)
+{
+  if (!std::isfinite(p_one) || !std::isfinite(aref_one) || !std::isfinite(alpha_one))
+    error->all(FLERR, "{}: law area: P, Aref and alpha must be finite numbers (got {} {} {})",
+               cmd, p_one, aref_one, alpha_one);
+  if (p_one < 0.0)
+    error->all(FLERR, "{}: law area: P must be >= 0 (got {}); a cell under suction would collapse",
+               cmd, p_one);
+  if (!(aref_one > 0.0))
+    error->all(FLERR,
+               "{}: law area: Aref must be > 0 (got {}): the area (um^2) at which a cell's "
+               "pressure is P, e.g. the rest area of its ring",
+               cmd, aref_one);
+  if (alpha_one < 0.0)
+    error->all(FLERR,
+               "{}: law area: alpha must be >= 0 (got {}); 0 is a constant pressure, 1/2 a fixed "
+               "force per bead on a round ring, 1 an ideal osmotic pressure",
+               cmd, alpha_one);
+  for (int t = ilo; t <= ihi; t++) {
+    p0[t] = pmax[t] = p_one;
+    rate[t] = 0.0;
+    aref[t] = aref_one;
+    alpha[t] = alpha_one;
+    typeset[t] = 1;
+  }
+}
+
+double FixEpiCellPressure::area_pressure(int type, double area) const
+{
+  return pmax[type] * std::pow(aref[type] / area, alpha[type]);
+}
+
+// U_c = -P Aref g(A / Aref), g(u) = (u^(1-alpha) - 1) / (1 - alpha), ln u at alpha = 1:
+// dU/dA = -P (Aref / A)^alpha, the pressure of area_pressure.
+double FixEpiCellPressure::area_energy(int type, double area) const
+{
+  const double u = area / aref[type], a = alpha[type];
+  const double g = std::fabs(1.0 - a) < 1e-12 ? std::log(u) : (std::pow(u, 1.0 - a) - 1.0) / (1.0 - a);
+  return -pmax[type] * aref[type] * g;
+}
+
+// law area: each living cell's pressure from its area at this force evaluation (a
+// collective per-cell sum; cells cut by a processor boundary are reduced by key).
+void FixEpiCellPressure::update_area_pressures()
+{
+  const EpiCell::CellMap cells =
+      EpiCell::cell_sums(lmp, *ring, groupbit, nullptr, 0, nullptr, 0u);
+  const EpiCell::RingTopology::Cells &slots = ring->cells();
+  std::vector<double> area(slots.id.size(), 0.0);
+  for (const auto &entry : cells) area[entry.second.slot] = entry.second.area;
+  int *mask = atom->mask, *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || state[i][GROWING] == 0.0) continue;
+    const double a = area[slots.slot[i]];
+    if (!(a > 0.0))
+      EpiCell::stop_one(lmp, FLERR,
+                        fmt::format("{}: law area: cell {} has area {:.4g} um^2 at step {}: its "
+                                    "ring is turned inside out or crossed, and its pressure "
+                                    "(Aref/A)^alpha is undefined; the simulation is blowing up "
+                                    "(reduce the time step, now {} us, or the pressure)",
+                                    cmd, atom->molecule[i], a, update->ntimestep, update->dt));
+    state[i][PRESSURE] = area_pressure(type[i], a);
+  }
+}
+
 namespace {
-const char *const law_names[] = {"constant", "ramp", "inherit", "tissue"};
+const char *const law_names[] = {"constant", "ramp", "inherit", "tissue", "area"};
 }
 
 const char *FixEpiCellPressure::law_name() const
@@ -233,7 +320,8 @@ void FixEpiCellPressure::init()
     error->all(FLERR,
                "{}: atom type {} is in group {} but has no growth law; add 'type {} {}' "
                "or name it in 'file'",
-               cmd, any, group->names[igroup], any, law == CONSTANT ? "P" : "P0 Pmax rate");
+               cmd, any, group->names[igroup], any,
+               law == CONSTANT ? "P" : law == AREA ? "P Aref alpha" : "P0 Pmax rate");
   EpiCell::check_no_other_fix_on_its_cells(
       lmp, fmt::format("fix {} {}", id, style), igroup, "epicell/pressure",
       "their cells would feel both pressures",
@@ -292,6 +380,8 @@ void FixEpiCellPressure::min_post_force(int vflag)
 
 void FixEpiCellPressure::post_force(int vflag)
 {
+  ring->update();
+  if (law == AREA) update_area_pressures();
   apply_forces(vflag);
 }
 
@@ -347,7 +437,7 @@ void FixEpiCellPressure::apply_forces(int vflag)
 // run continues (or restarts) exactly where the previous one stopped.
 void FixEpiCellPressure::initial_integrate(int)
 {
-  if (law == CONSTANT) return;
+  if (law == CONSTANT || law == AREA) return;    // area: set at each force evaluation
   const double dt = update->dt;
   int *mask = atom->mask;
   int *type = atom->type;
@@ -372,7 +462,7 @@ void FixEpiCellPressure::set_global_state(const std::vector<double> &values)
     error->all(FLERR,
                "{}: fix {} was saved with law {}, but is defined with law {}; give the same "
                "law to continue the run",
-               cmd, id, saved >= 0 && saved < 4 ? law_names[saved] : "?", law_name());
+               cmd, id, saved >= 0 && saved < 5 ? law_names[saved] : "?", law_name());
   tissue_time = values[1];
 }
 
@@ -396,6 +486,15 @@ void FixEpiCellPressure::local_area_energy(double &area, double &energy)
     const double share = 0.5 * (xu0 * (x[in][1] - x[i][1]) - xu1 * (x[in][0] - x[i][0]));
     area += share;
     energy -= state[i][PRESSURE] * share;
+  }
+  if (law != AREA) return;
+  // law area: the energy of each living cell from its whole area, counted on the rank of
+  // its anchor bead (collective: cell_sums reduces the cells cut by a processor boundary)
+  const EpiCell::CellMap cells = EpiCell::cell_sums(lmp, *ring, groupbit, nullptr, 0, nullptr, 0u);
+  energy = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || !ring->is_anchor(i) || state[i][GROWING] == 0.0) continue;
+    energy += area_energy(atom->type[i], cells.at(atom->molecule[i]).area);
   }
 }
 

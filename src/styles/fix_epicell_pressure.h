@@ -51,7 +51,7 @@ class FixEpiCellPressure : public FixEpiCellState {
   // The pressure a daughter of a cell of `type` whose mother had `mother` starts with.
   double newborn_pressure(int type, double mother) const;
 
-  enum Law { CONSTANT, RAMP, INHERIT, TISSUE };
+  enum Law { CONSTANT, RAMP, INHERIT, TISSUE, AREA };
 
  protected:
   void initial_state(int) override;
@@ -74,13 +74,18 @@ class FixEpiCellPressure : public FixEpiCellState {
   double tissue_time;    // us since the fix was defined (law tissue)
   const char *law_name() const;
   double tissue_pressure(int type) const;
-  std::vector<double> p0, pmax, rate;
+  // law area: P_c = P_T (Aref_T / A_c)^alpha_T (P_T in pmax), its energy per cell
+  double area_pressure(int type, double area) const;
+  double area_energy(int type, double area) const;
+  void update_area_pressures();
+  std::vector<double> p0, pmax, rate, aref, alpha;
   std::vector<int> typeset;
   double vector_values[5];
 
   void read_law(int narg, char **arg);
   void parse_keywords(int narg, char **arg);
   void parse_type(int ilo, int ihi, double p0_one, double pmax_one, double rate_one);
+  void parse_area_type(int ilo, int ihi, double p_one, double aref_one, double alpha_one);
   void local_area_energy(double &area, double &energy);
   void reduce_vector();
 };

@@ -175,3 +175,139 @@ TEST(CellMechanics, NveConservesKineticPlusBondMinusPressureEnergy)
   EXPECT_LT(worst / kemax, 1.0e-2) << "error relative to the vibrational energy";
   EXPECT_LT(std::fabs(late - early) / kemax, 1.0e-3) << "secular drift";
 }
+
+// ---- law area: P_c = P (Aref / A_c)^alpha, the gradient of U_c = -P Aref g(A_c / Aref) ----
+
+namespace {
+
+void one_area_cell(LammpsSession &s, double K, double P, double aref, double alpha,
+                   bool periodic, double x = 0.0)
+{
+  s.cmds(box_commands(30.0, 1, periodic));
+  add_cell(s, 1, x, 0.0);
+  s.cmd("bond_coeff 1 " + std::to_string(K) + " " + std::to_string(rest_length()));
+  s.cmd("fix p all epicell/pressure law area type 1 " + std::to_string(P) + " " +
+        std::to_string(aref) + " " + std::to_string(alpha));
+  s.cmd("fix 2d all enforce2d");
+  s.cmd("thermo_style custom step pe ke etotal f_p f_p[1] f_p[2] f_p[4]");
+}
+
+double area_energy(double P, double aref, double alpha, double area)
+{
+  const double u = area / aref;
+  return -P * aref * (alpha == 1.0 ? std::log(u) : (std::pow(u, 1.0 - alpha) - 1.0) / (1.0 - alpha));
+}
+
+}    // namespace
+
+TEST(CellMechanics, AreaLawForcesAreMinusTheEnergyGradient)
+{
+  for (const double alpha : {0.5, 1.0, 2.0}) {
+    LammpsSession s;
+    one_area_cell(s, 1000.0, 90.0, 40.0, alpha, alpha == 1.0, alpha == 1.0 ? 28.5 : 0.0);
+    jiggle(s, 0.08, 7);
+    EXPECT_LT(measured("gradient_error", gradient_error(s, 1.0e-5)), 1.0e-6) << "alpha " << alpha;
+  }
+}
+
+TEST(CellMechanics, AreaLawEnergyAndPressureFollowTheCellsArea)
+{
+  LammpsSession s;
+  one_area_cell(s, 4000.0, 140.0, 60.0, 0.5, true, 29.0);
+  s.cmd("bond_coeff 1 0.0 " + std::to_string(rest_length()));
+  jiggle(s, 0.05, 3);
+  s.cmd("run 0 post no");
+  const double area = s.fix_value("p", 4);
+  EXPECT_NEAR(s.thermo("pe"), area_energy(140.0, 60.0, 0.5, area), 1e-9 * 140.0 * area);
+  // the cell's pressure (the fix's mean over cells) is P (Aref / A)^alpha
+  EXPECT_NEAR(s.fix_value("p", 2), 140.0 * std::sqrt(60.0 / area), 1e-9 * 140.0);
+}
+
+// An isolated cell settles where its pressure at its own area meets the discrete Laplace
+// law: A = regular_area(N, laplace_radius(K, l0, N, P (Aref/A)^alpha)), solved by bisection.
+// At alpha = 1/2 and Aref the ring's rest area, a pressure far above the constant law's
+// critical 2K tan(pi/N) still has an equilibrium.
+TEST(CellMechanics, AreaLawCellSettlesAtItsAnalyticEquilibrium)
+{
+  const double l0 = rest_length();
+  const double rest = EpiCell::Ring::regular_area(kBeads, l0 / (2.0 * std::sin(M_PI / kBeads)));
+  struct Case {
+    double K, P, alpha;
+  };
+  for (const Case c : {Case{1000.0, 143.3, 0.5}, Case{4000.0, 143.3, 0.5}, Case{1000.0, 60.0, 1.0}}) {
+    const auto law_area = [&](double a) {
+      return EpiCell::Ring::regular_area(
+          kBeads, EpiCell::Ring::laplace_radius(c.K, l0, kBeads, c.P * std::pow(rest / a, c.alpha)));
+    };
+    double lo = rest, hi = 40.0 * rest;    // law_area(a) - a changes sign once in between
+    for (int k = 0; k < 200; k++) {
+      const double mid = 0.5 * (lo + hi);
+      const double r = law_area(mid);
+      (r > mid && r > 0.0 ? lo : hi) = mid;
+    }
+    const double expected = 0.5 * (lo + hi);
+    LammpsSession s;
+    one_area_cell(s, c.K, c.P, rest, c.alpha, false);
+    s.cmd("fix nve all nve");
+    s.cmd("fix medium all viscous 100.0");
+    s.cmd("comm_modify cutoff 8.0");
+    double area = 0.0, last = -1.0;
+    for (int block = 0; block < 400 && std::fabs(area - last) > 1e-8 * expected; block++) {
+      last = area;
+      s.cmd("run 2000 post no");
+      area = s.fix_value("p", 4);
+    }
+    measured("relative_area_error", std::fabs(area - expected) / expected);
+    EXPECT_NEAR(area, expected, 1e-4 * expected) << "K=" << c.K << " P=" << c.P << " alpha=" << c.alpha;
+  }
+}
+
+// The free equilibria of the paper's two types under law area at alpha = 1/2, Aref the rest
+// area, P = 143.3 nN/um (the value that puts the stiff cell where the constant law's P = 100
+// put it): the stiff ring settles just above A_div, the soft ring far above it (S1, S2).
+TEST(CellMechanics, AreaLawMeetsTheStiffAndSoftConditions)
+{
+  const double l0 = rest_length();
+  const double rest = EpiCell::Ring::regular_area(kBeads, l0 / (2.0 * std::sin(M_PI / kBeads)));
+  const auto settles = [&](double K, double P) {
+    double lo = rest, hi = 40.0 * rest;
+    for (int k = 0; k < 200; k++) {
+      const double mid = 0.5 * (lo + hi);
+      const double r = EpiCell::Ring::regular_area(
+          kBeads, EpiCell::Ring::laplace_radius(K, l0, kBeads, P * std::sqrt(rest / mid)));
+      (r > mid && r > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  EXPECT_NEAR(settles(4000.0, 143.3), 103.1, 0.5);
+  EXPECT_GT(settles(1000.0, 143.3), 3.0 * 100.0);
+}
+
+TEST(CellMechanics, AreaLawNveConservesKineticPlusBondPlusPressureEnergy)
+{
+  LammpsSession s;
+  one_area_cell(s, 4000.0, 140.0, 50.0, 0.5, true, 27.0);
+  jiggle(s, 0.02, 5);
+  s.cmd("fix nve all nve");
+  s.cmd("run 0 post no");
+  const double e0 = s.thermo("etotal");
+  double worst = 0.0, kemax = 0.0;
+  for (int block = 0; block < 100; block++) {
+    s.cmd("run 100 post no");
+    worst = std::max(worst, std::fabs(s.thermo("etotal") - e0));
+    kemax = std::max(kemax, s.thermo("ke"));
+  }
+  EXPECT_GT(kemax, 1e-4 * std::fabs(s.thermo("pe"))) << "the ring should vibrate";
+  EXPECT_LT(measured("energy_error_over_kemax", worst / kemax), 1.0e-2);
+}
+
+TEST(CellMechanics, AreaLawRefusesAMissingOrBadReferenceArea)
+{
+  LammpsSession s;
+  s.cmds(box_commands(30.0, 1, false));
+  add_cell(s, 1, 0.0, 0.0);
+  s.cmd("bond_coeff 1 1000.0 " + std::to_string(rest_length()));
+  expect_error(s, "fix p all epicell/pressure law area type 1 100.0 0.0 0.5", "Aref must be > 0");
+  expect_error(s, "fix p all epicell/pressure law area type 1 100.0 50.0 -1", "alpha must be >= 0");
+  expect_error(s, "fix p all epicell/pressure law area type 1 100.0", "expected 'type T P Aref alpha'");
+}

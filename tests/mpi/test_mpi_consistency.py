@@ -80,3 +80,16 @@ def test_newton_off_matches_newton_on_in_parallel(run_lammps, tissue):
     fscale = np.abs(np.concatenate([on["fx"], on["fy"]])).max()
     for c in ("fx", "fy"):
         assert np.abs(on[c] - off[c]).max() <= 1e-10 * fscale
+
+
+def test_law_area_matches_across_rank_counts(run_lammps, tissue):
+    """Law area's pressures come from whole-cell areas summed across the ranks that hold a
+    cell (cells cut by processor boundaries): 1, 2 and 4 ranks give the same forces, energy
+    (the per-cell energy on the anchor's rank) and trajectory."""
+    script = tissue_script(tissue, 200).replace(
+        "fix p all epicell/pressure law ramp type 1 100.0 100.0 0.0 type 2 24.2 40.0 0.01",
+        "fix p all epicell/pressure law area type 1 143.3 50.21 0.5 type 2 60.0 50.21 1.0")
+    assert "law area" in script
+    results = {np_: last_frame(run_lammps(script, np_, f"area-np{np_}")) for np_ in (1, 2, 4)}
+    for np_ in (2, 4):
+        expect_same_forces_positions_and_thermo(results[1], results[np_], f"law area, {np_} ranks")

@@ -150,3 +150,28 @@ def test_every_rule_names_a_measure_that_measures_py_writes():
     presets = json.loads((ROOT / "examples" / "verdicts" / "presets.json").read_text())
     for m in presets["measures"]:
         assert m["measure"] in measures.MEASURES and m["margin"] > 0
+
+
+def ring(cx, cy, r, n=24, first=1):
+    """A counter-clockwise ring of n beads, IDs from `first` (the cell convention)."""
+    t = 2 * np.pi * np.arange(n) / n
+    return np.arange(first, first + n), cx + r * np.cos(t), cy + r * np.sin(t)
+
+
+def test_interpenetration_counts_beads_inside_another_ring():
+    """Two rings 4 um apart with radius 3 overlap: beads of each lie inside the other, as
+    counted analytically (the arc of a ring inside the other's disc); a third ring clear of
+    both has none; a pair of kinds with no contact pair is nan."""
+    parts = [ring(0.0, 0.0, 3.0, 48, 1), ring(4.0, 0.0, 3.0, 48, 49), ring(20.0, 0.0, 3.0, 48, 97)]
+    ids = np.concatenate([p[0] for p in parts])
+    beads = {"id": ids, "mol": np.repeat([1, 2, 3], 48),
+             "xu": np.concatenate([p[1] for p in parts]), "yu": np.concatenate([p[2] for p in parts])}
+    types = {1: SOFT, 2: SOFT, 3: STIFF}
+    out = measures.interpenetration(beads, types, [1, 2], [2, 3])
+    # a bead at angle t of ring 1 is inside ring 2 when |(3cos t - 4, 3 sin t)| < 3: cos t > 2/3
+    t = 2 * np.pi * np.arange(48) / 48
+    expected = 2 * int(np.sum(np.hypot(3 * np.cos(t) - 4, 3 * np.sin(t)) < 3.0))
+    assert expected > 0
+    assert out["inside_beads_soft_soft"] == expected and out["interpenetration_soft_soft"] == 1.0
+    assert out["interpenetration_stiff_soft"] == 0.0 and out["inside_beads_stiff_soft"] == 0
+    assert np.isnan(out["interpenetration_stiff_stiff"])

@@ -49,6 +49,7 @@ PLACED[("friction", "paper")] = PLACED[("mixture", "paper")]
 
 
 PARAMS = ROOT / "potentials" / "epicell2d.params"
+DEFAULT_RADIUS = 4.0    # um, the placements' rest radius (epicell-cells' default, the file's radius)
 
 
 def folder_name(scene, size, mu, fidelity, tissue="mixture", settings=()):
@@ -86,9 +87,10 @@ def parameter_file(settings, folder, source=PARAMS):
     return path
 
 
-def placement(scene, size, seed, folder, tissue="mixture"):
+def placement(scene, size, seed, folder, tissue="mixture", radius=None):
     """The seed's own starting cells for a scene placed at random, else None (the scene's
-    committed cells: a deterministic layout)."""
+    committed cells: a deterministic layout). `radius`: the cells' rest radius (um) when
+    --set radius changes it, so that the cells start at rest as they do at the default."""
     if (scene, size) not in PLACED:
         if tissue != "mixture":
             raise SystemExit(f"ensemble: --tissue {tissue}: {scene} keeps its committed cells")
@@ -97,12 +99,17 @@ def placement(scene, size, seed, folder, tissue="mixture"):
     if tissue == "soft":
         args = [("1.0" if prev == "--fraction-soft" else a) for prev, a in zip([None] + args, args)]
     path = Path(folder) / "cells.data"
+    if radius is not None:
+        # the same cells at another rest radius, in a disc scaled with it: the same packing
+        scale = float(radius) / DEFAULT_RADIUS
+        args = [f"disc:{float(a.split(':')[1]) * scale:g}" if prev == "--region" else a
+                for prev, a in zip([None] + args, args)] + ["--radius", str(radius)]
     subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells"), "data", *args,
                     "--seed", str(seed), "-o", str(path)], check=True, capture_output=True)
     return path
 
 
-def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False, tissue="mixture"):
+def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False, tissue="mixture", radius=None):
     """One seed's run in out/seed-S; returns its run.json record."""
     folder = Path(out) / f"seed-{seed}"
     record_path = folder / "run.json"
@@ -112,7 +119,7 @@ def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False, tissue
             return dict(record, skipped=True)
     folder.mkdir(parents=True, exist_ok=True)
     values = dict(variables, seed=seed)
-    data = placement(scene, size, seed, folder, tissue)
+    data = placement(scene, size, seed, folder, tissue, radius)
     if data is not None:
         values["data"] = data
     script, switches = bench.scene(scene, plugin, size=size, **values)
@@ -164,6 +171,10 @@ def main(argv=None):
     variables = dict(args.var)
     if args.set:
         variables["params"] = parameter_file(args.set, out)
+    radius = dict(args.set).get("radius")
+    if radius is not None and (args.scene, args.size) not in PLACED:
+        sys.exit(f"ensemble: --set radius {radius}: {args.scene} starts from its committed cells, "
+                 f"placed at the default radius; write its data file at that radius first")
     if args.mu is not None:
         variables["mu"] = args.mu
     if args.fidelity != "paper":
@@ -171,7 +182,7 @@ def main(argv=None):
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         jobs = {pool.submit(run_seed, lmp, plugin, args.scene, args.size, s, out, variables,
-                            args.force, args.tissue): s for s in seeds}
+                            args.force, args.tissue, radius): s for s in seeds}
         records = []
         for done in concurrent.futures.as_completed(jobs):
             r = done.result()

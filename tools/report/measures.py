@@ -74,6 +74,13 @@ The measures of the second rules file (examples/verdicts/rules-v2.json):
                 neighbour, grows with a cell's size; this does not); shuffled_load_excess with
                 the types shuffled once
 
+  relaxation_ratio  in a run with -var relax C (divisions off after the growth): the median
+                contact force at the end over that at the stop (the paper's S4: below 0.1)
+
+  interpenetration_stiff_stiff, _stiff_soft, _soft_soft  the share of the contact pairs of
+                that kind (living and dead cells) in which a bead of one cell lies inside the
+                other's ring; inside_beads_... the beads inside, in all
+
 A measure a run cannot give (no such cells) is empty (nan): the report then says the claim
 was not measured. The shuffles are seeded by the run's seed (the chance share averages 200 of them), so each
 run's values are reproducible.
@@ -89,6 +96,7 @@ import numpy as np
 from scipy.spatial import ConvexHull, cKDTree
 
 from epicell2d import columns, dumps, orientation, tissue
+from epicell2d.relaxation import series
 from epicell2d.stats import tail_share
 from epicell2d.celltypes import SOFT, STIFF
 from epicell2d.contacts import components
@@ -107,7 +115,9 @@ MEASURES = ("living", "soft_living", "stiff_living", "porosity", "soft_matrix", 
             "soft_at_stiff_force_excess", "shuffled_soft_at_stiff_force_excess",
             "stiff_nn_ratio", "shuffled_stiff_nn_ratio",
             "tail_excess", "exponential_tail_excess", "stiff_doublings", "stiff_load_excess",
-            "shuffled_load_excess")
+            "shuffled_load_excess", "relaxation_ratio",
+            "interpenetration_stiff_stiff", "interpenetration_stiff_soft", "interpenetration_soft_soft",
+            "inside_beads_stiff_stiff", "inside_beads_stiff_soft", "inside_beads_soft_soft")
 SHUFFLES = 200
 LAST_FRAMES = 5         # the last frames pooled for distributions (rules.json: last frames)
 A_DIV = 100.0           # um^2, the division area the area claims name
@@ -397,6 +407,52 @@ def later_measures(folder, seed, c, contacts, beads):
     return out
 
 
+def interpenetration(beads, cell_type, a, b):
+    """Per kind of contact pair ("stiff_stiff", "stiff_soft", "soft_soft"): the share of the
+    contact pairs (a, b) in which a bead of one cell lies inside the other's ring (the paper's
+    "cells interpenetrate"; dead cells included, as the paper's happen where cells die), and
+    the beads inside in all. `beads` the frame's columns (id, mol, xu, yu), `cell_type`
+    {cell ID: type}; each ring in the order of its bead IDs (the cell convention)."""
+    from matplotlib.path import Path as Polygon
+    ids, mol = np.asarray(beads["id"], int), np.asarray(beads["mol"], int)
+    xy = np.column_stack([beads["xu"], beads["yu"]])
+    order = np.lexsort((ids, mol))
+    mol_sorted = mol[order]
+    cuts = np.flatnonzero(np.diff(mol_sorted)) + 1
+    rings = {int(m[0]): xy[order][lo:hi] for m, lo, hi in
+             zip(np.split(mol_sorted, cuts), np.r_[0, cuts], np.r_[cuts, len(order)])}
+    polygons = {}
+    kinds = {(STIFF, STIFF): "stiff_stiff", (STIFF, SOFT): "stiff_soft", (SOFT, STIFF): "stiff_soft",
+             (SOFT, SOFT): "soft_soft"}
+    pairs = {k: 0 for k in set(kinds.values())}
+    hit = dict(pairs)
+    inside = dict(pairs)
+    for p, q in zip(a, b):
+        p, q = int(p), int(q)
+        kind = kinds.get((cell_type.get(p), cell_type.get(q)))
+        if kind is None or p not in rings or q not in rings:
+            continue
+        for c in (p, q):
+            if c not in polygons:
+                polygons[c] = Polygon(rings[c])
+        n = int(polygons[q].contains_points(rings[p]).sum() + polygons[p].contains_points(rings[q]).sum())
+        pairs[kind] += 1
+        hit[kind] += n > 0
+        inside[kind] += n
+    return {f"interpenetration_{k}": (hit[k] / pairs[k] if pairs[k] else NAN) for k in pairs} | \
+        {f"inside_beads_{k}": inside[k] for k in pairs}
+
+
+def relaxation_ratio(folder):
+    """The median contact force at the run's end over its median at the stop of
+    proliferation (a scene run with -var relax C; tools/report/relaxation.py), else nan."""
+    folder = Path(folder)
+    if len(dumps.read_log(run_log(folder))) < 2:
+        return NAN
+    rows = series(folder)
+    return float(rows[-1][4]) if rows else NAN
+
+
 def measure(folder, seed=0):
     """The measures of one run folder (cells.dump.gz, contacts.dump.gz, beads.dump.gz and
     its log); `seed` seeds the shuffles."""
@@ -434,6 +490,8 @@ def measure(folder, seed=0):
     # one random labelling, as the observed one is: a draw of the null, with its spread
     out["shuffled_force_excess"] = force_excess(fmean[touching], rng.permutation(lstiff[touching]))
     out.update(later_measures(folder, seed, c, contacts, beads))
+    out["relaxation_ratio"] = relaxation_ratio(folder)
+    out.update(interpenetration(beads, dict(zip(ids.tolist(), types.tolist())), a, b))
     # the count the run itself printed, as a check on the frame read
     thermo = dumps.read_log(run_log(folder))[-1]
     printed = int(thermo[columns.divide("living")][-1])
