@@ -7,6 +7,7 @@ import json
 import os
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -90,3 +91,18 @@ def test_soft_tissue_and_set_parameters(tmp_path):
         ensemble.parameter_file([("Advi", "150")], tmp_path)
     assert ensemble.folder_name("friction", "quick", 0.0, "paper", "soft", [("Adiv", "150")]) == \
         "friction-quick-mu0-soft-adiv150"
+
+
+def test_set_radius_places_the_cells_at_that_radius(tmp_path):
+    """--set radius R: the starting cells are rings of rest radius R, placed in a disc scaled
+    by R / 4 um (the same packing as the scene's), so that they start at rest."""
+    path = ensemble.placement("mixture", "quick", 3, tmp_path, radius=5.0)
+    body = path.read_text().split("Atoms", 1)[1].split("\n", 1)[1].split("Bonds", 1)[0]
+    rows = np.array([[float(v) for v in line.split()[:6]] for line in body.strip().splitlines() if line.strip()])
+    mol, x, y = rows[:, 1].astype(int), rows[:, 3], rows[:, 4]
+    for m in np.unique(mol):
+        k = mol == m
+        r = np.hypot(x[k] - x[k].mean(), y[k] - y[k].mean())
+        assert np.allclose(r, 5.0, rtol=1e-6), m
+    centres = np.array([[x[mol == m].mean(), y[mol == m].mean()] for m in np.unique(mol)])
+    assert np.hypot(*centres.T).max() <= 34.0 * 5.0 / 4.0
