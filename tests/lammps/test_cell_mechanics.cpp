@@ -30,6 +30,19 @@ void one_cell(LammpsSession &s, double K, double P, bool periodic, double x = 0.
   s.cmd("thermo_style custom step pe ke etotal f_p f_p[1] f_p[4]");
 }
 
+// Relaxes a cell in its medium until its area (fix p's vector value 4) stops changing to
+// `tolerance` of `expected`; returns the area.
+double settled_area(LammpsSession &s, double expected, double tolerance)
+{
+  double area = 0.0, last = -1.0;
+  for (int block = 0; block < 400 && std::fabs(area - last) > tolerance * expected; block++) {
+    last = area;
+    s.cmd("run 2000 post no");
+    area = s.fix_value("p", 4);
+  }
+  return area;
+}
+
 }    // namespace
 
 TEST(CellMechanics, ForcesAreMinusTheEnergyGradientOnADeformedRing)
@@ -92,12 +105,7 @@ TEST_P(LaplaceLaw, IsolatedCellSettlesToTheDiscreteLaplaceRadius)
   const double R = EpiCell::Ring::laplace_radius(c.K, l0, kBeads, c.P);
   const double expected = EpiCell::Ring::regular_area(kBeads, R);
   // relax until the area stops changing (slow near the critical pressure)
-  double area = 0.0, last = -1.0;
-  for (int block = 0; block < 400 && std::fabs(area - last) > 1e-7 * expected; block++) {
-    last = area;
-    s.cmd("run 2000 post no");
-    area = s.fix_value("p", 4);
-  }
+  const double area = settled_area(s, expected, 1e-7);
   measured("relative_area_error", std::fabs(area - expected) / expected);
   EXPECT_NEAR(area, expected, 0.005 * expected) << "K=" << c.K << " P=" << c.P;
   EXPECT_NEAR(area, expected, 1e-4 * expected) << "K=" << c.K << " P=" << c.P;
@@ -192,6 +200,23 @@ void one_area_cell(LammpsSession &s, double K, double P, double aref, double alp
   s.cmd("thermo_style custom step pe ke etotal f_p f_p[1] f_p[2] f_p[4]");
 }
 
+// The free ring's area under law area with Aref its rest area: where the pressure at its own
+// area meets the discrete Laplace law, A = regular_area(N, laplace_radius(K, l0, N,
+// P (Aref/A)^alpha)), by bisection (the difference changes sign once above the rest area).
+double area_law_equilibrium(double K, double P, double alpha)
+{
+  const double l0 = rest_length();
+  const double rest = EpiCell::Ring::regular_area(kBeads, l0 / (2.0 * std::sin(M_PI / kBeads)));
+  double lo = rest, hi = 40.0 * rest;
+  for (int k = 0; k < 200; k++) {
+    const double mid = 0.5 * (lo + hi);
+    const double r = EpiCell::Ring::regular_area(
+        kBeads, EpiCell::Ring::laplace_radius(K, l0, kBeads, P * std::pow(rest / mid, alpha)));
+    (r > mid && r > 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 double area_energy(double P, double aref, double alpha, double area)
 {
   const double u = area / aref;
@@ -229,34 +254,19 @@ TEST(CellMechanics, AreaLawEnergyAndPressureFollowTheCellsArea)
 // critical 2K tan(pi/N) still has an equilibrium.
 TEST(CellMechanics, AreaLawCellSettlesAtItsAnalyticEquilibrium)
 {
-  const double l0 = rest_length();
-  const double rest = EpiCell::Ring::regular_area(kBeads, l0 / (2.0 * std::sin(M_PI / kBeads)));
+  const double rest =
+      EpiCell::Ring::regular_area(kBeads, rest_length() / (2.0 * std::sin(M_PI / kBeads)));
   struct Case {
     double K, P, alpha;
   };
   for (const Case c : {Case{1000.0, 143.3, 0.5}, Case{4000.0, 143.3, 0.5}, Case{1000.0, 60.0, 1.0}}) {
-    const auto law_area = [&](double a) {
-      return EpiCell::Ring::regular_area(
-          kBeads, EpiCell::Ring::laplace_radius(c.K, l0, kBeads, c.P * std::pow(rest / a, c.alpha)));
-    };
-    double lo = rest, hi = 40.0 * rest;    // law_area(a) - a changes sign once in between
-    for (int k = 0; k < 200; k++) {
-      const double mid = 0.5 * (lo + hi);
-      const double r = law_area(mid);
-      (r > mid && r > 0.0 ? lo : hi) = mid;
-    }
-    const double expected = 0.5 * (lo + hi);
+    const double expected = area_law_equilibrium(c.K, c.P, c.alpha);
     LammpsSession s;
     one_area_cell(s, c.K, c.P, rest, c.alpha, false);
     s.cmd("fix nve all nve");
     s.cmd("fix medium all viscous 100.0");
     s.cmd("comm_modify cutoff 8.0");
-    double area = 0.0, last = -1.0;
-    for (int block = 0; block < 400 && std::fabs(area - last) > 1e-8 * expected; block++) {
-      last = area;
-      s.cmd("run 2000 post no");
-      area = s.fix_value("p", 4);
-    }
+    const double area = settled_area(s, expected, 1e-8);
     measured("relative_area_error", std::fabs(area - expected) / expected);
     EXPECT_NEAR(area, expected, 1e-4 * expected) << "K=" << c.K << " P=" << c.P << " alpha=" << c.alpha;
   }
@@ -267,20 +277,8 @@ TEST(CellMechanics, AreaLawCellSettlesAtItsAnalyticEquilibrium)
 // put it): the stiff ring settles just above A_div, the soft ring far above it (S1, S2).
 TEST(CellMechanics, AreaLawMeetsTheStiffAndSoftConditions)
 {
-  const double l0 = rest_length();
-  const double rest = EpiCell::Ring::regular_area(kBeads, l0 / (2.0 * std::sin(M_PI / kBeads)));
-  const auto settles = [&](double K, double P) {
-    double lo = rest, hi = 40.0 * rest;
-    for (int k = 0; k < 200; k++) {
-      const double mid = 0.5 * (lo + hi);
-      const double r = EpiCell::Ring::regular_area(
-          kBeads, EpiCell::Ring::laplace_radius(K, l0, kBeads, P * std::sqrt(rest / mid)));
-      (r > mid && r > 0.0 ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
-  };
-  EXPECT_NEAR(settles(4000.0, 143.3), 103.1, 0.5);
-  EXPECT_GT(settles(1000.0, 143.3), 3.0 * 100.0);
+  EXPECT_NEAR(area_law_equilibrium(4000.0, 143.3, 0.5), 103.1, 0.5);
+  EXPECT_GT(area_law_equilibrium(1000.0, 143.3, 0.5), 3.0 * 100.0);
 }
 
 TEST(CellMechanics, AreaLawNveConservesKineticPlusBondPlusPressureEnergy)
