@@ -42,3 +42,11 @@ def test_one_run_is_refused(tmp_path):
     write_run(tmp_path, [range(0, 301, 50)])
     with pytest.raises(SystemExit, match="relax C"):
         relaxation.series(tmp_path)
+
+
+def test_the_ending_names_the_error_step(tmp_path):
+    write_run(tmp_path, [range(0, 101, 50), range(100, 301, 50)])
+    assert relaxation.ending(tmp_path) == "complete"
+    log = tmp_path / "log.log"
+    log.write_text(log.read_text() + "ERROR on proc 0: bond style epicell/membrane: the bond ... at step 250: near\n")
+    assert relaxation.ending(tmp_path) == "error at step 250"

@@ -46,3 +46,15 @@ def series(folder):
         rows.append((frame.timestep, (frame.timestep - stop) * dt / cycle, int(force.size), median,
                      median / at_stop if at_stop > 0 else float("nan")))
     return rows
+
+
+def ending(folder):
+    """How the run ended: "complete", or "error at step N" from the log's first ERROR line
+    (a cell that inflates without bound stops the bond style, naming the step)."""
+    folder = Path(folder)
+    log = folder / "log.log" if (folder / "log.log").exists() else folder / "log.lammps"
+    for line in Path(log).read_text().splitlines():
+        if line.startswith("ERROR"):
+            step = re.search(r"at step (\d+)", line)
+            return f"error at step {step.group(1)}" if step else "error"
+    return "complete"

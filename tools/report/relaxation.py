@@ -18,7 +18,7 @@ import argparse
 import csv
 import sys
 
-from epicell2d.relaxation import series
+from epicell2d.relaxation import ending, series
 
 
 def main(argv=None):
@@ -29,14 +29,16 @@ def main(argv=None):
     out = []
     for run in args.runs:
         rows = series(run)
-        print(f"{run}: median contact force from the stop (cycles since the stop: median nN, ratio)")
+        end = ending(run)
+        print(f"{run}: median contact force from the stop (cycles since the stop: median nN, ratio); "
+              f"the run: {end}")
         for step, cycles, n, median, ratio in rows:
             print(f"  {cycles:6.2f}  {median:9.2f}  {ratio:6.3f}  ({n} contacts)")
         out += [{"run": run, "step": s, "cycles": f"{c:.4g}", "contacts": n, "median": f"{m:.6g}",
-                 "ratio": f"{r:.6g}"} for s, c, n, m, r in rows]
+                 "ratio": f"{r:.6g}", "run_ended": end} for s, c, n, m, r in rows]
     if args.output:
         with open(args.output, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=["run", "step", "cycles", "contacts", "median", "ratio"])
+            w = csv.DictWriter(f, fieldnames=["run", "step", "cycles", "contacts", "median", "ratio", "run_ended"])
             w.writeheader()
             w.writerows(out)
         print(f"relaxation: {len(out)} rows -> {args.output}")

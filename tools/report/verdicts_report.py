@@ -186,11 +186,13 @@ def fmt(x):
 
 
 def page(summary, size):
-    lines = [f"# The paper's claims over seeds ({size} size)", "",
+    title = summary.get("title") or f"The paper's claims over seeds ({size} size)"
+    fixed = summary.get("fixed") or "fixed before the runs"
+    lines = [f"# {title}", "",
              f"Written by `tools/report/verdicts_report.py --size {size}` from `{summary['data']}` "
              f"(one row per run: `tools/report/measures.py` on the ensembles of "
-             f"`tools/report/ensemble.py`) under the rules of `{summary['rules']}`, fixed before "
-             "the runs. Each effect has its 95% interval over the seeds; a claim is reproduced "
+             f"`tools/report/ensemble.py`) under the rules of `{summary['rules']}`, {fixed}. "
+             f"Each effect has its {summary['level']:.0%} interval over the seeds; a claim is reproduced "
              "when the interval lies wholly on the paper's side of the threshold. A claim counts "
              "as decided only when its control, a case where it must fail, comes out not "
              "reproduced.", "",
@@ -235,7 +237,7 @@ def main(argv=None):
     io = verdicts.report_inputs(argv, __doc__, ROOT, "rules.json", "{size}.json", "VERDICTS-{size}.md")
     rules, table, seeds = io["rules"], io["table"], io["seeds"]
     summary = {"size": io["size"], "rules": io["rules_name"], "data": io["data_name"],
-               "level": rules["level"],
+               "level": rules["level"], **{k: rules[k] for k in ("title", "fixed") if k in rules},
                "cpu_s": sum(sum(m["cpu_s"]) for m in table.values()),
                "claims": [judge(c, table, seeds, io["size"], rules["level"],
                                 rules.get("seeds", {}).get(io["size"])) for c in rules["claims"]]}
