@@ -22,7 +22,24 @@ def test_half_widths_are_t_intervals():
     assert math.isclose(design.half_width(2.0, 9), stats.t.ppf(0.975, 8) * 2.0 / 3.0)
     # Welch with equal spreads and counts: df = 2(n - 1)
     assert math.isclose(design.half_width(1.0, 5, 1.0, 5), stats.t.ppf(0.975, 8) * math.sqrt(0.4))
-    assert design.least_n(lambda n: n >= 11, 4) == 12
+    assert design.least_n(lambda n: n >= 11, 4) == 11
+
+
+def test_the_plans_mirror_the_verdicts_intervals():
+    """At the pilot's own seed count, a plan's half-width is the one epicell2d.verdicts gives
+    the pilot itself: a value, a relative effect of independent seeds (on the log scale) and a
+    paired relative effect (the mean per-seed log ratio)."""
+    rng = np.random.default_rng(3)
+    a, b = list(1000 + rng.normal(0, 30, 10)), list(900 + rng.normal(0, 30, 10))
+    iv = design.verdicts.mean_interval(a)
+    assert math.isclose(design.one_sample(a).half(10, 0.95), iv.hi - iv.effect)
+    rel = design.verdicts.relative_interval(a, b)
+    plan = design.two_samples(a, b, True)
+    assert math.isclose(plan.effect, math.log1p(rel.effect))
+    assert math.isclose(plan.half(10, 0.95), math.log1p(rel.hi) - plan.effect, rel_tol=1e-9)
+    pair = design.verdicts.paired_interval(a, b, relative=True)
+    pplan = design.paired(a, b, True)
+    assert math.isclose(pplan.half(10, 0.95), math.log1p(pair.hi) - pplan.effect, rel_tol=1e-9)
 
 
 def test_an_aa_control_too_noisy_for_its_threshold_is_flagged(tmp_path):
@@ -44,12 +61,13 @@ def test_an_aa_control_too_noisy_for_its_threshold_is_flagged(tmp_path):
         rules.write_text(json.dumps({"level": 0.95, "seeds": {"quick": [13, 12 + n]}, "claims": [claim]}))
         page = tmp_path / f"d{n}.md"
         assert design.main(["--rules", str(rules), "--pilot", str(pilot), "--page", str(page)]) == 0
-        table, _ = design.verdicts.read_measures(pilot)
-        row = design.check(claim, table, "quick", n, 0.95)
+        table, seeds = design.verdicts.read_measures(pilot)
+        row = design.check(claim, table, seeds, "quick", n, 0.95)
         assert row["control_can_fail"] is fails
-        # the control's half-width: about 4% spread over n/2 against n/2 seeds, relative to the mean
+        # the control's half-width: about 4% spread over n/2 against n/2 seeds, on the log
+        # scale of the condition's own mean
         sd = np.std(table["friction-quick-mu0"]["living"], ddof=1)
-        want = design.half_width(sd, n // 2, sd, n - n // 2, 0.95, np.mean(table["friction-quick-mu200"]["living"]))
+        want = design.half_width(sd, n // 2, sd, n - n // 2, 0.95, np.mean(table["friction-quick-mu0"]["living"]))
         assert math.isclose(row["control_h"], want)
         assert row["control_least_n"] is not None and (row["control_least_n"] <= n) is fails
         assert ("**no**" in page.read_text()) is not fails

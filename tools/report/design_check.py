@@ -2,28 +2,33 @@
 # EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Can a rules file's design reach its own thresholds? From a pilot (the per-seed measures of
-earlier runs, never the registered seeds), the interval half-width each claim and each
-control will have at the registered number of seeds:
+earlier runs, never the registered seeds), the interval each claim and each control will
+have at the registered number of seeds, and whether that is enough:
 
     PYTHONPATH=tools /usr/bin/python3 tools/report/design_check.py --size quick \\
         [--rules examples/verdicts/rules-v2.json] [--pilot examples/verdicts/quick.csv] \\
         [--page examples/verdicts/DESIGN-quick.md]
 
-Per claim, with n the registered seeds per condition and the pilot's spread over seeds:
+The check mirrors epicell2d.verdicts on the scale a verdict is taken on: a value's mean, a
+difference of means, or for a relative effect the log of the ratio of means (independent
+conditions) or the mean per-seed log ratio (a claim with "pairing": "seed", which the pilot's
+shared seeds give). Per claim, with n the registered seeds per condition, se the pilot's
+standard error at n and t the rules' two-sided quantile:
 
-  claim h     the half-width of the claim's interval at n (a value: t s / sqrt(n); two
-              conditions: Welch's, relative to the reference's mean for a relative effect)
-  can decide  yes when h is below the threshold's distance from the null (0 for a two-condition
-              claim; the threshold itself otherwise), so that an effect at the pilot's size, or
-              none, can land wholly on one side
-  control h   the control's half-width at n (an 'aa' control: n/2 against n/2)
-  control can fail  yes when the control's pilot effect, with h on either side, lies wholly
-              on the not-reproduced side of the threshold, so the control can come out
-              'not reproduced' as it must; no pilot of the control condition: 'no pilot'
+  claim h       the half-width t se at n (log scale for a relative effect)
+  can decide    yes when the pilot's effect lies at least (t + z) se from the threshold,
+                z = 0.84: a power of 80% that an effect of the pilot's size lands wholly on
+                one side
+  control h     the control's half-width at n (an 'aa' control: n/2 seeds against n - n/2,
+                each on the condition's own mean)
+  control can fail  yes when the control's pilot effect lies at least (t + z) se on the
+                not-reproduced side of the threshold: a power of 80% that the control comes
+                out 'not reproduced', as it must; 'no pilot' without pilot data
 
 A design that cannot decide or whose control cannot fail is no test at that n: add seeds (the
 page prints the least n at which each would) before the runs, not after. The pilot's means
-stand in for the registered seeds' own, which are unknown when the design is fixed.
+and spreads stand in for the registered seeds' own, which are unknown when the design is
+fixed.
 """
 import argparse
 import json
@@ -43,31 +48,88 @@ def ensemble_name(condition, size):
     return f"{scene}-{size}" + (f"-{rest}" if rest else "")
 
 
+POWER_Z = 0.8416      # one-sided normal quantile of a power of 80%
+
+
 def spread(values):
     n = len(values)
     mean = sum(values) / n
     return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
 
 
+def welch_df(va, vb, na, nb):
+    if va + vb == 0.0:
+        return na + nb - 2
+    return (va + vb) ** 2 / (va * va / (na - 1) + vb * vb / (nb - 1))
+
+
 def half_width(sa, na, sb=None, nb=None, level=0.95, scale=1.0):
-    """The expected half-width: one sample (sd sa, na seeds) or Welch's two (sb, nb)."""
+    """The half-width t se: one sample (sd sa, na seeds) or Welch's two (sb, nb), each sd over
+    `scale`."""
     if sb is None:
         return stats.t.ppf(0.5 + level / 2, na - 1) * sa / math.sqrt(na) / scale
-    va, vb = sa * sa / na, sb * sb / nb
-    df = (va + vb) ** 2 / (va * va / (na - 1) + vb * vb / (nb - 1)) if va + vb > 0 else na + nb - 2
-    return stats.t.ppf(0.5 + level / 2, df) * math.sqrt(va + vb) / scale
+    va, vb = (sa / scale) ** 2 / na, (sb / scale) ** 2 / nb
+    return stats.t.ppf(0.5 + level / 2, welch_df(va, vb, na, nb)) * math.sqrt(va + vb)
 
 
 def least_n(fits, start, limit=400):
     """The least seeds per condition n >= 4 at which fits(n) holds (None beyond limit)."""
-    for n in range(max(4, start), limit + 1, 2):
+    for n in range(max(4, start), limit + 1):
         if fits(n):
             return n
     return None
 
 
-def check(claim, table, size, n, level):
+class Plan:
+    """An interval's effect and its standard error and degrees of freedom as functions of the
+    seeds per condition n, on the scale the verdict is taken on."""
+
+    def __init__(self, effect, se, df):
+        self.effect, self.se, self.df = effect, se, df
+
+    def t(self, n, level):
+        return stats.t.ppf(0.5 + level / 2, self.df(n))
+
+    def half(self, n, level):
+        return self.t(n, level) * self.se(n)
+
+    def clears(self, threshold, n, level, above):
+        """The effect lies (t + z) se on the `above` side of the threshold."""
+        gap = (self.effect - threshold) if above else (threshold - self.effect)
+        return gap >= (self.t(n, level) + POWER_Z) * self.se(n)
+
+
+def one_sample(values):
+    m, s = spread(values)
+    return Plan(m, lambda n: s / math.sqrt(n), lambda n: n - 1)
+
+
+def two_samples(a, b, relative):
+    (ma, sa), (mb, sb) = spread(a), spread(b)
+    if relative:
+        effect, ra, rb = math.log(ma / mb), sa / ma, sb / mb
+    else:
+        effect, ra, rb = ma - mb, sa, sb
+    return Plan(effect, lambda n: math.sqrt((ra * ra + rb * rb) / n),
+                lambda n: welch_df(ra * ra / n, rb * rb / n, n, n))
+
+
+def paired(a, b, relative):
+    d = [math.log(x / y) if relative else x - y for x, y in zip(a, b)]
+    return one_sample(d)
+
+
+def halves(values, relative):
+    """An 'aa' control: the condition against itself, n/2 seeds against n - n/2."""
+    m, s = spread(values)
+    r = s / m if relative else s
+    return Plan(0.0, lambda n: r * math.sqrt(1.0 / (n // 2) + 1.0 / (n - n // 2)),
+                lambda n: welch_df(r * r / (n // 2), r * r / (n - n // 2), n // 2, n - n // 2))
+
+
+def check(claim, table, seeds, size, n, level):
     m, kind = claim["measure"], claim["effect"]
+    relative = kind == "relative"
     cond = ensemble_name(claim["condition"], size)
     ref = ensemble_name(claim["reference"], size) if claim.get("reference") else None
     row = {"id": claim["id"], "n": n, "threshold": claim["threshold"], "side": claim["side"]}
@@ -76,43 +138,36 @@ def check(claim, table, size, n, level):
     if not have(cond, m) or (ref and not have(ref, m)):
         row["claim"] = "no pilot"
         return row
-    ma, sa = spread(table[cond][m])
-    thr, above = claim["threshold"], claim["side"] == "above"
-    if ref:
-        mb, sb = spread(table[ref][m])
-        scale = mb if kind == "relative" else 1.0
-        effect = (ma - mb) / scale
-        h = lambda k: half_width(sa, k, sb, k, level, scale)
-        distance = abs(thr)
+    thr = math.log1p(claim["threshold"]) if relative else claim["threshold"]
+    above = claim["side"] == "above"
+    if ref and claim.get("pairing") == "seed":
+        common = sorted(set(seeds[cond]) & set(seeds[ref]))
+        pick = lambda e: [table[e][m][seeds[e].index(sd)] for sd in common]
+        plan = paired(pick(cond), pick(ref), relative)
+    elif ref:
+        plan = two_samples(table[cond][m], table[ref][m], relative)
     else:
-        effect, scale = ma, 1.0
-        h = lambda k: half_width(sa, k, level=level)
-        distance = abs(thr - effect)
-    row.update(effect=effect, claim_h=h(n), can_decide=bool(h(n) < distance),
-               least_n=least_n(lambda k: h(k) < distance, 4))
+        plan = one_sample(table[cond][m])
+    row.update(effect=plan.effect, claim_h=plan.half(n, level),
+               can_decide=bool(plan.clears(thr, n, level, True) or plan.clears(thr, n, level, False)),
+               least_n=least_n(lambda k: plan.clears(thr, k, level, True) or plan.clears(thr, k, level, False), 4))
     control = claim["control"]
     if control["kind"] == "aa":
-        c_effect = 0.0     # the condition against itself: no effect in expectation
-        ch = lambda k: half_width(sa, k // 2, sa, k - k // 2, level, scale if ref else 1.0)
+        c_plan = halves(table[cond][m], relative)
+    elif control["kind"] == "swapped":
+        c_plan = Plan(-plan.effect, plan.se, plan.df)
     else:
         source = (cond, control["measure"]) if control["kind"] == "measure" else \
-            (ensemble_name(control["condition"], size), m) if control["kind"] == "condition" else None
-        if control["kind"] == "swapped":
-            c_effect, ch = -effect, h
-        elif source is None or not have(*source):
+            (ensemble_name(control["condition"], size), m)
+        if not have(*source):
             row["control"] = "no pilot"
             return row
-        else:
-            cm, cs = spread(table[source[0]][source[1]])
-            if ref:
-                c_effect = (cm - mb) / scale
-                ch = lambda k: half_width(cs, k, sb, k, level, scale)
-            else:
-                c_effect = cm
-                ch = lambda k: half_width(cs, k, level=level)
-    fails = (lambda k: c_effect + ch(k) < thr) if above else (lambda k: c_effect - ch(k) > thr)
-    row.update(control_effect=c_effect, control_h=ch(n), control_can_fail=bool(fails(n)),
-               control_least_n=least_n(fails, 4))
+        values = table[source[0]][source[1]]
+        c_plan = two_samples(values, table[ref][m], relative) if ref else one_sample(values)
+    # the control must land on the not-reproduced side: below an 'above' threshold
+    fails = lambda k: c_plan.clears(thr, k, level, not above)
+    row.update(control_effect=c_plan.effect, control_h=c_plan.half(n, level),
+               control_can_fail=bool(fails(n)), control_least_n=least_n(fails, 4))
     return row
 
 
@@ -127,8 +182,9 @@ def page(rows, rules_name, pilot_name, size, level):
              f"(earlier seeds, not the registered ones), at the rules' level of {level:.0%}. For each "
              "claim: the half-width its interval will have at the registered seeds per condition "
              "(n), whether that lets it decide, and whether its control can come out 'not "
-             "reproduced' (the control's pilot effect plus or minus its half-width wholly on the "
-             "not-reproduced side). 'least n': the seeds per condition at which it would.", "",
+             "reproduced', each with a power of 80% at the pilot's effect (the tool's docstring). "
+             "Effects and half-widths are on the verdict's scale: the log ratio for a relative "
+             "effect. 'least n': the seeds per condition at which it would.", "",
              "| claim | n | pilot effect | claim half-width | can decide (least n) | control's pilot effect "
              "| control half-width | control can fail (least n) | threshold |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
@@ -159,10 +215,12 @@ def main(argv=None):
     args = ap.parse_args(argv)
     rules = json.loads(Path(args.rules).read_text())
     pilot = Path(args.pilot or ROOT / "examples" / "verdicts" / f"{args.size}.csv")
-    table, _ = verdicts.read_measures(pilot)
+    table, seeds = verdicts.read_measures(pilot)
     first, last = rules["seeds"][args.size]
-    n = int(last) - int(first) + 1
-    rows = [check(c, table, args.size, n, rules["level"]) for c in rules["claims"]]
+
+    def registered(claim):    # a claim's own first_seed / last_seed win over the file's
+        return int(claim.get("last_seed", last)) - int(claim.get("first_seed", first)) + 1
+    rows = [check(c, table, seeds, args.size, registered(c), rules["level"]) for c in rules["claims"]]
     name = lambda p: str(Path(p).resolve().relative_to(ROOT)) if Path(p).resolve().is_relative_to(ROOT) else str(p)
     out = Path(args.page or ROOT / "examples" / "verdicts" / f"DESIGN-{args.size}.md")
     out.write_text(page(rows, name(args.rules), name(pilot), args.size, rules["level"]))
