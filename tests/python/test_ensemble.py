@@ -54,6 +54,11 @@ def test_seeds_differ_resume_and_are_timed(tmp_path, capsys):
         assert int(r["soft_living"]) + int(r["stiff_living"]) == record["living"]
         assert 0.0 < float(r["soft_matrix"]) <= 1.0 and 0.0 < float(r["stiff_matrix"]) <= 1.0
         assert -0.5 < float(r["porosity"]) < 1.0
+    # a later run of more seeds joins the folder's index; other settings are refused
+    assert ensemble.main(["mixture", "--first-seed", "4", "--seeds", "1"] + argv[3:]) == 0
+    assert json.loads((out / "ensemble.json").read_text())["complete"] == [1, 2, 3, 4]
+    with pytest.raises(SystemExit, match="other settings"):
+        ensemble.main(argv + ["--mu", "200"])
 
 
 def test_a_seeds_placement_is_the_scenes_own_with_that_seed(tmp_path):

@@ -19,7 +19,8 @@ DIR/seed-S/ (default /tmp/epicell-ensembles/SCENE-SIZE[-muMU][-FIDELITY]; dumps 
 of the repository), each with run.json: the seed, the scene's settings, the CPU and wall
 time, the peak memory, the final counts. A seed whose run.json says complete is not run
 again, so a stopped ensemble resumes where it stopped; --force runs every seed afresh.
-The ensemble's index, DIR/ensemble.json, lists the seeds and their totals. The measures of
+The ensemble's index, DIR/ensemble.json, lists every seed of the folder (of this run and of
+earlier ones, which must have had the same settings) and their totals. The measures of
 the verdicts are taken from the last frame, which must be the run's end: give a dump
 interval that divides the run's steps (the scenes' default, 4000 steps, does not divide
 their 70,000 or 210,000; --var every 3500 does).
@@ -180,6 +181,16 @@ def main(argv=None):
     if args.fidelity != "paper":
         variables["fidelity"] = args.fidelity
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
+    settings = {"scene": args.scene, "size": args.size, "tissue": args.tissue, "set": args.set,
+                "variables": {k: str(v) for k, v in variables.items()}}
+    earlier = out / "ensemble.json"
+    if earlier.exists():
+        # more seeds may join an ensemble, but only under its settings
+        before = json.loads(earlier.read_text())
+        differ = [k for k in settings if before.get(k) != json.loads(json.dumps(settings[k]))]
+        if differ:
+            sys.exit(f"ensemble: {out} holds runs made with other settings ({', '.join(differ)}: "
+                     f"{', '.join(str(before.get(k)) for k in differ)}); give another --out")
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         jobs = {pool.submit(run_seed, lmp, plugin, args.scene, args.size, s, out, variables,
                             args.force, args.tissue, radius): s for s in seeds}
@@ -191,16 +202,16 @@ def main(argv=None):
                                                              f"FAILED: {r.get('error')}")
             print(f"ensemble: {args.scene} {args.size} seed {r['seed']}: {state} "
                   f"(cpu {r['cpu_s']:.0f} s)", flush=True)
-    records.sort(key=lambda r: r["seed"])
-    index = {"scene": args.scene, "size": args.size, "tissue": args.tissue, "set": args.set,
-             "variables": {k: str(v) for k, v in variables.items()},
-             "seeds": [r["seed"] for r in records],
-             "complete": [r["seed"] for r in records if r["complete"]],
-             "cpu_s": sum(r["cpu_s"] for r in records if r["complete"])}
+    # the index lists every seed of the folder, from this run and earlier ones
+    every = sorted((json.loads(f.read_text()) for f in out.glob("seed-*/run.json")), key=lambda r: r["seed"])
+    index = {**settings, "seeds": [r["seed"] for r in every],
+             "complete": [r["seed"] for r in every if r["complete"]],
+             "cpu_s": sum(r["cpu_s"] for r in every if r["complete"])}
     (out / "ensemble.json").write_text(json.dumps(index, indent=1) + "\n")
-    print(f"ensemble: {len(index['complete'])} of {len(seeds)} seeds complete in {out}; "
-          f"CPU {index['cpu_s'] / 60:.1f} min in all", flush=True)
-    return 0 if len(index["complete"]) == len(seeds) else 1
+    done_now = [r for r in records if r["complete"]]
+    print(f"ensemble: {len(done_now)} of {len(seeds)} seeds complete in {out} "
+          f"({len(index['complete'])} in the folder); CPU {index['cpu_s'] / 60:.1f} min in all", flush=True)
+    return 0 if len(done_now) == len(seeds) else 1
 
 
 if __name__ == "__main__":
