@@ -15,7 +15,8 @@ so at one P the stiff cells carry less, unless they are compressed (eps < 0).
 
 Each run folder needs cells.dump.gz and its parameter file (epicell2d.params in the run's
 ensemble folder, else potentials/epicell2d.params). Per run and type: the living cells with
-contacts, the medians of q and of the balance's q, of P, of T and of the strain.
+contacts, the medians of q and of the balance's q, of P, of T, of the strain, of the
+perimeter and of the area.
 """
 import argparse
 import csv
@@ -67,7 +68,9 @@ def balance(folder):
         q = np.asarray(c["ftotal"], float)[m] / L
         rows.append({"run": str(folder), "type": name, "cells": int(m.sum()),
                      "q": float(np.median(q)), "q_balance": float(np.median(P - 2 * math.pi * tension / L)),
-                     "P": float(np.median(P)), "T": float(np.median(tension)), "strain": float(np.median(eps))})
+                     "P": float(np.median(P)), "T": float(np.median(tension)), "strain": float(np.median(eps)),
+                     "perimeter": float(np.median(L)),
+                     "area": float(np.median(np.asarray(c["area"], float)[m]))})
     return rows
 
 
