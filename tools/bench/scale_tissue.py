@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from epicell2d import bench, cells, columns, lammpsio
+from epicell2d.paramfile import cell_values
 
 ROOT = Path(__file__).resolve().parents[2]
 CACHE = Path("/tmp/epicell-scale")
@@ -93,11 +94,7 @@ def setup_times(text):
 
 def params_values(params):
     """Adiv, Adeath, Pdeath, dwell of the stiff and soft cells from the parameter file."""
-    vals = {}
-    for line in Path(params).read_text().splitlines():
-        w = line.split("#")[0].split()
-        if len(w) == 4 and w[0] == "cell":
-            vals[(w[1], w[2])] = float(w[3])
+    vals = cell_values(params)
     return {t: [vals[(t, k)] for k in ("Adiv", "Adeath", "Pdeath", "dwell")] for t in ("stiff", "soft")}
 
 

@@ -54,3 +54,13 @@ def write_results(picture, table, summary):
     write_csv(csv_path, table)
     json_path.write_text(json.dumps(plain(summary), indent=2) + "\n")
     return csv_path, json_path
+
+
+def write_rows(path, rows, fields=None):
+    """A CSV of one row per dict (the committed per-run tables of examples/verdicts/): floats
+    to 6 significant digits, the columns `fields` (default: the first row's keys)."""
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(fields or rows[0]))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})

@@ -19,7 +19,6 @@ contacts, the medians of q and of the balance's q, of P, of T, of the strain, of
 perimeter and of the area.
 """
 import argparse
-import csv
 import math
 import sys
 from pathlib import Path
@@ -27,20 +26,12 @@ from pathlib import Path
 import numpy as np
 
 from epicell2d import columns, dumps
+from epicell2d.paramfile import cell_values
+from epicell2d.report import write_rows
 from epicell2d.celltypes import SOFT, STIFF
 
 ROOT = Path(__file__).resolve().parents[2]
 NAMES = {STIFF: "stiff", SOFT: "soft"}
-
-
-def cell_values(path):
-    """{(name, key): value} of the `cell NAME KEY VALUE` lines of a parameter file."""
-    out = {}
-    for line in Path(path).read_text().splitlines():
-        words = line.split("#")[0].split()
-        if len(words) == 4 and words[0] == "cell":
-            out[(words[1], words[2])] = float(words[3])
-    return out
 
 
 def rest_length(values, name):
@@ -85,11 +76,7 @@ def main(argv=None):
         print(f"{r['run']} {r['type']} {r['cells']} | {r['q']:.1f} | {r['q_balance']:.1f} | {r['P']:.1f} | "
               f"{r['T']:.1f} | {r['strain']:.3f}")
     if args.output:
-        with open(args.output, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0]))
-            w.writeheader()
-            for r in rows:
-                w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+        write_rows(args.output, rows)
         print(f"load_balance: {len(rows)} rows -> {args.output}")
     return 0
 

@@ -86,7 +86,6 @@ was not measured. The shuffles are seeded by the run's seed (the chance share av
 run's values are reproducible.
 """
 import argparse
-import csv
 import json
 import sys
 from pathlib import Path
@@ -97,6 +96,7 @@ from scipy.spatial import ConvexHull, cKDTree
 
 from epicell2d import columns, dumps, orientation, tissue
 from epicell2d.relaxation import series
+from epicell2d.report import write_rows
 from epicell2d.stats import tail_share
 from epicell2d.celltypes import SOFT, STIFF
 from epicell2d.contacts import components
@@ -517,11 +517,7 @@ def main(argv=None):
             record = json.loads((ens / f"seed-{seed}" / "run.json").read_text())
             row["cpu_s"] = record["cpu_s"]
             rows.append(row)
-    with open(args.output, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["ensemble", "seed", *MEASURES, "cpu_s"])
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    write_rows(args.output, rows, ["ensemble", "seed", *MEASURES, "cpu_s"])
     print(f"measures: {len(rows)} runs of {len(args.ensembles)} ensembles -> {args.output}")
     return 0
 
