@@ -340,3 +340,43 @@ TEST(Restart, RunSplitInTwoEqualsOneRunWhileThePressureRamps)
       worst = std::max(worst, std::fabs(kv.second[k] - result[1].at(kv.first)[k]));
   EXPECT_LT(worst, 1e-12) << "the split run left the long run's trajectory";
 }
+
+// Law area sets each cell's pressure from its area at every force evaluation, so nothing
+// carries over between runs but the positions: a run split in two at a step that is neither
+// a sort nor a multiple of it, with every bead moved by one box period (displace_atoms) and
+// atom sorting on in between, follows the one long run.
+TEST(Restart, LawAreaRunSplitMovedAndSortedEqualsOneRun)
+{
+  std::map<LAMMPS_NS::tagint, std::array<double, 4>> result[2];
+  for (int split = 0; split < 2; split++) {
+    LammpsSession s;
+    growing_pair(s, 0.0);
+    s.cmd("unfix p");
+    // no medium, so the rings swing about their equilibria: P low enough to stay bounded
+    s.cmd("fix p all epicell/pressure law area type 1 40.0 50.21 0.5 type 2 40.0 50.21 0.5");
+    s.cmds({"fix nve all nve", "fix 2d all enforce2d"});
+    if (split) {
+      s.cmd("atom_modify sort 100 2.0");
+      s.cmd("run 1037 post no");
+      s.cmd("displace_atoms all move 60.0 0.0 0.0 units box");
+      s.cmd("run 963 post no");
+    } else {
+      s.cmd("atom_modify sort 0 0.0");
+      s.cmd("run 2000 post no");
+    }
+    // the pressures follow the areas: the cells have grown past their reference area
+    EXPECT_LT(s.fix_value("p", 2), 40.0) << "split " << split;
+    result[split] = state_by_tag(s);
+  }
+  // positions (x, y) against the box's 30 um, velocities (vx, vy) against the largest
+  double worst_x = 0.0, worst_v = 0.0, vscale = 0.0;
+  for (const auto &kv : result[0])
+    for (int k = 0; k < 4; k++) {
+      const double d = std::fabs(kv.second[k] - result[1].at(kv.first)[k]);
+      (k < 2 ? worst_x : worst_v) = std::max(k < 2 ? worst_x : worst_v, d);
+      if (k >= 2) vscale = std::max(vscale, std::fabs(kv.second[k]));
+    }
+  EXPECT_GT(vscale, 1e-3) << "the rings should move";
+  EXPECT_LT(worst_x, 1e-9 * 30.0) << "the split, moved and sorted run left the long run";
+  EXPECT_LT(worst_v, 1e-9 * vscale);
+}
