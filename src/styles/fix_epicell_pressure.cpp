@@ -266,6 +266,7 @@ void FixEpiCellPressure::update_area_pressures()
   std::vector<double> area(slots.id.size(), 0.0);
   for (const auto &entry : cells) area[entry.second.slot] = entry.second.area;
   int *mask = atom->mask, *type = atom->type;
+  area_energy_local = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit) || state[i][GROWING] == 0.0) continue;
     const double a = area[slots.slot[i]];
@@ -277,6 +278,9 @@ void FixEpiCellPressure::update_area_pressures()
                                     "(reduce the time step, now {} us, or the pressure)",
                                     cmd, atom->molecule[i], a, update->ntimestep, update->dt));
     state[i][PRESSURE] = area_pressure(type[i], a);
+    // each cell's energy once, on the rank of its anchor bead, for compute_scalar: the
+    // positions stay those of this force evaluation until the step's output
+    if (ring->is_anchor(i)) area_energy_local += area_energy(type[i], a);
   }
 }
 
@@ -468,7 +472,7 @@ void FixEpiCellPressure::set_global_state(const std::vector<double> &values)
 
 // This rank's shares of the total area A = sum_i xu_i x d_i / 2 (d_i the closest-image
 // bond vector, xu unwrapped, so that shares add up across ranks) and of the energy
-// -sum_c P_c A_c.
+// -sum_c P_c A_c (law area: sum_c U_c, summed where the forces were).
 void FixEpiCellPressure::local_area_energy(double &area, double &energy)
 {
   ring->update();
@@ -487,15 +491,8 @@ void FixEpiCellPressure::local_area_energy(double &area, double &energy)
     area += share;
     energy -= state[i][PRESSURE] * share;
   }
-  if (law != AREA) return;
-  // law area: the energy of each living cell from its whole area, counted on the rank of
-  // its anchor bead (collective: cell_sums reduces the cells cut by a processor boundary)
-  const EpiCell::CellMap cells = EpiCell::cell_sums(lmp, *ring, groupbit, nullptr, 0, nullptr, 0u);
-  energy = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit) || !ring->is_anchor(i) || state[i][GROWING] == 0.0) continue;
-    energy += area_energy(atom->type[i], cells.at(atom->molecule[i]).area);
-  }
+  // law area: the energy of the cells' whole areas, summed at the last force evaluation
+  if (law == AREA) energy = area_energy_local;
 }
 
 double FixEpiCellPressure::compute_scalar()

@@ -78,6 +78,7 @@ class FixEpiCellPressure : public FixEpiCellState {
   double area_pressure(int type, double area) const;
   double area_energy(int type, double area) const;
   void update_area_pressures();
+  double area_energy_local = 0.0;    // law area: this rank's cells' energy, last force evaluation
   std::vector<double> p0, pmax, rate, aref, alpha;
   std::vector<int> typeset;
   double vector_values[5];
