@@ -48,6 +48,7 @@ struct FixEpiCellDivide::MotherBead {
   double pressure_state[2];    // fix epicell/pressure: pressure, growing
   double lineage[FixEpiCellDivide::NLINEAGE];
   int type, bondtype, mask, levels;
+  int angletype;    // of the ring angle centred on this bead (LAMMPS's angle styles); 0: none
 };
 
 // A bead of a daughter, sent to the rank that owns its position.
@@ -60,6 +61,7 @@ struct FixEpiCellDivide::DaughterBead {
   double lineage[FixEpiCellDivide::NLINEAGE];
   imageint image;
   int type, bondtype, mask, levels;
+  int angletype;
 };
 
 namespace {
@@ -136,6 +138,7 @@ void queue(DaughterBead &b, const MotherBead *from, const DivisionJob &job,
 {
   b.type = from->type;
   b.bondtype = from->bondtype;
+  b.angletype = from->angletype;
   b.mask = from->mask;
   b.levels = from->levels;
   b.image = ((imageint) IMGMAX << IMG2BITS) | ((imageint) IMGMAX << IMGBITS) | IMGMAX;
@@ -681,6 +684,7 @@ void FixEpiCellDivide::take_out_mothers(const std::vector<int> &beads, std::vect
     b.type = atom->type[i];
     b.bondtype = atom->num_bond[i] > 0 ? atom->bond_type[i][0] : atom->type[i];
     b.mask = atom->mask[i];
+    b.angletype = centred_angle_type(i);
     b.levels = (atom->nspecial[i][1] > atom->nspecial[i][0]) +
         (atom->nspecial[i][2] > atom->nspecial[i][1]);
     out.push_back(b);
@@ -709,6 +713,7 @@ void FixEpiCellDivide::insert_bead(DaughterBead &b)
     atom->bond_type[j][1] = b.bondtype;
     atom->bond_atom[j][1] = b.ring[0];
   }
+  insert_angles(j, b);
   const int nspecial = 2 * (b.levels + 1);
   atom->nspecial[j][0] = 2;
   atom->nspecial[j][1] = b.levels >= 1 ? 4 : 2;
@@ -717,6 +722,41 @@ void FixEpiCellDivide::insert_bead(DaughterBead &b)
   modify->create_attribute(j);
   pressure->set_state(j, b.pressure_state[0], b.pressure_state[1] != 0.0);
   std::copy(b.lineage, b.lineage + NLINEAGE, state[j]);
+}
+
+// The type of the ring angle centred on bead i (a bending term of LAMMPS's angle styles:
+// atom_style angle or molecular, an angle prev-i-next per bead), or 0 when it has none.
+int FixEpiCellDivide::centred_angle_type(int i) const
+{
+  if (!atom->avec->angles_allow) return 0;
+  for (int k = 0; k < atom->num_angle[i]; k++)
+    if (atom->angle_atom2[i][k] == atom->tag[i]) return atom->angle_type[i][k];
+  return 0;
+}
+
+// A daughter's bead gets the ring angle centred on it, prev-j-next, of its mother's
+// angle type. LAMMPS keeps an angle with its middle atom under newton_bond on, and with
+// each of its three atoms under newton_bond off (then also the angles centred on the
+// bead's two ring neighbours).
+void FixEpiCellDivide::insert_angles(int j, const DaughterBead &b)
+{
+  if (!atom->avec->angles_allow) return;
+  atom->num_angle[j] = 0;
+  if (b.angletype <= 0) return;
+  const tagint self = b.tag;
+  const tagint prev = b.ring[0], next = b.ring[1], prev2 = b.ring[2], next2 = b.ring[3];
+  auto add = [&](tagint a1, tagint a2, tagint a3) {
+    const int k = atom->num_angle[j]++;
+    atom->angle_type[j][k] = b.angletype;
+    atom->angle_atom1[j][k] = a1;
+    atom->angle_atom2[j][k] = a2;
+    atom->angle_atom3[j][k] = a3;
+  };
+  add(prev, self, next);
+  if (!force->newton_bond) {
+    add(prev2, prev, self);
+    add(self, next, next2);
+  }
 }
 
 // `beads`: the cells to divide, with their bead counts (every rank holding a bead of one).
@@ -788,12 +828,15 @@ void FixEpiCellDivide::divide(const std::unordered_map<tagint, int> &beads)
 
 void FixEpiCellDivide::recount()
 {
-  bigint local[2] = {atom->nlocal, 0};
+  bigint local[3] = {atom->nlocal, 0, 0};
   for (int i = 0; i < atom->nlocal; i++) local[1] += atom->num_bond[i];
-  bigint all[2];
-  MPI_Allreduce(local, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (atom->avec->angles_allow)
+    for (int i = 0; i < atom->nlocal; i++) local[2] += atom->num_angle[i];
+  bigint all[3];
+  MPI_Allreduce(local, all, 3, MPI_LMP_BIGINT, MPI_SUM, world);
   atom->natoms = all[0];
   atom->nbonds = force->newton_bond ? all[1] : all[1] / 2;
+  if (atom->avec->angles_allow) atom->nangles = force->newton_bond ? all[2] : all[2] / 3;
   if (atom->map_style != Atom::MAP_NONE) {
     atom->nghost = 0;
     atom->map_init();

@@ -107,6 +107,8 @@ class FixEpiCellDivide : public FixEpiCellState {
   void take_out_mothers(const std::vector<int> &beads, std::vector<MotherBead> &out,
                         std::vector<int> &procs);
   void insert_bead(DaughterBead &b);
+  int centred_angle_type(int i) const;
+  void insert_angles(int j, const DaughterBead &b);
   void delete_local(const std::vector<int> &del, const std::function<void(int)> &save = nullptr);
   void recount();
   bool any_pressure_death() const;

@@ -11,6 +11,7 @@
 #include "lammps_session.h"
 
 #include "atom.h"
+#include "atom_vec.h"
 
 #include <gtest/gtest.h>
 
@@ -40,13 +41,16 @@ inline double measured(const std::string &name, double value)
   return value;
 }
 
-// Adds one ring cell of `type` (bond type = type) centred at (x, y).
+// Adds one ring cell of `type` (bond type = type) centred at (x, y); in a box of
+// atom_style angle (box_commands with angles) with its ring angles, angle type = type.
 inline void add_cell(LammpsSession &s, int type, double x, double y, double radius = kRadius)
 {
   const std::string mol = "ring" + std::to_string(type) + "_" + std::to_string(int(radius * 1000));
   // one template per type and radius, defined with the first such cell
   if (s.lmp()->atom->find_molecule(const_cast<char *>(mol.c_str())) < 0)
-    s.cmd("molecule " + mol + " " + write_ring_molecule(mol, kBeads, radius, type, kCellMass));
+    s.cmd("molecule " + mol + " " +
+          write_ring_molecule(mol, kBeads, radius, type, kCellMass,
+                              s.lmp()->atom->avec->angles_allow != 0));
   s.cmd("create_atoms 0 single " + std::to_string(x) + " " + std::to_string(y) + " 0 mol " + mol +
         " 4321 rotate 0 0 0 1 units box");
 }

@@ -96,12 +96,14 @@ std::string scratch_path(const std::string &name)
 }
 
 std::string write_ring_molecule(const std::string &name, int beads, double radius, int type,
-                                double cell_mass)
+                                double cell_mass, bool angles)
 {
   const std::string path = scratch_path(name + ".mol");
   std::ofstream out(path);
   out << "# ring cell for tests: " << beads << " beads, radius " << radius << "\n\n";
-  out << beads << " atoms\n" << beads << " bonds\n\nCoords\n\n";
+  out << beads << " atoms\n" << beads << " bonds\n";
+  if (angles) out << beads << " angles\n";
+  out << "\nCoords\n\n";
   for (int i = 0; i < beads; i++) {
     const double a = 2.0 * M_PI * i / beads;
     char line[128];
@@ -117,21 +119,29 @@ std::string write_ring_molecule(const std::string &name, int beads, double radiu
   out << "\nBonds\n\n";
   for (int i = 0; i < beads; i++)
     out << i + 1 << " " << type << " " << i + 1 << " " << (i + 1) % beads + 1 << "\n";
+  if (angles) {
+    out << "\nAngles\n\n";
+    for (int i = 0; i < beads; i++)
+      out << i + 1 << " " << type << " " << (i + beads - 1) % beads + 1 << " " << i + 1 << " "
+          << (i + 1) % beads + 1 << "\n";
+  }
   return path;
 }
 
 std::vector<std::string> box_commands(double half_width, int ntypes, bool periodic,
-                                      double bead_mass)
+                                      double bead_mass, bool angles)
 {
   const std::string h = std::to_string(half_width);
+  const std::string n = std::to_string(ntypes);
   return {"units micro",
           "dimension 2",
-          "atom_style bond",
+          angles ? "atom_style angle" : "atom_style bond",
           std::string("boundary ") + (periodic ? "p p p" : "f f p"),
           "atom_modify map array",
           "region box block -" + h + " " + h + " -" + h + " " + h + " -0.5 0.5",
-          "create_box " + std::to_string(ntypes) + " box bond/types " + std::to_string(ntypes) +
-              " extra/bond/per/atom 2 extra/special/per/atom 6",
+          "create_box " + n + " box bond/types " + n + " extra/bond/per/atom 2" +
+              (angles ? " angle/types " + n + " extra/angle/per/atom 3" : "") +
+              " extra/special/per/atom 6",
           "mass * " + std::to_string(bead_mass),
           "special_bonds lj 0.0 1.0 1.0",
           "bond_style epicell/membrane",

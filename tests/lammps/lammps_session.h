@@ -47,14 +47,16 @@ class LammpsSession {
 std::string scratch_path(const std::string &name);
 
 // Writes a LAMMPS molecule template of a regular CCW ring cell (bead tags increase
-// counter-clockwise: the cell molecule convention) and returns its path.
+// counter-clockwise: the cell molecule convention) and returns its path. With `angles`,
+// also one ring angle per bead, prev-bead-next, of angle type `type` (a bending term).
 std::string write_ring_molecule(const std::string &name, int beads, double radius, int type,
-                                double cell_mass);
+                                double cell_mass, bool angles = false);
 
 // The commands that set up an empty 2D micro-units box for ring cells, with bond style
-// epicell/membrane and one bond type per cell type.
+// epicell/membrane and one bond type per cell type. With `angles`: atom_style angle and
+// one angle type per cell type, for a bending term of LAMMPS's angle styles.
 std::vector<std::string> box_commands(double half_width, int ntypes, bool periodic,
-                                      double bead_mass = 1000.0 / 76);
+                                      double bead_mass = 1000.0 / 76, bool angles = false);
 
 }    // namespace EpiCell::Test
 

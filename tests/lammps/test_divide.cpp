@@ -12,11 +12,13 @@
 #include "atom.h"
 #include "domain.h"
 #include "fix.h"
+#include "force.h"
 #include "geometry/ring_geometry.h"
 #include "modify.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <array>
@@ -78,8 +80,11 @@ void expect_valid_rings(LammpsSession &s)
     const auto t = atom->tag[i];
     const auto first = tags[atom->molecule[i]].front();
     const auto next = first + (t - first + 1) % kBeads;
-    ASSERT_EQ(atom->num_bond[i], 1) << "atom " << t;
-    EXPECT_EQ(atom->bond_atom[i][0], next) << "atom " << t << " not bonded to its ring successor";
+    // newton_bond off: each bead also lists the bond from its predecessor
+    ASSERT_EQ(atom->num_bond[i], s.lmp()->force->newton_bond ? 1 : 2) << "atom " << t;
+    const auto *bonds = atom->bond_atom[i];
+    EXPECT_NE(std::find(bonds, bonds + atom->num_bond[i], next), bonds + atom->num_bond[i])
+        << "atom " << t << " not bonded to its ring successor";
     EXPECT_EQ(atom->nspecial[i][0], 2);
   }
   for (auto &r : rings(s)) {
@@ -511,4 +516,82 @@ TEST(Divide, DisplaceAtomsBetweenRunsKeepsTheDivisions)
     }
   }
   expect_same_tissue(counts, end, "moved vs unmoved position difference (um)");
+}
+
+// A bending term of LAMMPS's angle styles (atom_style angle, one angle prev-i-next per
+// bead): a division gives every daughter bead the ring angle centred on it, of its
+// mother's angle type, under newton_bond on (kept by the middle atom) and off (by all
+// three); the count is one per bead, and the angle energy LAMMPS computes equals the
+// rings' bending energy summed from the beads' positions.
+TEST(Divide, RingAnglesFollowTheDaughters)
+{
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton_bond " + newton);
+    LammpsSession s;
+    auto box = box_commands(40.0, 2, true, 1000.0 / 76, true);
+    box.insert(box.begin(), "newton on " + newton);
+    s.cmds(box);
+    s.cmd("special_bonds lj 0.0 0.0 0.0");
+    s.cmd("bond_coeff * file " + params + " stiff soft");
+    s.cmd("pair_style epicell/contact self yes");
+    s.cmd("pair_coeff * * file " + params + " stiff soft");
+    s.cmd("comm_modify vel yes cutoff 2.0");
+    const double kb[3] = {0.0, 20.0, 5.0};    // angle_style cosine: E = K (1 + cos theta)
+    s.cmd("angle_style cosine");
+    s.cmd("angle_coeff 1 " + std::to_string(kb[1]));
+    s.cmd("angle_coeff 2 " + std::to_string(kb[2]));
+    add_cell(s, 2, 0.0, 0.0);
+    add_cell(s, 1, 20.0, 0.0);
+    s.cmd("fix p all epicell/pressure type 1 30 type 2 30");
+    dynamics(s);
+    s.cmd("run 20000 post no");
+    ASSERT_GT(s.fix_value("p", 4), 160.0);    // the two cells' area: soft ~130, stiff ~55 um^2
+    // the soft cell divides; the stiff one does not
+    s.cmd("fix div all epicell/divide 10 pressure p type * 100 0 0 0 seed 3 gap 0.5");
+    s.cmd("run 10 post no");
+    auto *atom = s.lmp()->atom;
+    ASSERT_EQ(atom->natoms, 3 * kBeads);
+    EXPECT_EQ(atom->nangles, 3 * kBeads);
+    expect_valid_rings(s);
+    std::map<LAMMPS_NS::tagint, LAMMPS_NS::tagint> first;
+    for (int i = 0; i < atom->nlocal; i++) {
+      auto &f = first[atom->molecule[i]];
+      f = f ? std::min(f, atom->tag[i]) : atom->tag[i];
+    }
+    for (int i = 0; i < atom->nlocal; i++) {
+      const auto t = atom->tag[i], f = first[atom->molecule[i]];
+      const auto next = f + (t - f + 1) % kBeads, prev = f + (t - f + kBeads - 1) % kBeads;
+      ASSERT_EQ(atom->num_angle[i], newton == "on" ? 1 : 3) << "atom " << t;
+      int centred = 0;
+      for (int k = 0; k < atom->num_angle[i]; k++) {
+        EXPECT_EQ(atom->angle_type[i][k], atom->type[i]) << "atom " << t;
+        if (atom->angle_atom2[i][k] != t) continue;
+        centred++;
+        EXPECT_EQ(atom->angle_atom1[i][k], prev) << "atom " << t;
+        EXPECT_EQ(atom->angle_atom3[i][k], next) << "atom " << t;
+      }
+      EXPECT_EQ(centred, 1) << "atom " << t;
+    }
+    // the bending energy from the positions: sum over beads of K (1 + cos theta), theta
+    // the angle at the bead between its two ring neighbours
+    s.cmd("thermo_style custom step eangle");
+    s.cmd("run 0 post no");
+    double bending = 0.0;
+    for (auto &r : rings(s)) {
+      const auto &p = r.second;
+      const int n = static_cast<int>(p.size());
+      const int type = atom->type[s.local(first[r.first])];
+      for (int k = 0; k < n; k++) {
+        const Vec2 a = p[(k + n - 1) % n], b = p[k], c = p[(k + 1) % n];
+        const double ux = a.x - b.x, uy = a.y - b.y, wx = c.x - b.x, wy = c.y - b.y;
+        const double cos_t = (ux * wx + uy * wy) / std::hypot(ux, uy) / std::hypot(wx, wy);
+        bending += kb[type] * (1.0 + cos_t);
+      }
+    }
+    EXPECT_NEAR(s.thermo("eangle"), bending, 1e-9 * bending);
+    measured("bending energy after the division", bending);
+    // and the tissue runs on: LAMMPS finds every angle's atoms
+    s.cmd("run 2000 post no");
+    EXPECT_EQ(atom->nangles, 3 * kBeads);
+  }
 }
