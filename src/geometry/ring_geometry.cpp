@@ -520,6 +520,43 @@ namespace Ring {
     return out;
   }
 
+  std::vector<double> turning_angles(const std::vector<Vec2> &ring)
+  {
+    const std::size_t n = ring.size();
+    std::vector<double> turn(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 in = ring[i] - ring[(i + n - 1) % n];
+      const Vec2 out = ring[(i + 1) % n] - ring[i];
+      turn[i] = std::fabs(std::atan2(cross(in, out), dot(in, out)));
+    }
+    return turn;
+  }
+
+  double round_corners(std::vector<Vec2> &ring, double max_turn, int span, int passes)
+  {
+    const int n = static_cast<int>(ring.size());
+    if (n < 3) return 0.0;
+    std::vector<double> turn = turning_angles(ring);
+    for (int pass = 0; pass < passes; ++pass) {
+      std::vector<char> move(n, 0);
+      bool any = false;
+      for (int i = 0; i < n; ++i) {
+        if (!(turn[i] > max_turn)) continue;
+        any = true;
+        for (int k = -span; k <= span; ++k) move[((i + k) % n + n) % n] = 1;
+      }
+      if (!any) break;
+      const std::vector<Vec2> old = ring;
+      for (int i = 0; i < n; ++i)
+        if (move[i]) {
+          const Vec2 mid = 0.5 * (old[(i + n - 1) % n] + old[(i + 1) % n]);
+          ring[i] = old[i] + 0.5 * (mid - old[i]);
+        }
+      turn = turning_angles(ring);
+    }
+    return *std::max_element(turn.begin(), turn.end());
+  }
+
   double division_angle_long(const std::vector<Vec2> &ring)
   {
     return wrap_axis_angle(shape(ring).angle + 0.5 * kPi);

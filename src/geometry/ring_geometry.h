@@ -278,6 +278,21 @@ namespace Ring {
   Division divide(const std::vector<Vec2> &ring, Vec2 through, double angle, double gap, int n,
                   double contact = 0.0);
 
+  // The turning angle at each bead of a closed ring (radians, >= 0): the angle between the
+  // edge into the bead and the edge out of it (0 on a straight run, 2 pi / n on a regular
+  // n-gon).
+  std::vector<double> turning_angles(const std::vector<Vec2> &ring);
+
+  // Rounds the sharp corners of a closed ring in place, for a bending term: up to `passes`
+  // times, every bead within `span` beads of one that turns by more than `max_turn` radians
+  // moves half-way to the midpoint of its two ring neighbours (a local Laplacian step, which
+  // also evens out the spacing there). Beads elsewhere do not move. The ring loses area
+  // where its corners are cut (a daughter of a division about 8% at 10 degrees). Returns the largest
+  // turning angle left. A division's chord meets the inherited arc at a corner of up to
+  // 90 degrees or more, where a bending energy K (1 + cos theta) per bead would push with
+  // about K / l0 (thousands of nN at K = 1e3 nN um).
+  double round_corners(std::vector<Vec2> &ring, double max_turn, int span, int passes);
+
   // Cut-line angle for Hertwig's rule: the cut runs ACROSS the long axis (line
   // direction perpendicular to it), so the daughter centroids sit along the long
   // axis. Result in (-pi/2, pi/2].

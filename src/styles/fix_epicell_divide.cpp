@@ -112,16 +112,29 @@ std::vector<Vec2> mother_ring(Mother &mother)
   return ring;
 }
 
-// The cut through the area centroid, trying up to four line directions.
+// 'round': the beads either side of a sharp corner that move with it, and the most passes
+const int ROUND_SPAN = 3;
+const int ROUND_PASSES = 200;
+
+// The cut through the area centroid, trying up to four line directions (with 'round', the
+// daughters' sharp corners rounded).
 EpiCell::Ring::Division cut_ring(const DivisionJob &job, const std::vector<Vec2> &ring, tagint cell)
 {
   const Vec2 centroid = EpiCell::Ring::area_centroid(ring);
   const int nb = static_cast<int>(ring.size());
   EpiCell::Ring::Division cut{{}, {}, false};
-  for (int attempt = 0; attempt < 4 && !cut.ok; attempt++)
+  for (int attempt = 0; attempt < 4 && !cut.ok; attempt++) {
     cut = EpiCell::Ring::divide(ring, centroid,
                                 cut_angle(job.settings, ring, cell, job.step, attempt),
                                 job.settings.gap, nb, job.settings.gap);
+    if (cut.ok && job.settings.round > 0.0) {
+      // 'round': the corners where the chord meets the arc, for a bending term
+      for (auto *daughter : {&cut.a, &cut.b})
+        EpiCell::Ring::round_corners(*daughter, job.settings.round, ROUND_SPAN, ROUND_PASSES);
+      cut.ok = EpiCell::Ring::signed_area(cut.a) > 0.0 && EpiCell::Ring::signed_area(cut.b) > 0.0 &&
+          EpiCell::Ring::is_simple(cut.a) && EpiCell::Ring::is_simple(cut.b);
+    }
+  }
   return cut;
 }
 
@@ -251,6 +264,8 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
      plane random|long|short|angle DEG   orientation of the cut (default random)
      gap G                               distance between the new membranes, and from a daughter bead to
                                          a neighbour's bead resting in a valley of the mother (default 0.5 um)
+     round DEG                           round the daughters' corners to turning angles of at most DEG
+                                         degrees per bead (for a bending term: angle styles; default off)
      seed S                              random seed (default 20141203)
      remove yes|no                       delete dead cells (default no) */
 FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
@@ -272,7 +287,7 @@ FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
   xdeath.assign(ntypes + 1, 0.0);
   dwell.assign(ntypes + 1, 0.0);
   typeset.assign(ntypes + 1, 0);
-  settings = {RANDOM, 0.0, 0.5, 20141203};
+  settings = {RANDOM, 0.0, 0.5, 20141203, 0.0};
 
   parse_keywords(narg, arg);
   if (!pressure_id)
@@ -338,6 +353,17 @@ void FixEpiCellDivide::parse_keywords(int narg, char **arg)
       if (iarg + 2 > narg) error->all(FLERR, "{}: 'gap' needs a distance", cmd);
       settings.gap = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (settings.gap < 0.0) error->all(FLERR, "{}: gap must be >= 0 (got {})", cmd, settings.gap);
+      iarg += 2;
+    } else if (key == "round") {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: 'round' needs an angle in degrees", cmd);
+      const double deg = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(deg > 0.0 && deg < 90.0))
+        error->all(FLERR,
+                   "{}: round {}: the largest turning angle per bead must be > 0 and < 90 "
+                   "degrees (a regular ring of N beads turns 360/N at each); leave 'round' out "
+                   "for none",
+                   cmd, arg[iarg + 1]);
+      settings.round = deg * M_PI / 180.0;
       iarg += 2;
     } else if (key == "seed") {
       if (iarg + 2 > narg) error->all(FLERR, "{}: 'seed' needs a positive integer", cmd);

@@ -63,6 +63,7 @@ class FixEpiCellDivide : public FixEpiCellState {
     double angle;    // radians, for FIXED
     double gap;
     bigint seed;
+    double round;    // radians: the daughters' corners rounded to this turning angle; 0 = off
   };
 
  protected:

@@ -595,3 +595,40 @@ TEST(Divide, RingAnglesFollowTheDaughters)
     EXPECT_EQ(atom->nangles, 3 * kBeads);
   }
 }
+
+// 'round DEG': right after a division no daughter bead turns by more than DEG degrees, where
+// without it the chord meets the arc at a corner of more than 60; out-of-range angles are
+// refused with the remedy.
+TEST(Divide, RoundKeywordGivesDaughtersNoSharpCorners)
+{
+  std::map<std::string, double> sharpest;
+  for (const std::string round : {"", " round 15"}) {
+    LammpsSession s;
+    tissue_box(s);
+    add_cell(s, 2, 0.0, 0.0);
+    s.cmd("fix p all epicell/pressure type * 30");
+    dynamics(s);
+    s.cmd("run 30000 post no");
+    s.cmd("fix div all epicell/divide 10 pressure p type * 100 0 0 0 seed 3 gap 0.5" + round);
+    s.cmd("run 10 post no");
+    ASSERT_EQ(s.lmp()->atom->natoms, 2 * kBeads);
+    expect_valid_rings(s);
+    double most = 0.0;
+    for (auto &r : rings(s)) {
+      const auto turn = EpiCell::Ring::turning_angles(r.second);
+      most = std::max(most, *std::max_element(turn.begin(), turn.end()));
+    }
+    sharpest[round] = most * 180.0 / M_PI;
+    measured("sharpest turn after a division (deg)" + round, sharpest[round]);
+  }
+  EXPECT_GT(sharpest[""], 60.0);
+  // ten steps of motion after the cut: a little slack over the 15 degrees
+  EXPECT_LT(sharpest[" round 15"], 16.0);
+  LammpsSession s;
+  tissue_box(s);
+  add_cell(s, 2, 0.0, 0.0);
+  s.cmd("fix p all epicell/pressure type * 30");
+  for (const char *bad : {"round 0", "round 90", "round -5"})
+    expect_error(s, std::string("fix div all epicell/divide 10 pressure p type * 100 0 0 0 ") + bad,
+                 {"fix epicell/divide: round", "> 0 and < 90 degrees", "leave 'round' out"});
+}

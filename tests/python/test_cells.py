@@ -193,6 +193,26 @@ def test_data_single_cell(tmp_path):
     assert "extra bond per atom" not in text and "extra special per atom" not in text
 
 
+def test_data_ring_angles(tmp_path):
+    # one angle per bead, centred on it, between its ring neighbours, of the cell's type;
+    # without angles=True the file has none
+    path = tmp_path / "two.data"
+    lammpsio.write_data(path, [[0.0, 0.0], [20.0, 0.0]], [1, 2], angles=True)
+    data = lammpsio.read_data(path)
+    angles = data["angles"]
+    assert data["angles"].shape == (2 * N, 5) and data["angle types"] == 2
+    assert np.all(angles[:, 0] == np.arange(1, 2 * N + 1))
+    centre = angles[:, 3]
+    first = (centre - 1) // N * N + 1
+    assert np.all(angles[:, 2] == first + (centre - first - 1) % N)
+    assert np.all(angles[:, 4] == first + (centre - first + 1) % N)
+    assert np.all(angles[:, 1] == data["type"][centre - 1])
+    plain = tmp_path / "plain.data"
+    lammpsio.write_data(plain, [[0.0, 0.0]], [1])
+    assert lammpsio.read_data(plain)["angles"].shape == (0, 5)
+    assert "angle" not in plain.read_text()
+
+
 def test_data_types_must_fit_type_counts(tmp_path):
     with pytest.raises(ValueError, match="ntypes"):
         lammpsio.write_data(tmp_path / "x.data", [[0.0, 0.0]], [3], ntypes=2)

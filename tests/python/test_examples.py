@@ -142,6 +142,26 @@ def test_the_faster_preset_is_refused_by_the_friction_limit_not_by_any_friction(
     assert "faster was compared with the default at mu = 0 only" in log
 
 
+def test_bend_needs_the_cells_ring_angles(tmp_path):
+    """-var bend K: cells without angles (the committed data) are refused with the remedy;
+    cells written with --angles are read with one angle per bead under angle_style cosine
+    (its energy is tested in test_divide.cpp, RingAnglesFollowTheDaughters)."""
+    result, log = run_scene(tmp_path, "friction/in.friction", "-var", "bend", "100", "-skiprun")
+    assert result.returncode != 0
+    assert "-var bend 100:" in log and "has 0 ring angles for 1824 beads" in log, log[-2000:]
+    assert "epicell-cells data --angles" in log
+    data = tmp_path / "cells.data"
+    subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells"), "data", "--layout", "random",
+                    "--count", "4", "--region", "disc:20", "--box", "-60", "60", "-60", "60", "--seed", "3",
+                    "--angles", "-o", str(data)], check=True, capture_output=True)
+    result, log = run_scene(tmp_path, "friction/in.friction", "-var", "bend", "100", "-var", "data", str(data),
+                            "-var", "mu", "0", "-skiprun")
+    assert result.returncode == 0, log[-2000:]
+    assert re.search(r"^\s*304 angles\s*$", log, re.M), log[-3000:]
+    assert re.search(r"^angle_coeff \* 100\s*$", log, re.M)
+    assert "ERROR" not in log.split("angle_coeff * 100")[1]
+
+
 def last_frame(dump):
     """id -> (xu, yu) text of the last frame of a gzipped LAMMPS custom dump."""
     lines = gzip.decompress(dump.read_bytes()).decode().splitlines()

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <vector>
@@ -781,4 +782,58 @@ TEST(Topology, SegmentsCrossOnlyAtAPointInsideBoth)
   EXPECT_FALSE(segments_cross(V{0, 0}, V{2, 0}, V{1, 0}, V{1, 1}));   // touches at an end
   EXPECT_FALSE(segments_cross(V{0, 0}, V{2, 0}, V{1, 0}, V{3, 0}));   // collinear overlap
   EXPECT_FALSE(segments_cross(V{0, 0}, V{2, 0}, V{0, 1}, V{2, 1}));   // parallel
+}
+
+// turning_angles: 2 pi / n at every bead of a regular n-gon, pi/2 at a square's corners and
+// 0 along its straight sides.
+TEST(RoundCorners, TurningAnglesOfARegularRingAndASquare) {
+  for (double t : turning_angles(regular_ring(76, 4.0, {1, 2}))) EXPECT_NEAR(t, 2 * kPi / 76, 1e-12);
+  std::vector<Vec2> square;
+  for (int side = 0; side < 4; side++)
+    for (int k = 0; k < 10; k++) {
+      const double u = k / 10.0;
+      const Vec2 corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      square.push_back(corners[side] + u * (corners[(side + 1) % 4] - corners[side]));
+    }
+  const auto turn = turning_angles(square);
+  for (int i = 0; i < 40; i++) EXPECT_NEAR(turn[i], i % 10 == 0 ? kPi / 2 : 0.0, 1e-12) << i;
+}
+
+// round_corners: a daughter of a division (a chord meeting the arc at about 90 degrees) comes
+// out with no bead turning by more than the limit, still a simple CCW ring, its area nearly
+// kept and only the beads near the two corners moved; a ring that turns less everywhere (a
+// regular 76-gon, 4.7 degrees) does not move at all.
+TEST(RoundCorners, RoundsADaughtersCornersAndLeavesTheRestInPlace) {
+  const auto mother = regular_ring(76, 5.7, {0, 0});
+  const Division dv = divide(mother, {0, 0}, 0.3, 0.5, 76);
+  ASSERT_TRUE(dv.ok);
+  auto daughter = dv.a;
+  const auto before = turning_angles(daughter);
+  const double sharpest = *std::max_element(before.begin(), before.end());
+  EXPECT_GT(sharpest, 60.0 * kDeg);
+  for (double deg : {10.0, 15.0, 20.0}) {
+    auto copy = dv.a;
+    round_corners(copy, deg * kDeg, 3, 200);
+    int n = 0;
+    for (std::size_t i = 0; i < copy.size(); i++) n += norm(copy[i] - dv.a[i]) > 1e-12;
+    std::printf("[ measured ] round %g deg: area %.3f of %.3f, %d beads moved\n", deg,
+                signed_area(copy), signed_area(dv.a), n);
+  }
+  const double limit = 10.0 * kDeg;
+  const double left = round_corners(daughter, limit, 3, 200);
+  EXPECT_LE(left, limit);
+  EXPECT_TRUE(is_simple(daughter));
+  EXPECT_GT(signed_area(daughter), 0.0);
+  // the corners are cut: some area is lost, less than a tenth
+  EXPECT_LT(signed_area(daughter), signed_area(dv.a));
+  EXPECT_GT(signed_area(daughter), 0.9 * signed_area(dv.a));
+  int moved = 0;
+  for (std::size_t i = 0; i < daughter.size(); i++)
+    moved += norm(daughter[i] - dv.a[i]) > 1e-12;
+  EXPECT_GT(moved, 0);
+  EXPECT_LT(moved, 50) << "only the beads near the two corners move";
+  auto regular = regular_ring(76, 4.0, {0, 0});
+  const auto copy = regular;
+  EXPECT_NEAR(round_corners(regular, limit, 3, 200), 2 * kPi / 76, 1e-12);
+  for (std::size_t i = 0; i < regular.size(); i++) EXPECT_EQ(norm(regular[i] - copy[i]), 0.0);
 }

@@ -70,6 +70,13 @@ def _ring_bonds(m, n):
     return np.column_stack([tags.ravel(), np.roll(tags, -1, axis=1).ravel()])
 
 
+def _ring_angles(m, n):
+    """(m*n, 3) atom triples of the ring angles of m consecutive n-bead rings: for each
+    tag t, its predecessor, t, and its successor (LAMMPS's angle: the middle atom second)."""
+    tags = np.arange(1, m * n + 1).reshape(m, n)
+    return np.column_stack([np.roll(tags, 1, axis=1).ravel(), tags.ravel(), np.roll(tags, -1, axis=1).ravel()])
+
+
 def _table(rows, fmt):
     buffer = io.StringIO()
     np.savetxt(buffer, rows, fmt=fmt)
@@ -99,7 +106,10 @@ def write_molecule(path, n=76, radius=4.0, cell_type=1, bond_type=None,
     bead has type ``cell_type``, molecule 1 and mass ``cell_mass / n``; bond i
     joins beads i and i+1 (mod n) with type ``bond_type`` (default: the cell
     type). ``special=True`` writes the special lists LAMMPS would generate.
-    ``source`` (e.g. the command line) is appended to the title line.
+    ``source`` (e.g. the command line) is appended to the title line. With
+    ``angles=True`` the file also has one ring angle per bead, prev-bead-next
+    (``_ring_angles``), of angle type = cell type, for a bending term of LAMMPS's
+    angle styles: read it with atom_style angle, whose Atoms rows are the same.
     """
     if n < 3:
         raise ValueError(f"write_molecule: a ring needs at least 3 beads, got {n}")
@@ -151,7 +161,7 @@ def data_hint(n):
 
 
 def write_data(path, centres, types, n=76, radius=4.0, box=None, ntypes=2,
-               nbondtypes=None, cell_mass=1000.0, phases=None, wrap=False, source=None):
+               nbondtypes=None, cell_mass=1000.0, phases=None, wrap=False, source=None, angles=False):
     """Write a LAMMPS data file (atom_style bond) of ring cells.
 
     ``centres`` (m, 2) and ``types`` (m,) give each cell; ``phases`` (m,)
@@ -161,7 +171,10 @@ def write_data(path, centres, types, n=76, radius=4.0, box=None, ntypes=2,
     every cell stays contiguous when unwrapped; otherwise image flags are 0 and
     a bead outside [lo, hi) raises ValueError. Masses are per type, all
     ``cell_mass / n``; bond type = cell type, so both must fit the type counts.
-    ``source`` (e.g. the command line) is appended to the title line.
+    ``source`` (e.g. the command line) is appended to the title line. With
+    ``angles=True`` the file also has one ring angle per bead, prev-bead-next
+    (``_ring_angles``), of angle type = cell type, for a bending term of LAMMPS's
+    angle styles: read it with atom_style angle, whose Atoms rows are the same.
     """
     if n < 3:
         raise ValueError(f"write_data: a ring needs at least 3 beads, got {n}")
@@ -205,18 +218,23 @@ def write_data(path, centres, types, n=76, radius=4.0, box=None, ntypes=2,
         f"# l0 = 2 R0 sin(pi/N) = {cells.rest_length(radius, n):.6f} um; bead tags of a cell are "
         "consecutive and counter-clockwise, molecule ID = cell\n",
         data_hint(n) + "\n",
-        f"\n{m * n} atoms\n{m * n} bonds\n{ntypes} atom types\n{nbondtypes} bond types\n\n",
+        f"\n{m * n} atoms\n{m * n} bonds\n"
+        + (f"{m * n} angles\n" if angles else "")
+        + f"{ntypes} atom types\n{nbondtypes} bond types\n"
+        + (f"{nbondtypes} angle types\n" if angles else "") + "\n",
         f"{lo[0]:.{DECIMALS}f} {hi[0]:.{DECIMALS}f} xlo xhi\n",
         f"{lo[1]:.{DECIMALS}f} {hi[1]:.{DECIMALS}f} ylo yhi\n",
         "-0.5 0.5 zlo zhi\n",
         "\nMasses\n\n" + _table(np.column_stack([np.arange(1, ntypes + 1),
                                                   np.full(ntypes, cells.bead_mass(cell_mass, n))]),
                                  ["%d", "%.10g"]),
-        "\nAtoms # bond\n\n" + _table(
+        f"\nAtoms # {'angle' if angles else 'bond'}\n\n" + _table(
             np.column_stack([tags, molecule, atom_type, xy, zeros, image, zeros]),
             ["%d"] * 3 + [_COORD] * 2 + ["%d"] * 4),
         "\nBonds\n\n" + _table(np.column_stack([tags, atom_type, bonds]), "%d"),
     ]
+    if angles:
+        parts.append("\nAngles\n\n" + _table(np.column_stack([tags, atom_type, _ring_angles(m, n)]), "%d"))
     _write(path, "".join(parts))
 
 
@@ -274,7 +292,8 @@ def read_data(path):
 
     Keys: natoms, nbonds, ntypes, nbondtypes, box (xlo, xhi, ylo, yhi, zlo,
     zhi), masses (indexed by type - 1), and arrays sorted by atom ID: tag,
-    molecule, type, x (n, 3), image (n, 3); bonds (rows ID type atom1 atom2).
+    molecule, type, x (n, 3), image (n, 3); bonds (rows ID type atom1 atom2);
+    angles (rows ID type atom1 atom2 atom3, empty without an Angles section).
     Other header counts are kept under their keyword, e.g. "angle types".
     """
     header, sections = _sections(path)
@@ -293,4 +312,5 @@ def read_data(path):
     out["x"] = atoms[:, 3:6]
     out["image"] = atoms[:, 6:9].astype(int) if atoms.shape[1] >= 9 else np.zeros((len(atoms), 3), int)
     out["bonds"] = _array(sections.get("Bonds", np.empty((0, 4))), int)
+    out["angles"] = _array(sections.get("Angles", np.empty((0, 5))), int)
     return out

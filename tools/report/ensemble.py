@@ -88,13 +88,16 @@ def parameter_file(settings, folder, source=PARAMS):
     return path
 
 
-def placement(scene, size, seed, folder, tissue="mixture", radius=None):
+def placement(scene, size, seed, folder, tissue="mixture", radius=None, angles=False):
     """The seed's own starting cells for a scene placed at random, else None (the scene's
     committed cells: a deterministic layout). `radius`: the cells' rest radius (um) when
-    --set radius changes it, so that the cells start at rest as they do at the default."""
+    --set radius changes it, so that the cells start at rest as they do at the default.
+    `angles`: the cells with their ring angles (epicell-cells data --angles), for -var bend."""
     if (scene, size) not in PLACED:
         if tissue != "mixture":
             raise SystemExit(f"ensemble: --tissue {tissue}: {scene} keeps its committed cells")
+        if angles:
+            raise SystemExit(f"ensemble: --var bend: {scene} keeps its committed cells, which have no ring angles")
         return None
     _, args = PLACED[(scene, size)]
     if tissue == "soft":
@@ -105,6 +108,8 @@ def placement(scene, size, seed, folder, tissue="mixture", radius=None):
         scale = float(radius) / DEFAULT_RADIUS
         args = [f"disc:{float(a.split(':')[1]) * scale:g}" if prev == "--region" else a
                 for prev, a in zip([None] + args, args)] + ["--radius", str(radius)]
+    if angles:
+        args = args + ["--angles"]
     subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells"), "data", *args,
                     "--seed", str(seed), "-o", str(path)], check=True, capture_output=True)
     return path
@@ -120,7 +125,8 @@ def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False, tissue
             return dict(record, skipped=True)
     folder.mkdir(parents=True, exist_ok=True)
     values = dict(variables, seed=seed)
-    data = placement(scene, size, seed, folder, tissue, radius)
+    data = placement(scene, size, seed, folder, tissue, radius,
+                     angles=float(variables.get("bend", 0)) > 0)
     if data is not None:
         values["data"] = data
     script, switches = bench.scene(scene, plugin, size=size, **values)

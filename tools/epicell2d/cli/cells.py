@@ -99,6 +99,9 @@ def build_parser():
                            "unwrapped (default: every bead must lie inside the box)")
     data.add_argument("--ntypes", type=int, default=2, help="atom types in the box (default: 2)")
     data.add_argument("--nbondtypes", type=int, help="bond types in the box (default: --ntypes)")
+    data.add_argument("--angles", action="store_true",
+                      help="also a ring angle per bead, prev-bead-next, angle type = cell type: a bending "
+                           "term of LAMMPS's angle styles (read with atom_style angle)")
     data.add_argument("--seed", type=int, default=1, help="random seed for placement and ring phases (default: 1)")
     return parser
 
@@ -159,7 +162,7 @@ def run_data(args, source):
     phases = cells.random_phases(len(centres), args.n, rng)
     lammpsio.write_data(output(args.output), centres, types, n=args.n, radius=args.radius, box=box,
                         ntypes=args.ntypes, nbondtypes=args.nbondtypes, cell_mass=args.cell_mass,
-                        phases=phases, wrap=args.wrap, source=source)
+                        phases=phases, wrap=args.wrap, source=source, angles=args.angles)
     soft = np.count_nonzero(types == cells.SOFT)
     print(f"epicell-cells: {len(centres)} cells ({soft} of type {cells.SOFT}), {len(centres) * args.n} beads, "
           f"box {box_text}", file=sys.stderr)
