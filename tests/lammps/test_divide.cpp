@@ -99,17 +99,24 @@ double lineage(LammpsSession &s, int i, int column)
   return fix->array_atom[i][column];
 }
 
+// One soft cell at constant P = 30, grown for 30,000 steps to about 130 um^2 (> A_div):
+// ready to divide once a divide fix is defined.
+void grown_soft_cell(LammpsSession &s)
+{
+  tissue_box(s);
+  add_cell(s, 2, 0.0, 0.0);
+  s.cmd("fix p all epicell/pressure type * 30");
+  dynamics(s);
+  s.cmd("run 30000 post no");
+}
+
 }    // namespace
 
 TEST(Divide, ADivisionLeavesTwoValidRingsThatShareTheMothersArea)
 {
   LammpsSession s;
-  tissue_box(s);
-  add_cell(s, 2, 0.0, 0.0);
   // a soft cell at constant P = 30 settles near 130 um^2 (> A_div), then divides once
-  s.cmd("fix p all epicell/pressure type * 30");
-  dynamics(s);
-  s.cmd("run 30000 post no");
+  grown_soft_cell(s);
   const double mother_area = s.fix_value("p", 4);
   ASSERT_GT(mother_area, 100.0);
   s.cmd("fix div all epicell/divide 10 pressure p type * 100 0 0 0 seed 3 gap 0.5");
@@ -604,11 +611,7 @@ TEST(Divide, RoundKeywordGivesDaughtersNoSharpCorners)
   std::map<std::string, double> sharpest;
   for (const std::string round : {"", " round 15"}) {
     LammpsSession s;
-    tissue_box(s);
-    add_cell(s, 2, 0.0, 0.0);
-    s.cmd("fix p all epicell/pressure type * 30");
-    dynamics(s);
-    s.cmd("run 30000 post no");
+    grown_soft_cell(s);
     s.cmd("fix div all epicell/divide 10 pressure p type * 100 0 0 0 seed 3 gap 0.5" + round);
     s.cmd("run 10 post no");
     ASSERT_EQ(s.lmp()->atom->natoms, 2 * kBeads);
