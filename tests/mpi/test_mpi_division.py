@@ -18,15 +18,18 @@ POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
 PARAMS = POTENTIALS / "epicell2d.params"
 
 
-def growth_script(data_file, steps, rate, nevery, extra="", law="ramp", reserve=True):
+def growth_script(data_file, steps, rate, nevery, extra="", law="ramp", reserve=True, bend=None):
     """reserve=False leaves out read_data's extra/.../per/atom room, which LAMMPS 29 Sep 2021 update 2
     cannot allocate under KOKKOS (-k on; doc/kokkos.md); the ring data files already hold
-    the 1 bond and 6 special neighbours per bead that divisions need."""
+    the 1 bond and 6 special neighbours per bead that divisions need. bend=K: a bending term
+    (atom_style angle, angle_style cosine K; the data file's ring angles) and daughters
+    rounded to 15 degrees."""
     room = " extra/bond/per/atom 2 extra/special/per/atom 6" if reserve else ""
+    bending = f"angle_style cosine\nangle_coeff * {bend}" if bend else ""
     return f"""
 units micro
 dimension 2
-atom_style bond
+atom_style {"angle" if bend else "bond"}
 boundary p p p
 processors * * 1
 atom_modify map array
@@ -39,8 +42,9 @@ pair_style epicell/contact self yes
 pair_coeff * * file {PARAMS} stiff soft
 comm_modify vel yes cutoff 2.0
 neighbor 0.3 bin
+{bending}
 fix p all epicell/pressure law {law} type * 0.0 100.0 {rate}
-fix div all epicell/divide {nevery} pressure p type * 100.0 0 0 0 seed 17
+fix div all epicell/divide {nevery} pressure p type * 100.0 0 0 0 seed 17{" round 15" if bend else ""}
 fix nve all nve
 fix medium all viscous 100.0
 fix 2d all enforce2d
@@ -104,6 +108,32 @@ def test_daughters_pressure_law_gives_the_same_tissue_on_1_and_4_ranks(run_lammp
         assert np.abs(other[col] - ref[col]).max() < 1e-6, col
     p1, p4 = [read_sorted_dump(f / "state.dump")["f_p[1]"] for f in runs.values()]
     assert np.abs(p1 - p4).max() < 1e-12
+
+
+def test_ring_angles_follow_the_divisions_on_1_and_4_ranks(run_lammps, tmp_path):
+    """A bending term (fix epicell/divide gives each daughter bead its ring angle): the same
+    divisions and positions on 1 and 4 ranks, one angle per bead, and the same angle
+    energy."""
+    data = tmp_path / "corner.data"
+    lammpsio.write_data(data, np.array([[20.0, 20.0]]), np.array([cells.SOFT]),
+                        box=(-20.0, 20.0, -20.0, 20.0), wrap=True, angles=True)
+    extra = ('thermo_style custom step eangle\nrun 0 post no\n'
+             'print "ANGLES $(angles) $(eangle:%.12g)"')
+    runs = {n: run_lammps(growth_script(data, 40000, 0.5, 100, bend=50.0) + extra, n, f"bend{n}")
+            for n in (1, 4)}
+    (ref, counts), (other, c) = [(read_sorted_dump(f / "final.dump"), final_counts(f))
+                                 for f in runs.values()]
+    assert counts[2] >= 4, f"grew only to {counts[2]} cells"
+    assert c == counts and np.array_equal(other["mol"], ref["mol"])
+    for col in ("xu", "yu"):
+        assert np.abs(other[col] - ref[col]).max() < 1e-6, col
+    angles = {}
+    for n, f in runs.items():
+        line = [l for l in (f / "log.lammps").read_text().splitlines() if l.startswith("ANGLES")][-1]
+        angles[n] = [float(v) for v in line.split()[1:]]
+    assert angles[1][0] == counts[0], "one ring angle per bead"
+    assert angles[1][1] > 0
+    assert angles[4][0] == angles[1][0] and abs(angles[4][1] - angles[1][1]) < 1e-8 * angles[1][1]
 
 
 def test_load_balancing_moves_the_cuts_and_changes_no_division(run_lammps, tmp_path):
