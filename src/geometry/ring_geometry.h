@@ -287,10 +287,10 @@ namespace Ring {
   // times, every bead within `span` beads of one that turns by more than `max_turn` radians
   // moves half-way to the midpoint of its two ring neighbours (a local Laplacian step, which
   // also evens out the spacing there). Beads elsewhere do not move. The ring loses area
-  // where its corners are cut (a daughter of a division about 8% at 10 degrees). Returns the largest
-  // turning angle left. A division's chord meets the inherited arc at a corner of up to
-  // 90 degrees or more, where a bending energy K (1 + cos theta) per bead would push with
-  // about K / l0 (thousands of nN at K = 1e3 nN um).
+  // where its corners are cut (a daughter of a division about 8% at 10 degrees, 4% at 15).
+  // Returns the largest turning angle left. A division's chord meets the inherited arc at
+  // a corner of 90 degrees or more, where a bending energy K (1 + cos theta) per bead would
+  // push with about K / l0 (thousands of nN at K = 1e3 nN um).
   double round_corners(std::vector<Vec2> &ring, double max_turn, int span, int passes);
 
   // Cut-line angle for Hertwig's rule: the cut runs ACROSS the long axis (line
