@@ -8,9 +8,13 @@ timing breakdown (Pair, Bond, Neigh, Comm, Modify: the fixes, including our pres
 division), best of --repeat runs. Writes the table as CSV.
 
     tools/bench/step_cost.py [--scenes mixture tumour] [--size quick] [--steps 20000]
-                             [--ranks 1 2] [--repeat 2] [--plugin SO] [-o step_cost.csv]
+                             [--ranks 1 2] [--repeat 2] [--plugin SO] [--laws constant area]
+                             [-o step_cost.csv]
 
 --plugin compares another build of the plugin (e.g. an older commit's) on the same scripts.
+--laws runs each scene under each growth law of fix epicell/pressure (the scenes' -var law,
+the shipped parameter file's values), interleaved within each repeat so that the laws are
+timed side by side, and prints each law's time per step over the first law's.
 
 The scenes' starting cells (not yet grown), so this is the cost per bead of the force
 field, growth and division checks; a grown tissue costs about the same per bead.
@@ -46,11 +50,12 @@ def scene_command(lmp, plugin, scene, size, steps, ranks, where):
     return cmd, log
 
 
-def run(lmp, plugin, scene, size, steps, ranks, where):
+def run(lmp, plugin, scene, size, steps, ranks, where, law="constant"):
     cycles = steps * DT_US / CYCLE_US
-    script, switches = bench.scene(scene, plugin, size=size, cycles=cycles, every=10 * steps)
-    r = bench.run(lmp, script, ranks, where, f"{scene}-{ranks}", switches=switches)
-    return timing_row(r.folder / f"{scene}-{ranks}.log", scene, size, ranks, steps)
+    script, switches = bench.scene(scene, plugin, size=size, cycles=cycles, every=10 * steps, law=law)
+    name = f"{scene}-{ranks}-{law}"
+    r = bench.run(lmp, script, ranks, where, name, switches=switches)
+    return dict(timing_row(r.folder / f"{name}.log", scene, size, ranks, steps), law=law)
 
 
 def timing_row(log, scene, size, ranks, steps):
@@ -78,6 +83,9 @@ def main(argv=None):
     ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--repeat", type=int, default=2, help="runs per point; the fastest is kept")
     ap.add_argument("--plugin", help="plugin to load (default: build it with tools/setup/plugin.sh)")
+    ap.add_argument("--laws", nargs="+", default=["constant"],
+                    choices=["constant", "ramp", "inherit", "tissue", "area"],
+                    help="growth laws to time side by side (default: constant)")
     ap.add_argument("-o", "--output", default="step_cost.csv")
     args = ap.parse_args(argv)
     lmp, plugin = bench.lammps_and_plugin()
@@ -86,14 +94,26 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as where:
         for scene in args.scenes:
             for ranks in args.ranks:
-                rows.append(min((run(lmp, plugin, scene, args.size, args.steps, ranks, where)
-                                 for _ in range(args.repeat)), key=lambda r: r["seconds"]))
-    head = f"{'scene':>8} {'size':>6} {'ranks':>5} {'atoms':>7} {'us/step':>8} {'ns/bead-step':>12} " + \
+                # each repeat runs every law once, so the laws share the machine's state
+                tries = {law: [] for law in args.laws}
+                for _ in range(args.repeat):
+                    for law in args.laws:
+                        tries[law].append(run(lmp, plugin, scene, args.size, args.steps, ranks, where, law))
+                rows += [min(t, key=lambda r: r["seconds"]) for t in tries.values()]
+    head = f"{'scene':>8} {'size':>6} {'ranks':>5} {'law':>8} {'atoms':>7} {'us/step':>8} {'ns/bead-step':>12} " + \
         " ".join(f"{s:>7}" for s in SECTIONS)
     print(head)
     for r in rows:
-        print(f"{r['scene']:>8} {r['size']:>6} {r['ranks']:>5} {r['atoms']:>7} {r['us_per_step']:8.1f} "
+        print(f"{r['scene']:>8} {r['size']:>6} {r['ranks']:>5} {r['law']:>8} {r['atoms']:>7} {r['us_per_step']:8.1f} "
               f"{r['ns_per_bead_step']:12.1f} " + " ".join(f"{r[s]:7.2f}" for s in SECTIONS))
+    if len(args.laws) > 1:
+        first = {(r["scene"], r["ranks"]): r for r in rows if r["law"] == args.laws[0]}
+        for r in rows:
+            base = first[(r["scene"], r["ranks"])]
+            if r is not base:
+                print(f"step_cost: {r['scene']} on {r['ranks']} ranks, law {r['law']} over {base['law']}: "
+                      f"{r['ns_per_bead_step'] / base['ns_per_bead_step']:.3f} per bead-step, "
+                      f"Modify {r['Modify'] / base['Modify']:.3f}")
     with open(args.output, "w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
         writer.writeheader()
