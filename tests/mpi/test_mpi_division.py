@@ -90,6 +90,19 @@ def test_same_divisions_and_positions_on_1_2_and_4_ranks(run_lammps, tmp_path):
             assert np.abs(other[col] - ref[col]).max() < 1e-6, (np_, col)
 
 
+def same_growth_on_1_and_4_ranks(run_lammps, script, tag):
+    """Runs `script` on 1 and 4 ranks and asserts the same growth (at least 4 cells), the same
+    counts, daughters' IDs and positions; returns ({ranks: folder}, the 1-rank counts)."""
+    runs = {n: run_lammps(script, n, f"{tag}{n}") for n in (1, 4)}
+    (ref, counts), (other, c) = [(read_sorted_dump(f / "final.dump"), final_counts(f))
+                                 for f in runs.values()]
+    assert counts[2] >= 4, f"grew only to {counts[2]} cells"
+    assert c == counts and np.array_equal(other["mol"], ref["mol"])
+    for col in ("xu", "yu"):
+        assert np.abs(other[col] - ref[col]).max() < 1e-6, col
+    return runs, counts
+
+
 @pytest.mark.parametrize("law", ["tissue", "inherit"])
 def test_daughters_pressure_law_gives_the_same_tissue_on_1_and_4_ranks(run_lammps, tmp_path, law):
     """The laws whose newborn pressure is not a constant (the tissue clock, the mother's
@@ -98,14 +111,7 @@ def test_daughters_pressure_law_gives_the_same_tissue_on_1_and_4_ranks(run_lammp
     lammpsio.write_data(data, np.array([[20.0, 20.0]]), np.array([cells.SOFT]),
                         box=(-20.0, 20.0, -20.0, 20.0), wrap=True)
     extra = "dump s all custom 40000 state.dump id f_p[1]\ndump_modify s sort id format float %.17g"
-    runs = {n: run_lammps(growth_script(data, 40000, 0.5, 100, extra, law), n, f"{law}{n}")
-            for n in (1, 4)}
-    (ref, counts), (other, c) = [(read_sorted_dump(f / "final.dump"), final_counts(f))
-                                 for f in runs.values()]
-    assert counts[2] >= 4, f"grew only to {counts[2]} cells"
-    assert c == counts and np.array_equal(other["mol"], ref["mol"])
-    for col in ("xu", "yu"):
-        assert np.abs(other[col] - ref[col]).max() < 1e-6, col
+    runs, _ = same_growth_on_1_and_4_ranks(run_lammps, growth_script(data, 40000, 0.5, 100, extra, law), law)
     p1, p4 = [read_sorted_dump(f / "state.dump")["f_p[1]"] for f in runs.values()]
     assert np.abs(p1 - p4).max() < 1e-12
 
@@ -119,14 +125,8 @@ def test_ring_angles_follow_the_divisions_on_1_and_4_ranks(run_lammps, tmp_path)
                         box=(-20.0, 20.0, -20.0, 20.0), wrap=True, angles=True)
     extra = ('thermo_style custom step eangle\nrun 0 post no\n'
              'print "ANGLES $(angles) $(eangle:%.12g)"')
-    runs = {n: run_lammps(growth_script(data, 40000, 0.5, 100, bend=50.0) + extra, n, f"bend{n}")
-            for n in (1, 4)}
-    (ref, counts), (other, c) = [(read_sorted_dump(f / "final.dump"), final_counts(f))
-                                 for f in runs.values()]
-    assert counts[2] >= 4, f"grew only to {counts[2]} cells"
-    assert c == counts and np.array_equal(other["mol"], ref["mol"])
-    for col in ("xu", "yu"):
-        assert np.abs(other[col] - ref[col]).max() < 1e-6, col
+    runs, counts = same_growth_on_1_and_4_ranks(
+        run_lammps, growth_script(data, 40000, 0.5, 100, bend=50.0) + extra, "bend")
     angles = {}
     for n, f in runs.items():
         line = [l for l in (f / "log.lammps").read_text().splitlines() if l.startswith("ANGLES")][-1]
