@@ -15,6 +15,7 @@
 #include "force.h"
 #include "geometry/ring_geometry.h"
 #include "modify.h"
+#include "update.h"
 
 #include <gtest/gtest.h>
 
@@ -634,4 +635,39 @@ TEST(Divide, RoundKeywordGivesDaughtersNoSharpCorners)
   for (const char *bad : {"round 0", "round 90", "round -5"})
     expect_error(s, std::string("fix div all epicell/divide 10 pressure p type * 100 0 0 0 ") + bad,
                  {"fix epicell/divide: round", "> 0 and < 90 degrees", "leave 'round' out"});
+}
+
+// 'cycle T': a cell above A_div divides only once it is T old. The grown cell is born when
+// the fix is made (step 30,000); with cycle 1 (200 steps of 0.005 us) checked every 10 steps
+// it is still whole after 190 steps and divided after 200, exactly, where without 'cycle' it
+// divides on the first check. The daughters are born on the division's step. A negative
+// cycle is refused with the remedy.
+TEST(Divide, CycleKeywordHoldsADivisionUntilTheCellIsOldEnough)
+{
+  for (const std::string cycle : {"", " cycle 1.0"}) {
+    LammpsSession s;
+    grown_soft_cell(s);
+    ASSERT_DOUBLE_EQ(s.lmp()->update->dt, 0.005);
+    const auto made = s.lmp()->update->ntimestep;
+    s.cmd("fix div all epicell/divide 10 pressure p type * 100 0 0 0 seed 3 gap 0.5" + cycle);
+    s.cmd("run 10 post no");
+    if (cycle.empty()) {
+      EXPECT_EQ(s.lmp()->atom->natoms, 2 * kBeads) << "no cycle: divides on the first check";
+      continue;
+    }
+    s.cmd("run 180 post no");
+    EXPECT_EQ(s.lmp()->atom->natoms, kBeads) << "190 steps old: 0.95 of the cycle";
+    EXPECT_DOUBLE_EQ(s.fix_value("div", 3), 0.0);
+    s.cmd("run 10 post no");
+    EXPECT_EQ(s.lmp()->atom->natoms, 2 * kBeads) << "200 steps old: one cycle";
+    expect_valid_rings(s);
+    for (int i = 0; i < s.lmp()->atom->nlocal; i++)
+      EXPECT_DOUBLE_EQ(lineage(s, i, 2), static_cast<double>(made + 200)) << "birth step";
+  }
+  LammpsSession s;
+  tissue_box(s);
+  add_cell(s, 2, 0.0, 0.0);
+  s.cmd("fix p all epicell/pressure type * 30");
+  expect_error(s, "fix div all epicell/divide 10 pressure p type * 100 0 0 0 cycle -1",
+               {"fix epicell/divide: cycle -1", "must be >= 0", "divides a cell as soon as"});
 }

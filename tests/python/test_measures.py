@@ -175,3 +175,21 @@ def test_interpenetration_counts_beads_inside_another_ring():
     assert out["inside_beads_soft_soft"] == expected and out["interpenetration_soft_soft"] == 1.0
     assert out["interpenetration_stiff_soft"] == 0.0 and out["inside_beads_stiff_soft"] == 0
     assert np.isnan(out["interpenetration_stiff_stiff"])
+
+
+def test_stopped_runs_name_the_step_and_the_error(tmp_path):
+    """measures.py --stopped: a seed that ran and stopped gives its step and LAMMPS's error
+    text (the thermo lines before it dropped); a complete seed and one not yet run give none."""
+    import json
+    ens = tmp_path / "friction-quick-mu200-fast"
+    for seed, record in ((1, {"complete": True}),
+                         (2, {"complete": False, "error": "  1750  17.5 / ERROR on proc 0: bond style "
+                              "epicell/membrane: the bond between atoms 881 and 882 (cell 12) is 1.6 um "
+                              "long, 4.84 times\n its rest length, at step 4530: near the cutoff"}),
+                         (3, {"complete": False})):
+        (ens / f"seed-{seed}").mkdir(parents=True)
+        (ens / f"seed-{seed}" / "run.json").write_text(json.dumps(record))
+    got = measures.stopped_runs(ens, {"seeds": [1, 2, 3], "complete": [1]})
+    assert [(r["ensemble"], r["seed"], r["step"]) for r in got] == [("friction-quick-mu200-fast", 2, 4530)]
+    assert got[0]["error"].startswith("bond style epicell/membrane: the bond between atoms 881 and 882")
+    assert "4.84 times its rest length" in got[0]["error"]

@@ -226,6 +226,13 @@ def read_measures(path):
     return table, seeds
 
 
+def read_stopped(path):
+    """{(ensemble, seed): {"step", "error"}} from a CSV of measures.py --stopped."""
+    with open(path) as f:
+        return {(r["ensemble"], int(r["seed"])): {"step": int(r["step"]), "error": r["error"]}
+                for r in csv.DictReader(f)}
+
+
 def seeds_from(table, seeds, ensemble, first, last=None):
     """The ensemble's measures restricted to seeds >= first (and <= last, when given):
     ({measure: values}, seeds)."""
@@ -244,6 +251,8 @@ def report_inputs(argv, doc, root, rules_name, json_name, page_name):
     ap.add_argument("--data")
     ap.add_argument("--json")
     ap.add_argument("--page")
+    ap.add_argument("--stopped", help="the runs that stopped before their end (measures.py "
+                    "--stopped): named where a registered seed is missing")
     args = ap.parse_args(argv)
     root = Path(root)
     folder = root / "examples" / "verdicts"
@@ -256,5 +265,7 @@ def report_inputs(argv, doc, root, rules_name, json_name, page_name):
         return str(p.relative_to(root)) if p.is_relative_to(root) else str(p)
     return {"size": args.size, "rules": json.loads(rules.read_text()), "table": table, "seeds": seeds,
             "rules_name": named(rules), "data_name": named(data),
+            "stopped": read_stopped(args.stopped) if args.stopped else {},
+            "stopped_name": named(args.stopped) if args.stopped else None,
             "json": Path(args.json or folder / json_name.format(size=args.size)),
             "page": Path(args.page or folder / page_name.format(size=args.size))}

@@ -87,6 +87,7 @@ run's values are reproducible.
 """
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -503,15 +504,36 @@ def measure(folder, seed=0):
     return out
 
 
+def stopped_runs(ens, index):
+    """The ensemble's seeds that ran and stopped before their end: (ensemble, seed, the step
+    LAMMPS's error names, or -1, and the error's text), from each one's run.json."""
+    out = []
+    for seed in index["seeds"]:
+        if seed in index["complete"]:
+            continue
+        record = json.loads((ens / f"seed-{seed}" / "run.json").read_text())
+        error = record.get("error")
+        if not error:
+            continue    # not run yet, or stopped from outside: no error to report
+        text = error.split("ERROR", 1)[-1].split(":", 1)[-1].strip() if "ERROR" in error else error.strip()
+        step = re.search(r"at step (\d+)", text)
+        out.append({"ensemble": ens.name, "seed": seed, "step": int(step.group(1)) if step else -1,
+                    "error": " ".join(text.split())})
+    return out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("ensembles", nargs="+", help="ensemble folders of tools/report/ensemble.py")
     ap.add_argument("-o", "--output", required=True, help="the CSV to write")
+    ap.add_argument("--stopped", help="also write the runs that stopped (ensemble, seed, step, "
+                    "error: from their run.json) to this CSV")
     args = ap.parse_args(argv)
-    rows = []
+    rows, stopped = [], []
     for ens in map(Path, args.ensembles):
         index = json.loads((ens / "ensemble.json").read_text())
         name = ens.name
+        stopped += stopped_runs(ens, index)
         for seed in index["complete"]:
             row = {"ensemble": name, "seed": seed, **measure(ens / f"seed-{seed}", seed)}
             record = json.loads((ens / f"seed-{seed}" / "run.json").read_text())
@@ -519,6 +541,9 @@ def main(argv=None):
             rows.append(row)
     write_rows(args.output, rows, ["ensemble", "seed", *MEASURES, "cpu_s"])
     print(f"measures: {len(rows)} runs of {len(args.ensembles)} ensembles -> {args.output}")
+    if args.stopped:
+        write_rows(args.stopped, stopped, ["ensemble", "seed", "step", "error"])
+        print(f"measures: {len(stopped)} stopped runs -> {args.stopped}")
     return 0
 
 

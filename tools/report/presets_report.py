@@ -26,13 +26,31 @@ from epicell2d import verdicts
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def compare(table, seeds, a, b, rule, first, level):
-    """One measure of ensemble a against ensemble b from seed `first` on; None when either
-    lacks 2 seeds or a value."""
+def missing(seeds, ensembles, first, last, stopped):
+    """With registered seeds first..last: "not run" and why, when an ensemble lacks one of
+    them (naming the runs that stopped, and their errors); else None."""
+    if last is None:
+        return None
+    registered = set(range(first, int(last) + 1))
+    gaps = []
+    for e in ensembles:
+        for s in sorted(registered - set(seeds.get(e, []))):
+            why = stopped.get((e, s))
+            gaps.append(f"{e} seed {s} " + (f"stopped at step {why['step']}: {why['error']}" if why
+                                             else "not in the data"))
+    if not gaps:
+        return None
+    return {"verdict": "not run", "why": f"the registered seeds {first}-{last} are decided all at "
+            "once or not at all; missing: " + "; ".join(gaps)}
+
+
+def compare(table, seeds, a, b, rule, first, level, last=None):
+    """One measure of ensemble a against ensemble b from seed `first` on (to `last`); None
+    when either lacks 2 seeds or a value."""
     if a not in table or b not in table:
         return None
-    va, sa = verdicts.seeds_from(table, seeds, a, first)
-    vb, sb = verdicts.seeds_from(table, seeds, b, first)
+    va, sa = verdicts.seeds_from(table, seeds, a, first, last)
+    vb, sb = verdicts.seeds_from(table, seeds, b, first, last)
     m = rule["measure"]
     xa, xb = va.get(m, []), vb.get(m, [])
     if len(xa) < 2 or len(xb) < 2 or not all(math.isfinite(x) for x in xa + xb):
@@ -44,8 +62,9 @@ def compare(table, seeds, a, b, rule, first, level):
     return out
 
 
-def summarize(rules, table, seeds, size):
+def summarize(rules, table, seeds, size, stopped=None):
     level, first = rules["level"], int(rules.get("first_seed", 1))
+    last, stopped = rules.get("last_seed"), stopped or {}
     out = []
     for pair in rules["pairs"]:
         scene, mu, preset = pair["scene"], pair["mu"], pair["preset"]
@@ -56,9 +75,11 @@ def summarize(rules, table, seeds, size):
             entry = {"scene": scene, "mu": mu, "preset": preset, "measure": rule["measure"],
                      "effect_kind": rule["effect"], "margin": rule["margin"], "why": rule["why"],
                      "preset_ensemble": cheap, "default_ensemble": default}
-            test = compare(table, seeds, cheap, default, rule, first, level)
+            test = (missing(seeds, (cheap, default), first, last, stopped)
+                    or compare(table, seeds, cheap, default, rule, first, level, last))
             entry["test"] = test if test else {"verdict": "not measured"}
-            power = compare(table, seeds, power_a, power_b, rule, first, level)
+            power = (missing(seeds, (power_a, power_b), first, last, stopped)
+                     or compare(table, seeds, power_a, power_b, rule, first, level, last))
             entry["power"] = power if power else {"verdict": "not measured"}
             out.append(entry)
     return out
@@ -94,11 +115,19 @@ def page(summary, size):
     tally = {}
     for e in summary["comparisons"]:
         key = (e["scene"], e["mu"], e["preset"])
-        tally.setdefault(key, dict.fromkeys((*verdicts.EQUIVALENCE, "not measured"), 0))
+        tally.setdefault(key, dict.fromkeys((*verdicts.EQUIVALENCE, "not measured", "not run"), 0))
         tally[key][e["test"]["verdict"]] += 1
     lines += ["", "Per preset: " + "; ".join(
         f"{s} mu = {m} {p}: " + ", ".join(f"{v} {k}" for k, v in t.items() if v)
         for (s, m, p), t in tally.items()) + ".", ""]
+    whys = sorted({e[k]["why"] for e in summary["comparisons"] for k in ("test", "power")
+                   if e[k]["verdict"] == "not run"})
+    if whys:
+        lines += ["Not run (each such row):", "", *[f"- {w}" for w in whys], ""]
+    if summary.get("stopped"):
+        lines += [f"The runs that stopped are listed in `{summary['stopped']}`. A preset whose run "
+                  "stops where the default's runs on cannot stand in for the default in that scene, "
+                  "whatever its other seeds measure.", ""]
     return "\n".join(lines)
 
 
@@ -106,7 +135,8 @@ def main(argv=None):
     io = verdicts.report_inputs(argv, __doc__, ROOT, "presets.json", "presets-{size}.json", "PRESETS-{size}.md")
     summary = {"size": io["size"], "rules": io["rules_name"], "data": io["data_name"],
                "level": io["rules"]["level"],
-               "comparisons": summarize(io["rules"], io["table"], io["seeds"], io["size"])}
+               "stopped": io["stopped_name"],
+               "comparisons": summarize(io["rules"], io["table"], io["seeds"], io["size"], io["stopped"])}
     io["json"].write_text(json.dumps(summary, indent=1, allow_nan=False) + "\n")
     io["page"].write_text(page(summary, io["size"]))
     for e in summary["comparisons"]:
