@@ -266,10 +266,12 @@ int divide_cells(int n, char *inbuf, int &flag, int *&procs, char *&outbuf, void
                                          a neighbour's bead resting in a valley of the mother (default 0.5 um)
      round DEG                           round the daughters' corners to turning angles of at most DEG
                                          degrees per bead (for a bending term: angle styles; default off)
+     cycle T                             a cell divides only once it is at least T old (time units,
+                                         counted from its birth; default 0 = at A_div at once)
      seed S                              random seed (default 20141203)
      remove yes|no                       delete dead cells (default no) */
 FixEpiCellDivide::FixEpiCellDivide(LAMMPS *lmp, int narg, char **arg) :
-    FixEpiCellState(lmp, narg, arg, NLINEAGE), remove_dead(0), pressure_id(nullptr),
+    FixEpiCellState(lmp, narg, arg, NLINEAGE), remove_dead(0), min_cycle(0.0), pressure_id(nullptr),
     pressure(nullptr), contact_pair(nullptr), ring(nullptr), ndivisions(0), ndeaths(0), nfailed(0),
     vector_step(-1)
 {
@@ -364,6 +366,15 @@ void FixEpiCellDivide::parse_keywords(int narg, char **arg)
                    "for none",
                    cmd, arg[iarg + 1]);
       settings.round = deg * M_PI / 180.0;
+      iarg += 2;
+    } else if (key == "cycle") {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: 'cycle' needs a time", cmd);
+      min_cycle = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(min_cycle >= 0.0))
+        error->all(FLERR,
+                   "{}: cycle {}: the shortest cell cycle must be >= 0 (time units; 0 or no "
+                   "'cycle' divides a cell as soon as it reaches A_div)",
+                   cmd, arg[iarg + 1]);
       iarg += 2;
     } else if (key == "seed") {
       if (iarg + 2 > narg) error->all(FLERR, "{}: 'seed' needs a positive integer", cmd);
@@ -577,7 +588,7 @@ void FixEpiCellDivide::check_cells()
     }
     if (dies)
       dying.push_back(cell);
-    else if (c.area >= adiv[t])
+    else if (c.area >= adiv[t] && old_enough(state[c.bead][BIRTH]))
       dividing.push_back(cell);
   }
   if (any_dwell)
@@ -594,6 +605,14 @@ void FixEpiCellDivide::check_cells()
   MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
   if (any) next_reneighbor = update->ntimestep;
   vector_step = -1;
+}
+
+// 'cycle T': whether a cell born on step `birth` is at least T old (steps times the current
+// time step; without 'cycle', always).
+bool FixEpiCellDivide::old_enough(double birth) const
+{
+  return min_cycle <= 0.0 || (static_cast<double>(update->ntimestep) - birth) * update->dt >=
+                                 min_cycle * (1.0 - 1e-12);
 }
 
 // The cells as a set of molecule IDs.

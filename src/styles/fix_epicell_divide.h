@@ -79,6 +79,7 @@ class FixEpiCellDivide : public FixEpiCellState {
   std::vector<int> typeset;
   Settings settings;
   int remove_dead;
+  double min_cycle;    // 'cycle T': the least age at which a cell divides (0: off)
   char *pressure_id;
   class FixEpiCellPressure *pressure;
   class PairEpiCellContact *contact_pair;
@@ -113,6 +114,7 @@ class FixEpiCellDivide : public FixEpiCellState {
   void delete_local(const std::vector<int> &del, const std::function<void(int)> &save = nullptr);
   void recount();
   bool any_pressure_death() const;
+  bool old_enough(double birth) const;
 };
 
 }    // namespace LAMMPS_NS
