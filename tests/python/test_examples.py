@@ -162,6 +162,25 @@ def test_bend_needs_the_cells_ring_angles(tmp_path):
     assert "ERROR" not in log.split("angle_coeff * 100")[1]
 
 
+def test_mincycle_adds_the_cycle_keyword_and_keeps_the_scenes_length(tmp_path):
+    """-var mincycle T gives fix epicell/divide 'cycle T' and leaves the scene's division
+    cycle (${cycle}, which sets the run's length) at 70 us; without it the fix has no
+    'cycle' keyword. (A first version named the variable 'cycle': the scenes' own cycle then
+    reached the fix in every run, and -var cycle T stretched the runs.)"""
+    for args, keyword in (((), None), (("-var", "mincycle", "115"), "cycle 115")):
+        result, log = run_scene(tmp_path, "friction/in.friction", *args, "-skiprun")
+        assert result.returncode == 0, log[-2000:]
+        fix = [line for line in log.splitlines() if line.startswith("fix         div all epicell/divide")
+               and "${" not in line]
+        assert len(fix) == 1, fix
+        if keyword:
+            assert fix[0].rstrip().endswith(keyword), fix[0]
+        else:
+            assert " cycle " not in fix[0] + " ", fix[0]
+        assert "division cycle: 70.0 us" in log
+        assert re.search(r"^run\s+70000\s*$", log, re.M), log[-1500:]
+
+
 def last_frame(dump):
     """id -> (xu, yu) text of the last frame of a gzipped LAMMPS custom dump."""
     lines = gzip.decompress(dump.read_bytes()).decode().splitlines()
