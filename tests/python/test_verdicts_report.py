@@ -215,6 +215,15 @@ def test_registered_seeds_decide_all_at_once(tmp_path):
     partial = [r for r in rows if not (r["ensemble"] == "friction-quick-mu200" and r["seed"] == 18)]
     claims, _ = _report(tmp_path, rules, partial, "part")
     assert claims["count"]["verdict"] == "not run" and "7 of 8" in claims["count"]["why"]
+    # with the list of stopped runs (measures.py --stopped) the reason names the stop
+    stopped = tmp_path / "stopped.csv"
+    stopped.write_text("ensemble,seed,step,error\nfriction-quick-mu200,18,9983,a bond 4.84 times its rest length\n")
+    write_table(tmp_path / "part.csv", partial)
+    assert report.main(["--size", "quick", "--rules", str(tmp_path / "part-rules.json"), "--data",
+                        str(tmp_path / "part.csv"), "--stopped", str(stopped), "--json", str(tmp_path / "s.json"),
+                        "--page", str(tmp_path / "s.md")]) == 0
+    why = json.loads((tmp_path / "s.json").read_text())["claims"][0]["why"]
+    assert "stopped: friction-quick-mu200 seed 18 at step 9983 (a bond 4.84 times" in why
 
 
 def test_a_precondition_makes_a_claim_not_testable(tmp_path):

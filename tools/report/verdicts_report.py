@@ -28,7 +28,7 @@ def ensemble_name(condition, size):
     return f"{scene}-{size}" + (f"-{rest}" if rest else "")
 
 
-def judge(claim, table, seeds, size, level, registered=None):
+def judge(claim, table, seeds, size, level, registered=None, stopped=None):
     """One claim's entry of the summary. A claim's first_seed (rules.json) restricts it to the
     seeds from that one on; a control is another measure of the same runs ("measure"), the
     conditions exchanged ("swapped") or another condition in the claim's place
@@ -60,8 +60,14 @@ def judge(claim, table, seeds, size, level, registered=None):
         short = [f"{e} ({len(set(picked.get(e, ({}, []))[1]))} of {len(registered)})"
                  for e in (cond, ref) if e and set(picked.get(e, ({}, []))[1]) != registered]
         if short:
-            entry.update(verdict="not run", why=f"not every registered seed {first}-{last} is in the "
-                         f"data: {', '.join(short)}")
+            why = f"not every registered seed {first}-{last} is in the data: {', '.join(short)}"
+            stops = [(e, s, v) for (e, s), v in sorted((stopped or {}).items())
+                     if e in (cond, ref) and s in registered]
+            if stops:
+                # the runs that stopped (measures.py --stopped), with the first one's error
+                why += ("; stopped: " + ", ".join(f"{e} seed {s} at step {v['step']}" for e, s, v in stops)
+                        + f" ({stops[0][2]['error'][:160]}...)")
+            entry.update(verdict="not run", why=why)
             return entry
     short = [e for e in (cond, ref) if e and len(picked.get(e, ({}, []))[1]) < 2]
     if short:
@@ -240,7 +246,8 @@ def main(argv=None):
                "level": rules["level"], **{k: rules[k] for k in ("title", "fixed") if k in rules},
                "cpu_s": sum(sum(m["cpu_s"]) for m in table.values()),
                "claims": [judge(c, table, seeds, io["size"], rules["level"],
-                                rules.get("seeds", {}).get(io["size"])) for c in rules["claims"]]}
+                                rules.get("seeds", {}).get(io["size"]), io["stopped"])
+                          for c in rules["claims"]]}
     out_json, out_page = io["json"], io["page"]
     out_json.write_text(json.dumps(plain(summary), indent=1, allow_nan=False) + "\n")
     out_page.write_text(page(summary, io["size"]))
