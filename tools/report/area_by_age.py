@@ -2,7 +2,7 @@
 # EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The area distribution of a tissue's living cells by their age: the experiment behind the
-area claim's reason in examples/VALIDATION-paper.md (the paper's peak just below A_div
+area claim's reason in examples/STUDY-growth-law.md, section 7 (the paper's peak just below A_div
 against ours well below it, because most living cells are young).
 
     PYTHONPATH=tools /usr/bin/python3 tools/report/area_by_age.py LINEAGE_DUMP \\

@@ -2,7 +2,7 @@
 # EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Orientation of cells in a band scene (examples/tumour/in.interface): the experiment behind
-the orientation claim's reason in examples/VALIDATION-paper.md (the paper's soft cells
+the orientation claim's reason in examples/STUDY-growth-law.md, section 8 (the paper's soft cells
 oriented perpendicular to a stiff/soft interface; ours random at the tumour's).
 
     PYTHONPATH=tools /usr/bin/python3 tools/report/band_orientation.py RUN [RUN ...] \\
