@@ -671,3 +671,35 @@ TEST(Divide, CycleKeywordHoldsADivisionUntilTheCellIsOldEnough)
   expect_error(s, "fix div all epicell/divide 10 pressure p type * 100 0 0 0 cycle -1",
                {"fix epicell/divide: cycle -1", "must be >= 0", "divides a cell as soon as"});
 }
+
+// 'cycle T' across a restart: the cell's birth step is restart state, so a cell that is
+// waiting when the restart is written divides at the same step after it (30,200: one cycle
+// after the fix first saw it at 30,000), not one cycle after the restart's step, which a
+// birth reset by the new fix would give.
+TEST(Divide, CycleAgeSurvivesARestart)
+{
+  const std::string file = scratch_path("divide_cycle_restart.bin");
+  const std::string divide = "fix div all epicell/divide 10 pressure p type * 100 0 0 0 seed 3 cycle 1.0";
+  LAMMPS_NS::bigint written;
+  {
+    LammpsSession s;
+    grown_soft_cell(s);
+    s.cmd(divide);
+    s.cmd("run 100 post no");
+    ASSERT_EQ(s.lmp()->atom->natoms, kBeads) << "still waiting";
+    written = s.lmp()->update->ntimestep;
+    s.cmd("write_restart " + file);
+  }
+  LammpsSession s;
+  s.cmd("read_restart " + file);
+  s.cmd("comm_modify vel yes cutoff 2.0");
+  s.cmd("fix p all epicell/pressure type * 30");
+  s.cmd(divide);
+  dynamics(s);
+  s.cmd("run 90 post no");
+  EXPECT_EQ(s.lmp()->atom->natoms, kBeads) << "190 steps old";
+  s.cmd("run 10 post no");
+  EXPECT_EQ(s.lmp()->atom->natoms, 2 * kBeads) << "200 steps old: one cycle after its birth";
+  for (int i = 0; i < s.lmp()->atom->nlocal; i++)
+    EXPECT_DOUBLE_EQ(lineage(s, i, 2), static_cast<double>(written + 100)) << "birth step";
+}
