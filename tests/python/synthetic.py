@@ -4,6 +4,7 @@
 and contact (`dump local`) files written in LAMMPS's own text layout, from
 rings whose geometry the tests know exactly."""
 
+import csv
 import gzip
 
 import numpy as np
@@ -126,3 +127,11 @@ def gauss_exp_samples(rng, count, f0, s, f1, fc):
     core = rng.normal(f0, s, 3 * count + 100)
     core = core[(core > 0) & (core < fc)][:count - n_tail]
     return rng.permutation(np.concatenate([core, fc + rng.exponential(f1, n_tail)]))
+
+
+def write_table(path, rows):
+    """A CSV of measures.py's layout (one row per run, columns by name) from dicts."""
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)

@@ -3,7 +3,6 @@
 """tools/report/design_check.py: the half-widths a design will have, against the t interval
 they stand for, and a design whose A/A control cannot fail flagged as such, with the least
 seed count at which it could."""
-import csv
 import importlib.util
 import json
 import math
@@ -11,6 +10,8 @@ from pathlib import Path
 
 import numpy as np
 from scipy import stats
+
+from synthetic import write_table
 
 ROOT = Path(__file__).resolve().parents[2]
 spec = importlib.util.spec_from_file_location("design_check", ROOT / "tools" / "report" / "design_check.py")
@@ -49,10 +50,7 @@ def test_an_aa_control_too_noisy_for_its_threshold_is_flagged(tmp_path):
         for ens, mean in (("friction-quick-mu0", 1100.0), ("friction-quick-mu200", 1000.0)):
             rows.append({"ensemble": ens, "seed": seed, "living": mean + rng.normal(0, 40.0), "cpu_s": 1})
     pilot = tmp_path / "pilot.csv"
-    with open(pilot, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_table(pilot, rows)
     claim = {"id": "count", "paper": "p", "measure": "living", "condition": "friction-mu0",
              "reference": "friction-mu200", "effect": "relative", "side": "above", "threshold": 0.05,
              "control": {"kind": "aa", "split": "half", "why": "w"}}

@@ -3,12 +3,13 @@
 """tools/report/presets_report.py on synthetic seeds whose differences are known: a preset
 inside its margin is equivalent, a biased one is flagged, the friction's known effect shows
 the test's power, and a measure the table lacks is not measured."""
-import csv
 import importlib.util
 import json
 from pathlib import Path
 
 import numpy as np
+
+from synthetic import write_table
 
 ROOT = Path(__file__).resolve().parents[2]
 spec = importlib.util.spec_from_file_location("presets_report", ROOT / "tools" / "report" / "presets_report.py")
@@ -33,10 +34,7 @@ def test_equivalent_biased_and_power(tmp_path):
         row("friction-quick-mu200", 765 + rng.normal(0, 5), 0.030 + rng.normal(0, 0.0005))
         row("friction-quick-mu200-fast", 842 + rng.normal(0, 5), 0.030 + rng.normal(0, 0.0005))
     data = tmp_path / "quick.csv"
-    with open(data, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_table(data, rows)
     (tmp_path / "rules.json").write_text(json.dumps(rules))
     out = tmp_path / "p.json"
     assert report.main(["--size", "quick", "--rules", str(tmp_path / "rules.json"), "--data", str(data),
@@ -69,10 +67,7 @@ def test_a_stopped_registered_seed_makes_the_pair_not_run(tmp_path):
                 continue    # this run stopped
             rows.append({"ensemble": ens, "seed": seed, "living": mean + rng.normal(0, 3), "cpu_s": 1})
     data = tmp_path / "quick.csv"
-    with open(data, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_table(data, rows)
     stopped = tmp_path / "stopped.csv"
     stopped.write_text("ensemble,seed,step,error\nfriction-quick-mu200-fast,12,4530,"
                        "the bond between atoms 1 and 2 is 4.84 times its rest length\n")

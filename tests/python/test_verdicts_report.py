@@ -3,12 +3,13 @@
 """tools/report/verdicts_report.py on a synthetic table of per-seed measures whose effects
 are known: each claim's verdict and its control's, a claim whose ensemble did not run, and
 the summary's numbers all from the table."""
-import csv
 import importlib.util
 import json
 from pathlib import Path
 
 import numpy as np
+
+from synthetic import write_table
 
 ROOT = Path(__file__).resolve().parents[2]
 spec = importlib.util.spec_from_file_location("verdicts_report", ROOT / "tools" / "report" / "verdicts_report.py")
@@ -31,10 +32,7 @@ def test_rules_applied_to_known_effects(tmp_path):
                      "soft_living": 50, "stiff_living": 50, "porosity": 0.08 + rng.normal(0, 0.004),
                      "soft_matrix": 0.9, "stiff_matrix": 0.3, "cpu_s": 10.0})
     data = tmp_path / "quick.csv"
-    with open(data, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_table(data, rows)
     out = tmp_path / "quick.json"
     page = tmp_path / "VERDICTS-quick.md"
     assert report.main(["--size", "quick", "--data", str(data), "--json", str(out), "--page", str(page)]) == 0
@@ -56,13 +54,6 @@ def test_rules_applied_to_known_effects(tmp_path):
     assert summary["cpu_s"] == 120.0
     text = page.read_text()
     assert "| more cells at mu = 0 than at mu = 200" in text and "reproduced" in text
-
-
-def write_table(path, rows):
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
 
 
 def test_first_seed_condition_control_and_difference(tmp_path):
