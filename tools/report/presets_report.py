@@ -7,11 +7,14 @@ measures of a CSV of tools/report/measures.py:
 
     PYTHONPATH=tools /usr/bin/python3 tools/report/presets_report.py --size quick \\
         [--rules examples/verdicts/presets.json] [--data examples/verdicts/quick.csv] \\
-        [--json examples/verdicts/presets-quick.json] [--page examples/verdicts/PRESETS-quick.md]
+        [--json examples/verdicts/presets-quick.json] [--page examples/verdicts/PRESETS-quick.md] \\
+        [--stopped STOPPED.csv]
 
 Per scene, friction and measure: the preset's seeds against the default's (ensembles
 SCENE-SIZE-muMU-PRESET and SCENE-SIZE-muMU), the difference with its 90% interval, and
-the verdict of epicell2d.verdicts.equivalence. Beside it the same test on a known
+the verdict of epicell2d.verdicts.equivalence. With "last_seed" in the rules the seeds
+first_seed..last_seed are registered: a pair that lacks one of them is "not run", naming the
+runs that stopped (measures.py --stopped) when given. Beside it the same test on a known
 difference, the friction's own (SCENE-SIZE-mu0 against SCENE-SIZE-mu200): where the friction
 moves a measure by more than the margin, the test must say "not equivalent" there, or it
 has not the power to call the preset equivalent. Every number is computed from the CSV.
@@ -124,7 +127,7 @@ def page(summary, size):
                    if e[k]["verdict"] == "not run"})
     if whys:
         lines += ["Not run (each such row):", "", *[f"- {w}" for w in whys], ""]
-    if summary.get("stopped"):
+    if summary.get("stopped") and any("stopped at step" in w for w in whys):
         lines += [f"The runs that stopped are listed in `{summary['stopped']}`. A preset whose run "
                   "stops where the default's runs on cannot stand in for the default in that scene, "
                   "whatever its other seeds measure.", ""]
