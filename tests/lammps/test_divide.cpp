@@ -703,3 +703,28 @@ TEST(Divide, CycleAgeSurvivesARestart)
   for (int i = 0; i < s.lmp()->atom->nlocal; i++)
     EXPECT_DOUBLE_EQ(lineage(s, i, 2), static_cast<double>(written + 100)) << "birth step";
 }
+
+// 'cycle T' with atom sorting and a run split in two (at step 1537, neither a check nor a
+// sort step): the birth steps move with their beads, so the growing cluster makes the same
+// divisions at the same steps as one unsorted run in one piece.
+TEST(Divide, CycleKeepsTheDivisionsUnderSortingAndASplitRun)
+{
+  std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> end;
+  std::map<int, std::array<double, 3>> counts;    // divisions, deaths, atoms
+  for (int variant = 0; variant < 2; variant++) {
+    LammpsSession s;
+    growing_cluster(s, "fix div all epicell/divide 100 pressure p file " + params + " stiff soft cycle 5.0");
+    if (variant) {
+      s.cmd("atom_modify sort 100 2.0");
+      s.cmd("run 1537 post no");
+      s.cmd("run 3000 upto post no");
+    } else {
+      s.cmd("atom_modify sort 0 0.0");
+      s.cmd("run 3000 post no");
+    }
+    counts[variant] = {s.fix_value("div", 3), s.fix_value("div", 4), double(s.lmp()->atom->natoms)};
+    auto *atom = s.lmp()->atom;
+    for (int i = 0; i < atom->nlocal; i++) end[variant][atom->tag[i]] = {atom->x[i][0], atom->x[i][1]};
+  }
+  expect_same_tissue(counts, end, "cycle: sorted and split vs one run position difference (um)", 1e-6);
+}

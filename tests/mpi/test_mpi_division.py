@@ -18,12 +18,12 @@ POTENTIALS = Path(os.environ.get("EPICELL_POTENTIALS",
 PARAMS = POTENTIALS / "epicell2d.params"
 
 
-def growth_script(data_file, steps, rate, nevery, extra="", law="ramp", reserve=True, bend=None):
+def growth_script(data_file, steps, rate, nevery, extra="", law="ramp", reserve=True, bend=None, cycle=0):
     """reserve=False leaves out read_data's extra/.../per/atom room, which LAMMPS 29 Sep 2021 update 2
     cannot allocate under KOKKOS (-k on; doc/kokkos.md); the ring data files already hold
     the 1 bond and 6 special neighbours per bead that divisions need. bend=K: a bending term
     (atom_style angle, angle_style cosine K; the data file's ring angles) and daughters
-    rounded to 15 degrees."""
+    rounded to 15 degrees. cycle=T: fix epicell/divide's shortest cell cycle."""
     room = " extra/bond/per/atom 2 extra/special/per/atom 6" if reserve else ""
     bending = f"angle_style cosine\nangle_coeff * {bend}" if bend else ""
     return f"""
@@ -44,7 +44,7 @@ comm_modify vel yes cutoff 2.0
 neighbor 0.3 bin
 {bending}
 fix p all epicell/pressure law {law} type * 0.0 100.0 {rate}
-fix div all epicell/divide {nevery} pressure p type * 100.0 0 0 0 seed 17{" round 15" if bend else ""}
+fix div all epicell/divide {nevery} pressure p type * 100.0 0 0 0 seed 17{" round 15" if bend else ""}{f" cycle {cycle}" if cycle else ""}
 fix nve all nve
 fix medium all viscous 100.0
 fix 2d all enforce2d
@@ -134,6 +134,18 @@ def test_ring_angles_follow_the_divisions_on_1_and_4_ranks(run_lammps, tmp_path)
     assert angles[1][0] == counts[0], "one ring angle per bead"
     assert angles[1][1] > 0
     assert angles[4][0] == angles[1][0] and abs(angles[4][1] - angles[1][1]) < 1e-8 * angles[1][1]
+
+
+def test_a_shortest_cycle_gives_the_same_tissue_on_1_and_4_ranks(run_lammps, tmp_path):
+    """fix epicell/divide cycle T (each cell's birth step, per-atom state read from one bead
+    of the cell on whichever rank holds it): the same divisions and positions on 1 and 4
+    ranks, and fewer divisions than without the cycle, so that the cycle held some back."""
+    data = tmp_path / "corner.data"
+    lammpsio.write_data(data, np.array([[20.0, 20.0]]), np.array([cells.SOFT]),
+                        box=(-20.0, 20.0, -20.0, 20.0), wrap=True)
+    _, free = same_growth_on_1_and_4_ranks(run_lammps, growth_script(data, 60000, 0.5, 100), "nocycle")
+    _, held = same_growth_on_1_and_4_ranks(run_lammps, growth_script(data, 60000, 0.5, 100, cycle=100.0), "cycle")
+    assert held[4] < free[4], (held, free)
 
 
 def test_load_balancing_moves_the_cuts_and_changes_no_division(run_lammps, tmp_path):
