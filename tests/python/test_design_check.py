@@ -69,3 +69,41 @@ def test_an_aa_control_too_noisy_for_its_threshold_is_flagged(tmp_path):
         assert math.isclose(row["control_h"], want)
         assert row["control_least_n"] is not None and (row["control_least_n"] <= n) is fails
         assert ("**no**" in page.read_text()) is not fails
+
+
+def test_the_conditions_ask_for_the_seeds_of_their_most_demanding_claim(tmp_path):
+    """The per-condition summary: a condition runs the most seeds any claim on it registers,
+    needs the most seeds any of its claims or controls needs, and costs n times the pilot's
+    mean CPU time per run."""
+    rng = np.random.default_rng(5)
+    rows = []
+    for seed in range(1, 9):
+        rows.append({"ensemble": "friction-paper-mu0", "seed": seed, "living": 1100 + rng.normal(0, 40.0),
+                     "cpu_s": 600.0})
+        rows.append({"ensemble": "friction-paper-mu200", "seed": seed, "living": 1000 + rng.normal(0, 40.0),
+                     "cpu_s": 1200.0})
+    pilot = tmp_path / "pilot.csv"
+    write_table(pilot, rows)
+    count = {"id": "count", "paper": "p", "measure": "living", "condition": "friction-mu0",
+             "reference": "friction-mu200", "effect": "relative", "side": "above", "threshold": 0.05,
+             "pairing": "seed", "control": {"kind": "aa", "split": "half", "why": "w"},
+             "seeds": {"paper": [13, 24]}}
+    level = {"id": "level", "paper": "p", "measure": "living", "condition": "friction-mu200",
+             "effect": "value", "side": "above", "threshold": 500.0,
+             "control": {"kind": "condition", "condition": "friction-mu0-soft", "why": "w"}}
+    rules = {"level": 0.95, "seeds": {"paper": [13, 20]}, "claims": [count, level]}
+    table, seeds = design.verdicts.read_measures(pilot)
+    rows_ = [design.check(c, table, seeds, "paper", n, 0.95) for c, n in ((count, 12), (level, 8))]
+    conds = design.per_condition(rules["claims"], rows_, "paper", table)
+    assert conds["friction-paper-mu0"]["runs"] == 12 and conds["friction-paper-mu200"]["runs"] == 12
+    want = max(rows_[0]["least_n"], rows_[0]["control_least_n"])
+    assert conds["friction-paper-mu0"]["least_n"] == want
+    assert conds["friction-paper-mu0"]["cpu_s"] == 600.0
+    assert conds["friction-paper-mu0-soft"]["no_pilot"] == ["level"]
+    (tmp_path / "rules.json").write_text(json.dumps(rules))
+    page = tmp_path / "d.md"
+    assert design.main(["--size", "paper", "--rules", str(tmp_path / "rules.json"), "--pilot", str(pilot),
+                        "--page", str(page)]) == 0
+    text = page.read_text()
+    # mu = 0 at 12 runs of 10 min: 2 h; mu = 200 at 12 runs of 20 min: 4 h
+    assert "| friction-paper-mu0 | 12 | 10 | 2 |" in text and "| friction-paper-mu200 | 12 | 20 | 4 |" in text

@@ -239,3 +239,45 @@ def test_a_precondition_makes_a_claim_not_testable(tmp_path):
     claims, _ = _report(tmp_path, rules, rows(2.0), "grown")
     c = claims["nets"]
     assert c["verdict"] == "reproduced" and c["precondition"]["verdict"] == "reproduced" and c["control_ok"]
+
+
+def test_a_registration_that_extends_a_rules_file_sets_only_its_seeds(tmp_path):
+    """A paper-size registration ("extends": the quick rules) decides the base's claims on the
+    seeds it registers at its size, the claim's own seeds winning over a base's last_seed
+    (rules-v2's tumour claims register 13-48 at any size); it cannot change a claim's rule
+    or name a claim the base does not have."""
+    base = {"level": 0.95, "seeds": {"quick": [13, 20], "paper": [13, 20]}, "claims": [
+        {"id": "count", "paper": "p", "measure": "living", "condition": "friction-mu0", "effect": "value",
+         "side": "above", "threshold": 900.0, "last_seed": 48,
+         "control": {"kind": "measure", "measure": "dead", "why": "w"}}]}
+    (tmp_path / "base.json").write_text(json.dumps(base))
+    rng = np.random.default_rng(6)
+    rows = [{"ensemble": "friction-paper-mu0", "seed": s, "living": 1000 + rng.normal(0, 5),
+             "dead": 10 + rng.normal(0, 1), "cpu_s": 1.0} for s in range(13, 25)]
+    data = tmp_path / "paper.csv"
+    write_table(data, rows)
+
+    def run(ext, tag):
+        (tmp_path / f"{tag}.json").write_text(json.dumps(ext))
+        assert report.main(["--size", "paper", "--rules", str(tmp_path / f"{tag}.json"), "--data", str(data),
+                            "--json", str(tmp_path / f"{tag}-out.json"), "--page", str(tmp_path / f"{tag}.md")]) == 0
+        return json.loads((tmp_path / f"{tag}-out.json").read_text())["claims"][0]
+    # the base alone: the claim's last_seed 48 applies at the paper size, whose runs stop at 24
+    alone = run({"extends": "base.json"}, "alone")
+    assert alone["verdict"] == "not run" and "12 of 36" in alone["why"]
+    ext = {"extends": "base.json", "about": "the paper size's registration",
+           "claims": {"count": {"seeds": {"paper": [13, 22]}, "why_seeds": "the design check"}}}
+    c = run(ext, "ext")
+    assert c["verdict"] == "reproduced" and c["seeds"] == 10 and c["last_seed"] == 22
+    assert c["seeds_of"]["friction-paper-mu0"] == list(range(13, 23))
+    rules = report.verdicts.load_rules(tmp_path / "ext.json")
+    assert rules["about"] == "the paper size's registration" and rules["claims"][0]["threshold"] == 900.0
+    for bad, words in (({"count": {"threshold": 800.0}}, "a changed rule is a new claim"),
+                       ({"counts": {"seeds": {"paper": [13, 22]}}}, "not claims of base.json")):
+        (tmp_path / "bad.json").write_text(json.dumps({"extends": "base.json", "claims": bad}))
+        try:
+            report.verdicts.load_rules(tmp_path / "bad.json")
+        except SystemExit as e:
+            assert words in str(e)
+        else:
+            raise AssertionError(f"{bad} was taken")

@@ -240,6 +240,54 @@ def seeds_from(table, seeds, ensemble, first, last=None):
     return {m: [v[k] for k in keep] for m, v in table[ensemble].items()}, [seeds[ensemble][k] for k in keep]
 
 
+def load_rules(path):
+    """A rules file of examples/verdicts/ as a dict. A file with "extends": "BASE.json" (next
+    to it) is the base's claims, measures and controls unchanged, with its own top-level keys
+    (about, seeds, title, ...) in place of the base's and, under "claims", per claim id the
+    fields it sets (e.g. the seeds a size registers): a registration of another size cannot
+    then change a claim's rule by accident. Every id it names must be a claim of the base."""
+    path = Path(path)
+    rules = json.loads(path.read_text())
+    if "extends" not in rules:
+        return rules
+    base = load_rules(path.parent / rules["extends"])
+    changes = rules.get("claims", {})
+    if not isinstance(changes, dict):
+        raise SystemExit(f"{path}: an extending rules file's claims are a mapping of claim id to "
+                         "the fields it sets, not a list")
+    ids = [c["id"] for c in base["claims"]]
+    unknown = sorted(set(changes) - set(ids))
+    if unknown:
+        raise SystemExit(f"{path}: claims {', '.join(unknown)} are not claims of {rules['extends']}")
+    for cid, fields in changes.items():
+        touched = sorted(set(fields) - ALLOWED_CHANGES)
+        if touched:
+            raise SystemExit(f"{path}: claim {cid}: an extending file sets only "
+                             f"{', '.join(sorted(ALLOWED_CHANGES))}, not {', '.join(touched)}: a "
+                             "changed rule is a new claim with its own id")
+    out = {**base, **{k: v for k, v in rules.items() if k != "claims"}}
+    out["claims"] = [{**c, **changes.get(c["id"], {})} for c in base["claims"]]
+    return out
+
+
+# what a registration that extends a rules file may set per claim: its seeds, and why
+ALLOWED_CHANGES = {"seeds", "why_seeds"}
+
+
+def registered_seeds(claim, rules, size):
+    """The claim's registered seeds at `size`, (first, last), last None when none are
+    registered: the claim's own "seeds": {SIZE: [first, last]}, else its first_seed /
+    last_seed (rules.json, rules-v2.json: any size), else the file's "seeds": {SIZE: ...},
+    else every seed from 1."""
+    own = claim.get("seeds", {}).get(size)
+    if own is not None:
+        return int(own[0]), int(own[1])
+    file_seeds = rules.get("seeds", {}).get(size)
+    first = int(claim.get("first_seed", file_seeds[0] if file_seeds else 1))
+    last = claim.get("last_seed", file_seeds[1] if file_seeds else None)
+    return first, (None if last is None else int(last))
+
+
 def report_inputs(argv, doc, root, rules_name, json_name, page_name):
     """The command line the reports of examples/verdicts/ share (--size, --rules, --data,
     --json, --page; the defaults in ROOT/examples/verdicts, SIZE filled in): returns a dict
@@ -263,7 +311,7 @@ def report_inputs(argv, doc, root, rules_name, json_name, page_name):
     def named(p):
         p = Path(p).resolve()
         return str(p.relative_to(root)) if p.is_relative_to(root) else str(p)
-    return {"size": args.size, "rules": json.loads(rules.read_text()), "table": table, "seeds": seeds,
+    return {"size": args.size, "rules": load_rules(rules), "table": table, "seeds": seeds,
             "rules_name": named(rules), "data_name": named(data),
             "stopped": read_stopped(args.stopped) if args.stopped else {},
             "stopped_name": named(args.stopped) if args.stopped else None,

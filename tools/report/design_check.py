@@ -171,11 +171,69 @@ def check(claim, table, seeds, size, n, level):
     return row
 
 
+def conditions_of(claim, size):
+    """The ensembles a claim's verdict runs on: its condition, its reference and a control
+    condition."""
+    names = [claim["condition"], claim.get("reference"),
+             claim["control"].get("condition") if claim["control"]["kind"] == "condition" else None]
+    return [ensemble_name(c, size) for c in names if c]
+
+
+def per_condition(claims, rows, size, table):
+    """Per ensemble: the runs the registration asks for (the most seeds of a claim that uses
+    it), the least seeds at which every claim on it can decide and every control fail (None
+    when one cannot within least_n's limit; claims without a pilot left out and counted), and
+    the pilot's mean CPU seconds per run."""
+    out = {}
+    for claim, row in zip(claims, rows):
+        need = None
+        if "claim_h" in row:
+            wants = [row["least_n"]] + ([row["control_least_n"]] if "control_least_n" in row else [])
+            need = None if None in wants else max(wants)
+        for e in conditions_of(claim, size):
+            c = out.setdefault(e, {"runs": 0, "least_n": 0, "unreachable": [], "no_pilot": [],
+                                   "cpu_s": None})
+            c["runs"] = max(c["runs"], row["n"])
+            if "claim_h" not in row or row.get("control") == "no pilot":
+                c["no_pilot"].append(row["id"])
+            elif need is None:
+                c["unreachable"].append(row["id"])
+            else:
+                c["least_n"] = max(c["least_n"], need)
+    for e, c in out.items():
+        cpu = table.get(e, {}).get("cpu_s")
+        c["cpu_s"] = sum(cpu) / len(cpu) if cpu else None
+    return out
+
+
+def condition_lines(conds):
+    lines = ["", "Per condition: the runs the registration asks for (n, the most seeds of a claim "
+             "on it), the least seeds at which every claim on it with a pilot can decide and its "
+             "control fail, and the CPU time at the pilot's mean per run.", "",
+             "| condition | n | CPU per run (min) | CPU at n (h) | least n | CPU at least n (h) "
+             "| claims that no n reaches | claims without a pilot |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    total = {"n": 0.0, "least": 0.0}
+    for e, c in sorted(conds.items()):
+        m = c["cpu_s"] / 60 if c["cpu_s"] else None
+        at = lambda k: None if m is None or not k else k * m / 60
+        if m is not None:
+            total["n"] += at(c["runs"])
+            total["least"] += at(max(c["least_n"], c["runs"]))
+        lines.append(f"| {e} | {c['runs']} | {fmt(m)} | {fmt(at(c['runs']))} | {c['least_n'] or '-'} | "
+                     f"{fmt(at(max(c['least_n'], c['runs'])))} | {', '.join(c['unreachable']) or '-'} | "
+                     f"{', '.join(c['no_pilot']) or '-'} |")
+    lines += ["", f"CPU time of the conditions with a pilot: {total['n']:.1f} h at n, "
+              f"{total['least']:.1f} h at the larger of n and the least n (one core; the "
+              "conditions without a pilot's CPU time are not counted)."]
+    return lines
+
+
 def fmt(x):
     return "-" if x is None else (f"{x:.3g}" if isinstance(x, float) else str(x))
 
 
-def page(rows, rules_name, pilot_name, size, level):
+def page(rows, rules_name, pilot_name, size, level, conds=None):
     yes = lambda b: "yes" if b else "**no**"
     lines = [f"# Design check of {rules_name} ({size} size)", "",
              f"Written by `tools/report/design_check.py --size {size}` from the pilot `{pilot_name}` "
@@ -202,8 +260,10 @@ def page(rows, rules_name, pilot_name, size, level):
     lines += ["", f"Of {len(rows)} claims, {len(checked)} have a pilot; of those "
               f"{sum(r['can_decide'] for r in checked)} can decide at the registered seeds, and "
               f"{sum(bool(r.get('control_can_fail')) for r in checked)} have a control that can fail "
-              f"({sum(r.get('control') == 'no pilot' for r in checked)} controls have no pilot).", ""]
-    return "\n".join(lines)
+              f"({sum(r.get('control') == 'no pilot' for r in checked)} controls have no pilot)."]
+    if conds:
+        lines += condition_lines(conds)
+    return "\n".join(lines + [""])
 
 
 def main(argv=None):
@@ -213,17 +273,21 @@ def main(argv=None):
     ap.add_argument("--pilot", default=None)
     ap.add_argument("--page", default=None)
     args = ap.parse_args(argv)
-    rules = json.loads(Path(args.rules).read_text())
+    rules = verdicts.load_rules(args.rules)
     pilot = Path(args.pilot or ROOT / "examples" / "verdicts" / f"{args.size}.csv")
     table, seeds = verdicts.read_measures(pilot)
-    first, last = rules["seeds"][args.size]
 
-    def registered(claim):    # a claim's own first_seed / last_seed win over the file's
-        return int(claim.get("last_seed", last)) - int(claim.get("first_seed", first)) + 1
+    def registered(claim):    # the claim's own seeds at this size win over the file's
+        first, last = verdicts.registered_seeds(claim, rules, args.size)
+        if last is None:
+            raise SystemExit(f"design_check: claim {claim['id']}: no registered seeds at the "
+                             f"{args.size} size (the rules' \"seeds\": {{\"{args.size}\": [first, last]}})")
+        return last - first + 1
     rows = [check(c, table, seeds, args.size, registered(c), rules["level"]) for c in rules["claims"]]
     name = lambda p: str(Path(p).resolve().relative_to(ROOT)) if Path(p).resolve().is_relative_to(ROOT) else str(p)
     out = Path(args.page or ROOT / "examples" / "verdicts" / f"DESIGN-{args.size}.md")
-    out.write_text(page(rows, name(args.rules), name(pilot), args.size, rules["level"]))
+    conds = per_condition(rules["claims"], rows, args.size, table)
+    out.write_text(page(rows, name(args.rules), name(pilot), args.size, rules["level"], conds))
     for r in rows:
         print(f"{r['id']}: " + ("no pilot" if "claim_h" not in r else
               f"can decide {r['can_decide']}, control can fail {r.get('control_can_fail', r.get('control'))}"))

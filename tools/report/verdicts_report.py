@@ -28,7 +28,7 @@ def ensemble_name(condition, size):
     return f"{scene}-{size}" + (f"-{rest}" if rest else "")
 
 
-def judge(claim, table, seeds, size, level, registered=None, stopped=None):
+def judge(claim, table, seeds, size, level, rules=None, stopped=None):
     """One claim's entry of the summary. A claim's first_seed (rules.json) restricts it to the
     seeds from that one on; a control is another measure of the same runs ("measure"), the
     conditions exchanged ("swapped") or another condition in the claim's place
@@ -39,9 +39,8 @@ def judge(claim, table, seeds, size, level, registered=None, stopped=None):
     ref = ensemble_name(claim["reference"], size) if claim.get("reference") else None
     control = claim["control"]
     c_cond = ensemble_name(control["condition"], size) if control["kind"] == "condition" else None
-    # the rules file's registered seeds for this size ("seeds": {"quick": [13, 24]}), unless the
-    # claim names its own first_seed / last_seed
-    first = int(claim.get("first_seed", registered[0] if registered else 1))
+    # the registered seeds at this size: the claim's own, else the rules file's
+    first, last = verdicts.registered_seeds(claim, rules or {}, size)
     entry = {"id": claim["id"], "paper": claim["paper"], "measure": claim["measure"],
              "condition": cond, "reference": ref, "effect_kind": claim["effect"],
              "first_seed": first}
@@ -50,7 +49,6 @@ def judge(claim, table, seeds, size, level, registered=None, stopped=None):
     if (claim["effect"] == "value") != (ref is None):
         raise SystemExit(f"verdicts_report: claim {claim['id']}: effect {claim['effect']!r} "
                          f"{'needs' if ref is None else 'takes no'} reference")
-    last = claim.get("last_seed", registered[1] if registered else None)
     picked = {e: verdicts.seeds_from(table, seeds, e, first, last) for e in (cond, ref, c_cond) if e and e in table}
     if last is not None:
         # the seeds were registered before the runs: the claim is decided on all of them or not
@@ -246,7 +244,7 @@ def main(argv=None):
                "level": rules["level"], **{k: rules[k] for k in ("title", "fixed") if k in rules},
                "cpu_s": sum(sum(m["cpu_s"]) for m in table.values()),
                "claims": [judge(c, table, seeds, io["size"], rules["level"],
-                                rules.get("seeds", {}).get(io["size"]), io["stopped"])
+                                rules, io["stopped"])
                           for c in rules["claims"]]}
     out_json, out_page = io["json"], io["page"]
     out_json.write_text(json.dumps(plain(summary), indent=1, allow_nan=False) + "\n")
