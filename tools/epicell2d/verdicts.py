@@ -240,6 +240,14 @@ def seeds_from(table, seeds, ensemble, first, last=None):
     return {m: [v[k] for k in keep] for m, v in table[ensemble].items()}, [seeds[ensemble][k] for k in keep]
 
 
+def ensemble_name(condition, size):
+    """A rules file's condition (SCENE-muMU[-soft][-KEYVALUE][-FIDELITY]) as the ensemble of
+    one size, the folder name tools/report/ensemble.py gives it: friction-mu0 ->
+    friction-paper-mu0."""
+    scene, _, rest = condition.partition("-")
+    return f"{scene}-{size}" + (f"-{rest}" if rest else "")
+
+
 def load_rules(path):
     """A rules file of examples/verdicts/ as a dict. A file with "extends": "BASE.json" (next
     to it) is the base's claims, measures and controls unchanged, with its own top-level keys

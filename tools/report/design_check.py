@@ -43,9 +43,7 @@ from epicell2d import verdicts
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def ensemble_name(condition, size):
-    scene, _, rest = condition.partition("-")
-    return f"{scene}-{size}" + (f"-{rest}" if rest else "")
+ensemble_name = verdicts.ensemble_name
 
 
 POWER_Z = 0.8416      # one-sided normal quantile of a power of 80%

@@ -1,0 +1,83 @@
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
+"""tools/report/registered.py: the runs a registration asks for, read from its rules: each
+condition's seeds span its claims', each condition runs as its name says (the folder
+ensemble.py would name it is the ensemble the reports read), and a name it cannot run is
+refused."""
+import importlib.util
+import json
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _load(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / "report" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+registered = _load("registered")
+ensemble = _load("ensemble")
+
+
+def _claim(cid, cond, ref=None, control=None, seeds=None):
+    c = {"id": cid, "paper": "p", "measure": "living", "condition": cond, "effect": "value",
+         "side": "above", "threshold": 1.0, "control": control or {"kind": "measure", "measure": "x", "why": "w"}}
+    if ref:
+        c.update(reference=ref, effect="relative")
+    if seeds:
+        c["seeds"] = {"paper": seeds}
+    return c
+
+
+@pytest.mark.parametrize("cond", ["friction-mu0", "friction-mu200-soft", "friction-mu0-adiv200",
+                                  "tumour-mu0-faster", "friction-mu0-soft-adiv150-fast"])
+def test_a_condition_runs_into_the_ensemble_the_reports_read(cond):
+    args = registered.ensemble_args(cond, "paper")
+    scene, rest = args[0], args[1:]
+    opts = {"--mu": None, "--tissue": "mixture", "--fidelity": "paper"}
+    sets = []
+    for k, v in zip(rest, rest[1:]):
+        if k in opts:
+            opts[k] = v
+    for i, a in enumerate(rest):
+        if a == "--set":
+            sets.append((rest[i + 1], rest[i + 2]))
+    folder = ensemble.folder_name(scene, "paper", float(opts["--mu"]), opts["--fidelity"], opts["--tissue"], sets)
+    assert folder == registered.verdicts.ensemble_name(cond, "paper")
+    if "adiv" in cond:
+        assert ["--set", "Adiv"] == args[args.index("--set"):args.index("--set") + 2]
+
+
+def test_an_unknown_part_of_a_condition_is_refused():
+    with pytest.raises(SystemExit, match="'stiffer' is neither"):
+        registered.ensemble_args("friction-mu0-stiffer", "paper")
+    with pytest.raises(SystemExit, match="'kfoo3' is neither"):
+        registered.ensemble_args("friction-mu0-kfoo3", "paper")
+
+
+def test_the_plan_spans_every_claim_on_a_condition(tmp_path, capsys):
+    rules = {"level": 0.95, "seeds": {"paper": [13, 20]}, "runs": {"paper": {"var": {"every": 7000}}}, "claims": [
+        _claim("a", "friction-mu0", "friction-mu200", {"kind": "aa", "split": "half", "why": "w"}),
+        _claim("b", "friction-mu0", control={"kind": "condition", "condition": "friction-mu0-soft", "why": "w"},
+               seeds=[13, 24]),
+        _claim("c", "tumour-mu0", seeds=[13, 17])]}
+    plan = registered.plan(rules, "paper")
+    assert plan == {"friction-mu0": (13, 24), "friction-mu0-soft": (13, 24), "friction-mu200": (13, 20),
+                    "tumour-mu0": (13, 17)}
+    assert list(plan)[0] == "friction-mu0"       # the most claims first
+    (tmp_path / "r.json").write_text(json.dumps(rules))
+    pilot = tmp_path / "pilot.csv"
+    pilot.write_text("ensemble,seed,living,cpu_s\nfriction-paper-mu0,1,5,600\nfriction-paper-mu0,2,5,1200\n")
+    assert registered.main(["--rules", str(tmp_path / "r.json"), "--size", "paper", "--out", "/x",
+                            "--pilot", str(pilot)]) == 0
+    out = capsys.readouterr().out
+    # 12 runs of mu = 0 at the pilot's 15 min: 3 CPU h
+    assert "# friction-mu0: seeds 13-24 (12 runs), 3.00 CPU h" in out
+    assert ("tools/report/ensemble.py friction --size paper --mu 0 --first-seed 13 --seeds 12 --jobs 2 "
+            "--var every 7000 --out /x/friction-paper-mu0") in out
+    assert "# in all: 3.0 CPU h and the runs of friction-mu0-soft, friction-mu200, tumour-mu0 (no pilot)" in out

@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+# EpiCell2D for LAMMPS. Copyright (2026) the EpiCell2D developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
+"""The runs a rules file registers at one size, read from the file itself (no seed typed in a
+command): per condition, the seeds its claims are decided on, and the ensemble.py command that
+runs them. Prints the plan, and with --run runs it, condition after condition, the conditions
+with the most claims first (a claim is decided only on all of its seeds, so finishing one
+condition's seeds before starting the next decides claims sooner). Resumable: ensemble.py
+skips a seed whose run is complete.
+
+    PYTHONPATH=tools /usr/bin/python3 tools/report/registered.py \\
+        --rules examples/verdicts/rules-paper.json --size paper \\
+        [--out /tmp/epicell-ensembles/paper] [--pilot examples/verdicts/paper-pilot.csv] [--run] [--jobs 2]
+
+A condition's name says how it is run: SCENE-muMU, then optional parts: 'soft' (the
+one-type tissue, --tissue soft), 'fast' / 'faster' (--fidelity), KEYVALUE (--set KEY VALUE,
+KEY a cell value of the parameter file, matched without regard to case: adiv200 -> --set Adiv
+200). The scene variables every run takes (the frame interval) are the registration's
+"runs": {SIZE: {"var": {NAME: VALUE}}}. With --pilot, the plan adds the CPU time each
+condition will take at the pilot's mean per run.
+"""
+import argparse
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+from epicell2d import verdicts
+
+ROOT = Path(__file__).resolve().parents[2]
+PARAMS = ROOT / "potentials" / "epicell2d.params"
+FIDELITIES = ("fast", "faster")
+
+
+def cell_keys(params=PARAMS):
+    """The cell values of the parameter file (`cell TYPE KEY VALUE` lines)."""
+    keys = set()
+    for line in Path(params).read_text().splitlines():
+        words = line.split("#")[0].split()
+        if len(words) == 4 and words[0] == "cell":
+            keys.add(words[2])
+    return keys
+
+
+def ensemble_args(condition, size, params=PARAMS):
+    """The ensemble.py arguments (scene first) that run `condition` at `size`."""
+    scene, *parts = condition.split("-")
+    args = [scene, "--size", size]
+    keys = {k.lower(): k for k in cell_keys(params)}
+    for part in parts:
+        mu = re.fullmatch(r"mu([0-9.]+)", part)
+        kv = re.fullmatch(r"([a-z]+)([0-9.]+)", part)
+        if mu:
+            args += ["--mu", mu.group(1)]
+        elif part == "soft":
+            args += ["--tissue", "soft"]
+        elif part in FIDELITIES:
+            args += ["--fidelity", part]
+        elif kv and kv.group(1) in keys:
+            args += ["--set", keys[kv.group(1)], kv.group(2)]
+        else:
+            raise SystemExit(f"registered: condition {condition}: {part!r} is neither muMU, soft, "
+                             f"{' nor '.join(FIDELITIES)}, nor a cell value of {params.name} with a number")
+    return args
+
+
+def plan(rules, size):
+    """{condition: (first, last)}: the seeds each condition runs, the span of every claim on
+    it (its condition, reference and control condition), in the order to run them."""
+    spans, claims = {}, {}
+    for claim in rules["claims"]:
+        first, last = verdicts.registered_seeds(claim, rules, size)
+        if last is None:
+            raise SystemExit(f"registered: claim {claim['id']}: no registered seeds at the {size} size")
+        control = claim["control"]
+        for cond in (claim["condition"], claim.get("reference"),
+                     control.get("condition") if control["kind"] == "condition" else None):
+            if cond:
+                lo, hi = spans.get(cond, (first, last))
+                spans[cond] = (min(lo, first), max(hi, last))
+                claims[cond] = claims.get(cond, 0) + 1
+    return dict(sorted(spans.items(), key=lambda kv: (-claims[kv[0]], kv[0])))
+
+
+def commands(rules, size, out, jobs):
+    variables = rules.get("runs", {}).get(size, {}).get("var", {})
+    lines = []
+    for cond, (first, last) in plan(rules, size).items():
+        cmd = ["/usr/bin/python3", "tools/report/ensemble.py", *ensemble_args(cond, size),
+               "--first-seed", str(first), "--seeds", str(last - first + 1), "--jobs", str(jobs)]
+        for name, value in variables.items():
+            cmd += ["--var", name, str(value)]
+        cmd += ["--out", str(Path(out) / verdicts.ensemble_name(cond, size))]
+        lines.append((cond, first, last, cmd))
+    return lines
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--rules", required=True)
+    ap.add_argument("--size", choices=("quick", "paper"), required=True)
+    ap.add_argument("--out", default="/tmp/epicell-ensembles/registered")
+    ap.add_argument("--pilot", help="a measures CSV whose cpu_s gives each condition's cost")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--run", action="store_true", help="run the plan (else print it)")
+    args = ap.parse_args(argv)
+    rules = verdicts.load_rules(args.rules)
+    cpu = {}
+    if args.pilot:
+        table, _ = verdicts.read_measures(args.pilot)
+        cpu = {e: sum(m["cpu_s"]) / len(m["cpu_s"]) for e, m in table.items() if m.get("cpu_s")}
+    total, unknown = 0.0, []
+    todo = commands(rules, args.size, args.out, args.jobs)
+    for cond, first, last, cmd in todo:
+        e = verdicts.ensemble_name(cond, args.size)
+        n = last - first + 1
+        cost = f"{n * cpu[e] / 3600:.2f} CPU h at the pilot's {cpu[e] / 60:.1f} min a run" if e in cpu else "no pilot"
+        if e in cpu:
+            total += n * cpu[e] / 3600
+        else:
+            unknown.append(cond)
+        print(f"# {cond}: seeds {first}-{last} ({n} runs), {cost}")
+        print(shlex.join(cmd))
+    print(f"# in all: {total:.1f} CPU h" + (f" and the runs of {', '.join(unknown)} (no pilot)" if unknown else ""))
+    if not args.run:
+        return 0
+    failed = []
+    for cond, _, _, cmd in todo:
+        if subprocess.run(cmd, cwd=ROOT).returncode != 0:
+            failed.append(cond)
+    if failed:
+        print(f"registered: runs of {', '.join(failed)} did not complete (their folders' run.json say why)")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
