@@ -107,3 +107,26 @@ def test_the_conditions_ask_for_the_seeds_of_their_most_demanding_claim(tmp_path
     text = page.read_text()
     # mu = 0 at 12 runs of 10 min: 2 h; mu = 200 at 12 runs of 20 min: 4 h
     assert "| friction-paper-mu0 | 12 | 10 | 2 |" in text and "| friction-paper-mu200 | 12 | 20 | 4 |" in text
+
+
+def test_a_preset_can_be_equivalent_only_where_the_seeds_resolve_its_margin(tmp_path):
+    """The presets' part of the check: with no bias at all, a margin of 1% on a measure whose
+    seeds spread by 2% needs (t + z) sd sqrt(2 / n) <= 1%, about 66 seeds; a margin of 10%
+    is met at the registered 8. The least n is the first n at which the inequality holds."""
+    rng = np.random.default_rng(9)
+    x = rng.normal(0, 1, 10)
+    x = 1000 * (1 + 0.02 * (x - x.mean()) / x.std(ddof=1))      # a relative sd of exactly 2%
+    rows = [{"ensemble": "friction-paper-mu0", "seed": s, "living": v, "cpu_s": 1} for s, v in enumerate(x, 1)]
+    pilot = tmp_path / "pilot.csv"
+    write_table(pilot, rows)
+    table, _ = design.verdicts.read_measures(pilot)
+    presets = {"level": 0.9, "pairs": [{"scene": "friction", "mu": "0", "preset": "faster"},
+                                       {"scene": "tumour", "mu": "0", "preset": "faster"}],
+               "measures": [{"measure": "living", "effect": "relative", "margin": m, "why": "w"}
+                            for m in (0.01, 0.1)]}
+    tight, wide, none, _ = design.preset_rows(presets, table, "paper", 8)
+    assert math.isclose(tight["spread"], 0.02, rel_tol=1e-9)
+    assert tight["enough"] is False and wide["enough"] is True and none["spread"] is None
+    k = tight["least_n"]
+    at = lambda n: (stats.t.ppf(0.95, 2 * n - 2) + design.EQUIV_Z) * 0.02 * math.sqrt(2.0 / n)
+    assert at(k) <= 0.01 < at(k - 1) and 60 <= k <= 72

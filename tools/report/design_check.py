@@ -227,6 +227,62 @@ def condition_lines(conds):
     return lines
 
 
+EQUIV_Z = 1.2816     # one-sided normal quantile of 90%: both one-sided tests, 80% power together
+
+
+def preset_rows(presets, table, size, n):
+    """Can the presets' equivalence rules (presets-v2.json) be met at n seeds per setting?
+    At best the preset has no bias at all; then its 90% interval (two one-sided tests)
+    lies inside +-margin with a power of 80% when (t + z) se <= margin, se from the
+    default's pilot spread, which stands in for both settings' (the preset's own spread is
+    unknown before its runs). Per pair and measure: the pilot's spread, whether n is
+    enough, and the least n that is ('no pilot' without 3 seeds of the default)."""
+    level = presets["level"]
+    rows = []
+    for pair in presets["pairs"]:
+        default = f"{pair['scene']}-{size}-mu{pair['mu']}"
+        for rule in presets["measures"]:
+            m, relative = rule["measure"], rule["effect"] == "relative"
+            row = {"pair": f"{pair['scene']} mu = {pair['mu']}, {pair['preset']}", "measure": m,
+                   "margin": rule["margin"], "n": n}
+            values = table.get(default, {}).get(m, [])
+            if len(values) < 3 or not all(math.isfinite(v) for v in values):
+                row["spread"] = None
+                rows.append(row)
+                continue
+            mean, sd = spread(values)
+            sd = sd / mean if relative else sd
+
+            def enough(k):
+                se = sd * math.sqrt(2.0 / k)
+                t = stats.t.ppf(0.5 + level / 2.0, 2 * k - 2)
+                return (t + EQUIV_Z) * se <= rule["margin"]
+            row.update(spread=sd, enough=bool(enough(n)), least_n=least_n(enough, 4))
+            rows.append(row)
+    return rows
+
+
+def preset_lines(rows, presets_name, level):
+    yes = lambda b: "yes" if b else "**no**"
+    lines = ["", f"## The presets ({presets_name})", "",
+             f"Can a preset be shown equivalent to the default at n seeds each, even with no bias at "
+             f"all? With the default's pilot spread for both settings, its {level:.0%} interval lies "
+             "inside +-margin with a power of 80% when (t + 1.28) se <= margin (`preset_rows`). The "
+             "spread is the relative sd for a relative margin.", "",
+             "| pair | measure | margin | pilot spread | n | can be equivalent (least n) |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        if r["spread"] is None:
+            lines.append(f"| {r['pair']} | {r['measure']} | {fmt(r['margin'])} | no pilot | {r['n']} | |")
+            continue
+        lines.append(f"| {r['pair']} | {r['measure']} | {fmt(r['margin'])} | {fmt(r['spread'])} | {r['n']} | "
+                     f"{yes(r['enough'])} ({fmt(r['least_n'])}) |")
+    have = [r for r in rows if r["spread"] is not None]
+    lines += ["", f"Of {len(rows)} pairs of a preset and a measure, {len(have)} have a pilot; at n = "
+              f"{rows[0]['n'] if rows else '-'}, {sum(r['enough'] for r in have)} can come out equivalent."]
+    return lines
+
+
 def fmt(x):
     return "-" if x is None else (f"{x:.3g}" if isinstance(x, float) else str(x))
 
@@ -270,6 +326,9 @@ def main(argv=None):
     ap.add_argument("--rules", default=str(ROOT / "examples" / "verdicts" / "rules-v2.json"))
     ap.add_argument("--pilot", default=None)
     ap.add_argument("--page", default=None)
+    ap.add_argument("--presets", help="a presets rules file (presets-v2.json): can its equivalence "
+                    "tests be met at --preset-seeds seeds each?")
+    ap.add_argument("--preset-seeds", type=int, default=8)
     args = ap.parse_args(argv)
     rules = verdicts.load_rules(args.rules)
     pilot = Path(args.pilot or ROOT / "examples" / "verdicts" / f"{args.size}.csv")
@@ -285,7 +344,12 @@ def main(argv=None):
     name = lambda p: str(Path(p).resolve().relative_to(ROOT)) if Path(p).resolve().is_relative_to(ROOT) else str(p)
     out = Path(args.page or ROOT / "examples" / "verdicts" / f"DESIGN-{args.size}.md")
     conds = per_condition(rules["claims"], rows, args.size, table)
-    out.write_text(page(rows, name(args.rules), name(pilot), args.size, rules["level"], conds))
+    text = page(rows, name(args.rules), name(pilot), args.size, rules["level"], conds)
+    if args.presets:
+        presets = verdicts.load_rules(args.presets)
+        text += "\n".join(preset_lines(preset_rows(presets, table, args.size, args.preset_seeds),
+                                        name(args.presets), presets["level"]) + [""])
+    out.write_text(text)
     for r in rows:
         print(f"{r['id']}: " + ("no pilot" if "claim_h" not in r else
               f"can decide {r['can_decide']}, control can fail {r.get('control_can_fail', r.get('control'))}"))
