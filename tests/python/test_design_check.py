@@ -130,3 +130,45 @@ def test_a_preset_can_be_equivalent_only_where_the_seeds_resolve_its_margin(tmp_
     k = tight["least_n"]
     at = lambda n: (stats.t.ppf(0.95, 2 * n - 2) + design.EQUIV_Z) * 0.02 * math.sqrt(2.0 / n)
     assert at(k) <= 0.01 < at(k - 1) and 60 <= k <= 72
+
+
+def test_a_registration_gets_its_seeds_by_its_own_rule(tmp_path):
+    """--register writes the seeds of an extending registration by its seed_rule: a claim that
+    decides at 4 seeds still runs the rule's least 5; one whose A/A control needs more than
+    the rule's most runs the most, and says its design cannot decide there; a claim without a
+    pilot gets no_pilot; the base's rules stay as they were."""
+    rng = np.random.default_rng(2)
+    rows = []
+    for seed in range(1, 9):
+        rows.append({"ensemble": "friction-paper-mu0", "seed": seed, "living": 1100 + rng.normal(0, 40.0),
+                     "big": 1000 + rng.normal(0, 5.0), "cpu_s": 1})
+        rows.append({"ensemble": "friction-paper-mu200", "seed": seed, "living": 1000 + rng.normal(0, 40.0),
+                     "big": 1000.0, "cpu_s": 1})
+    pilot = tmp_path / "pilot.csv"
+    write_table(pilot, rows)
+    noisy = {"id": "noisy", "paper": "p", "measure": "living", "condition": "friction-mu0",
+             "reference": "friction-mu200", "effect": "relative", "side": "above", "threshold": 0.05,
+             "control": {"kind": "aa", "split": "half", "why": "w"}}
+    clear = {"id": "clear", "paper": "p", "measure": "big", "condition": "friction-mu0", "effect": "value",
+             "side": "above", "threshold": 500.0, "control": {"kind": "measure", "measure": "living", "why": "w"}}
+    dark = {"id": "dark", "paper": "p", "measure": "living", "condition": "tumour-mu0", "effect": "value",
+            "side": "above", "threshold": 5.0, "control": {"kind": "measure", "measure": "living", "why": "w"}}
+    base = {"level": 0.95, "seeds": {"paper": [13, 20]}, "claims": [noisy, clear, dark]}
+    (tmp_path / "base.json").write_text(json.dumps(base))
+    reg = tmp_path / "reg.json"
+    reg.write_text(json.dumps({"extends": "base.json", "seed_rule": {"first": 13, "least": 5, "most": 10,
+                                                                   "no_pilot": 8}}))
+    page = tmp_path / "d.md"
+    assert design.main(["--size", "paper", "--rules", str(reg), "--pilot", str(pilot), "--page", str(page),
+                        "--register"]) == 0
+    claims = json.loads(reg.read_text())["claims"]
+    table, seeds = design.verdicts.read_measures(pilot)
+    row = design.check(noisy, table, seeds, "paper", 10, 0.95)
+    assert row["control_least_n"] > 10          # the A/A control of a 4% spread against 5%
+    assert claims["noisy"]["seeds"] == {"paper": [13, 22]} and "cannot decide at 10" in claims["noisy"]["why_seeds"]
+    # clear shares friction-mu0, which runs 10 seeds for noisy: it is decided on all 10
+    assert claims["clear"]["seeds"] == {"paper": [13, 22]}
+    assert claims["dark"]["seeds"] == {"paper": [13, 20]} and "no pilot" in claims["dark"]["why_seeds"]
+    merged = design.verdicts.load_rules(reg)
+    assert [c["threshold"] for c in merged["claims"]] == [0.05, 500.0, 5.0]
+    assert "| noisy | 10 |" in page.read_text()

@@ -70,7 +70,10 @@ def half_width(sa, na, sb=None, nb=None, level=0.95, scale=1.0):
     return stats.t.ppf(0.5 + level / 2, welch_df(va, vb, na, nb)) * math.sqrt(va + vb)
 
 
-def least_n(fits, start, limit=400):
+LEAST_N_LIMIT = 400
+
+
+def least_n(fits, start, limit=LEAST_N_LIMIT):
     """The least seeds per condition n >= 4 at which fits(n) holds (None beyond limit)."""
     for n in range(max(4, start), limit + 1):
         if fits(n):
@@ -227,6 +230,37 @@ def condition_lines(conds):
     return lines
 
 
+def register(claims, rows, size, rule):
+    """The seeds a registration's rule gives each claim, from the pilot's least n (`rows`,
+    check()'s, in the claims' order). The rule ("seed_rule" of the registration): a claim
+    needs the least n at which it can decide and its control can fail; a condition runs the
+    most any claim on it needs, but at least `least` and at most `most` seeds (a claim that
+    no n up to the limit lets decide counts as needing `most`; a claim or control without a
+    pilot, `no_pilot`); a claim is decided on the seeds all its conditions have, from `first`.
+    Returns {claim id: {"seeds": {size: [first, last]}, "why_seeds": ...}}."""
+    least, most, first = int(rule["least"]), int(rule["most"]), int(rule["first"])
+    needs, runs = {}, {}
+    for claim, row in zip(claims, rows):
+        if "claim_h" not in row or row.get("control") == "no pilot":
+            need, why = int(rule["no_pilot"]), "no pilot of the claim or its control"
+        elif row["least_n"] is None or row.get("control_least_n") is None:
+            need, why = most, f"no n up to {LEAST_N_LIMIT} lets it decide and its control fail"
+        else:
+            need = max(row["least_n"], row["control_least_n"])
+            why = f"decides from {row['least_n']} seeds, its control fails from {row['control_least_n']}"
+        needs[claim["id"]] = (need, why)
+        for e in conditions_of(claim, size):
+            runs[e] = max(runs.get(e, least), min(max(need, least), most))
+    out = {}
+    for claim in claims:
+        n = min(runs[e] for e in conditions_of(claim, size))
+        need, why = needs[claim["id"]]
+        short = "" if need <= n else f"; fewer than it needs: its design cannot decide at {n}"
+        out[claim["id"]] = {"seeds": {size: [first, first + n - 1]},
+                            "why_seeds": f"{why}; its conditions run {n} seeds{short}"}
+    return out
+
+
 EQUIV_Z = 1.2816     # one-sided normal quantile of 90%: both one-sided tests, 80% power together
 
 
@@ -329,6 +363,8 @@ def main(argv=None):
     ap.add_argument("--presets", help="a presets rules file (presets-v2.json): can its equivalence "
                     "tests be met at --preset-seeds seeds each?")
     ap.add_argument("--preset-seeds", type=int, default=8)
+    ap.add_argument("--register", action="store_true", help="--rules is a registration that "
+                    "extends another rules file: write its claims' seeds by its seed_rule (register())")
     args = ap.parse_args(argv)
     rules = verdicts.load_rules(args.rules)
     pilot = Path(args.pilot or ROOT / "examples" / "verdicts" / f"{args.size}.csv")
@@ -340,6 +376,15 @@ def main(argv=None):
             raise SystemExit(f"design_check: claim {claim['id']}: no registered seeds at the "
                              f"{args.size} size (the rules' \"seeds\": {{\"{args.size}\": [first, last]}})")
         return last - first + 1
+    if args.register:
+        raw = json.loads(Path(args.rules).read_text())
+        if "extends" not in raw or "seed_rule" not in raw:
+            raise SystemExit(f"design_check: --register: {args.rules} must extend a rules file and "
+                             "give its seed_rule")
+        rows = [check(c, table, seeds, args.size, 4, rules["level"]) for c in rules["claims"]]
+        raw["claims"] = register(rules["claims"], rows, args.size, raw["seed_rule"])
+        Path(args.rules).write_text(json.dumps(raw, indent=1) + "\n")
+        rules = verdicts.load_rules(args.rules)
     rows = [check(c, table, seeds, args.size, registered(c), rules["level"]) for c in rules["claims"]]
     name = lambda p: str(Path(p).resolve().relative_to(ROOT)) if Path(p).resolve().is_relative_to(ROOT) else str(p)
     out = Path(args.page or ROOT / "examples" / "verdicts" / f"DESIGN-{args.size}.md")
