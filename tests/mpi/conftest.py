@@ -83,19 +83,25 @@ def _need(var):
     return value
 
 
+
+def mpirun_words(nprocs):
+    """mpirun and its options for `nprocs` ranks. Unbound (--bind-to none): CTest runs two
+    tests at once, and OpenMPI would bind the first rank of each to core 0."""
+    return [os.environ.get("EPICELL_MPIRUN", "mpirun"), "--allow-run-as-root", "--oversubscribe",
+            "--bind-to", "none", "-np", str(nprocs)]
+
 @pytest.fixture
 def run_lammps(tmp_path):
     """run_lammps(script_text, nprocs, name, switches=()) -> folder with the run's outputs;
     switches: more lmp command-line switches (e.g. KOKKOS's -k on -sf kk)."""
     lmp = _need("EPICELL_LMP")
     plugin = _need("EPICELL_PLUGIN")
-    mpirun = os.environ.get("EPICELL_MPIRUN", "mpirun")
 
     def run(script, nprocs, name, switches=()):
         folder = tmp_path / name
         folder.mkdir()
         (folder / "in.test").write_text(f"plugin load {plugin}\n" + script)
-        cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs),
+        cmd = [*mpirun_words(nprocs),
                lmp, "-in", "in.test", "-log", "log.lammps", "-screen", "none", "-nocite",
                *switches]
         res = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, timeout=600)

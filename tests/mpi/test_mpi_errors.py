@@ -2,12 +2,11 @@
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Input errors on several ranks: the message reaches the log (with the output redirected,
 as long runs have it) and names the cell and the remedy, the same on 1 and 4 ranks."""
-import os
 import subprocess
 
 import pytest
 
-from conftest import POTENTIALS, _need, grid_tissue, tissue_preamble
+from conftest import POTENTIALS, _need, grid_tissue, mpirun_words, tissue_preamble
 
 
 # An error on a few small cells takes seconds even on 4 ranks oversubscribed on 2 cores;
@@ -20,11 +19,10 @@ def failing_run(tmp_path, script, nprocs, name):
     """Runs a script that must stop with an error; returns its log text."""
     lmp = _need("EPICELL_LMP")
     plugin = _need("EPICELL_PLUGIN")
-    mpirun = os.environ.get("EPICELL_MPIRUN", "mpirun")
     folder = tmp_path / name
     folder.mkdir()
     (folder / "in.test").write_text(f"plugin load {plugin}\n" + script)
-    cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), lmp, "-in",
+    cmd = [*mpirun_words(str(nprocs)), lmp, "-in",
            "in.test", "-log", "log.lammps", "-screen", "none", "-nocite"]
     try:
         res = subprocess.run(cmd, cwd=folder, capture_output=True, text=True,
@@ -115,11 +113,10 @@ def test_error_of_one_rank_reaches_stderr_and_names_the_remedy(tmp_path, nprocs)
     script += "create_bonds single/bond 1 1 4 special yes\nrun 0\n"
     lmp = _need("EPICELL_LMP")
     plugin = _need("EPICELL_PLUGIN")
-    mpirun = os.environ.get("EPICELL_MPIRUN", "mpirun")
     folder = tmp_path / f"bond{nprocs}"
     folder.mkdir()
     (folder / "in.test").write_text(f"plugin load {plugin}\n" + script)
-    res = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs),
+    res = subprocess.run([*mpirun_words(str(nprocs)),
                           lmp, "-in", "in.test", "-log", "log.lammps", "-screen", "none",
                           "-nocite"], cwd=folder, capture_output=True, text=True,
                          timeout=HANG_SECONDS)

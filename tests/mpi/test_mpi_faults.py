@@ -11,7 +11,7 @@ import time
 
 import numpy as np
 
-from conftest import _need, grid_tissue, tissue_preamble
+from conftest import _need, grid_tissue, mpirun_words, tissue_preamble
 from test_mpi_consistency import read_sorted_dump
 
 FINAL = """dump d all custom 1 final.dump id xu yu vx vy
@@ -33,12 +33,11 @@ def test_killed_run_restarts_from_its_last_restart_file_exactly(run_lammps, tmp_
     straight = run_lammps(tissue_preamble(data) + "run 2000\nrun 1000\n" + FINAL, 4, "straight")
 
     lmp, plugin = _need("EPICELL_LMP"), _need("EPICELL_PLUGIN")
-    mpirun = os.environ.get("EPICELL_MPIRUN", "mpirun")
     killed = tmp_path / "killed"
     killed.mkdir()
     (killed / "in.test").write_text(f"plugin load {plugin}\n" + tissue_preamble(data) +
                                     "restart 1000 r.*.bin\nrun 1000000\n")
-    proc = subprocess.Popen([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "4", lmp,
+    proc = subprocess.Popen([*mpirun_words("4"), lmp,
                              "-in", "in.test", "-log", "log.lammps", "-screen", "none",
                              "-nocite"], cwd=killed, start_new_session=True)
     deadline = time.time() + 300

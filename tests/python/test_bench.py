@@ -3,6 +3,7 @@
 """The benchmarks' runner (epicell2d.bench): a scene's input with absolute paths, one
 LAMMPS run with its wall time and peak memory, and the runs of its log parsed."""
 import os
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -52,3 +53,14 @@ run 20
     assert set(bench.SECTIONS) <= set(runs[0])
     with pytest.raises(bench.BenchError, match="Unknown command"):
         bench.run(lmp, "no_such_command\n", folder=tmp_path, name="bad")
+
+
+def test_a_one_rank_run_may_use_every_core():
+    """Runs started side by side (an ensemble's) must not all be bound to core 0, as
+    OpenMPI's default binding puts the first rank of every mpirun: a one-rank run's affinity
+    is the whole machine. Several ranks, one per core, keep OpenMPI's binding."""
+    probe = ["/usr/bin/python3", "-c", "import os; print(len(os.sched_getaffinity(0)))"]
+    res = subprocess.run(bench.mpirun_command(1) + probe, capture_output=True, text=True, check=True)
+    assert int(res.stdout.split()[-1]) == len(os.sched_getaffinity(0))
+    assert "--bind-to" not in bench.mpirun_command(2, cores=2)
+    assert bench.mpirun_command(4, cores=2)[-2:] == ["--bind-to", "none"]

@@ -51,6 +51,21 @@ class Run(NamedTuple):
     cpu: list = []    # CPU seconds (user + system) per rank, with rss
 
 
+def mpirun_command(ranks, threads=1, cores=None):
+    """mpirun's words for `ranks` ranks of `threads` threads. OpenMPI binds each rank to a
+    core, counting from core 0 in every mpirun: one-rank runs started side by side (an
+    ensemble's, tools/report/ensemble.py) would then all share core 0, each at 1/k of a core.
+    Threads, or more ranks than cores, would queue on their cores likewise. Those runs are not
+    bound (--bind-to none) and the kernel spreads them; a run of several ranks, one per core,
+    keeps OpenMPI's binding."""
+    cores = cores or os.cpu_count() or 1
+    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
+           "-x", f"OMP_NUM_THREADS={threads}"]
+    if ranks == 1 or ranks > cores or threads > 1:
+        cmd += ["--bind-to", "none"]
+    return cmd
+
+
 def run(lmp, script, ranks=1, folder=".", name="run", switches=(), rss=False, preload=None,
         env=None, threads=1, check=True):
     """Runs `script` (input text) in `folder` on `ranks` MPI ranks (mpirun, also for one)
@@ -61,12 +76,7 @@ def run(lmp, script, ranks=1, folder=".", name="run", switches=(), rss=False, pr
     folder = Path(folder)
     (folder / f"{name}.in").write_text(script)
     log = folder / f"{name}.log"
-    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
-           "-x", f"OMP_NUM_THREADS={threads}"]
-    # OpenMPI binds each rank to one core, where its threads or the ranks beyond the cores
-    # would queue
-    if ranks > (os.cpu_count() or 1) or threads > 1:
-        cmd += ["--bind-to", "none"]
+    cmd = mpirun_command(ranks, threads)
     if preload:
         cmd += ["-x", f"LD_PRELOAD={preload}", "-x", f"MPIBYTES_PREFIX={folder / name}.mpi"]
     inner = [lmp, "-in", f"{name}.in", "-log", str(log), "-screen", "none", "-nocite", *switches]
