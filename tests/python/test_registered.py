@@ -81,3 +81,13 @@ def test_the_plan_spans_every_claim_on_a_condition(tmp_path, capsys):
     assert ("tools/report/ensemble.py friction --size paper --mu 0 --first-seed 13 --seeds 12 --jobs 2 "
             "--var every 7000 --out /x/friction-paper-mu0") in out
     assert "# in all: 3.0 CPU h and the runs of friction-mu0-soft, friction-mu200, tumour-mu0 (no pilot)" in out
+
+
+def test_per_seed_commands_cover_the_plan_one_seed_each(tmp_path, capsys):
+    rules = {"level": 0.95, "seeds": {"paper": [13, 15]}, "claims": [
+        _claim("a", "friction-mu0", control={"kind": "condition", "condition": "friction-mu0-soft", "why": "w"})]}
+    (tmp_path / "r.json").write_text(json.dumps(rules))
+    assert registered.main(["--rules", str(tmp_path / "r.json"), "--size", "paper", "--per-seed"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 6 and all("--seeds 1 --jobs 1" in x for x in lines)
+    assert [x.split("--first-seed ")[1].split()[0] for x in lines] == ["13", "14", "15"] * 2

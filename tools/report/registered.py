@@ -11,6 +11,7 @@ skips a seed whose run is complete.
     PYTHONPATH=tools /usr/bin/python3 tools/report/registered.py \\
         --rules examples/verdicts/rules-paper.json --size paper \\
         [--out /tmp/epicell-ensembles/paper] [--pilot examples/verdicts/paper-pilot.csv] [--run] [--jobs 2]
+        [--per-seed]    # one command a seed, for workers that share a queue
 
 A condition's name says how it is run: SCENE-muMU, then optional parts: 'soft' (the
 one-type tissue, --tissue soft), 'fast' / 'faster' (--fidelity), KEYVALUE (--set KEY VALUE,
@@ -83,16 +84,19 @@ def plan(rules, size):
     return dict(sorted(spans.items(), key=lambda kv: (-claims[kv[0]], kv[0])))
 
 
-def commands(rules, size, out, jobs):
+def commands(rules, size, out, jobs, per_seed=False):
+    """(condition, first, last, ensemble.py command) per condition, or with `per_seed` one
+    command per seed (first == last; one job each), for workers that share a queue."""
     variables = rules.get("runs", {}).get(size, {}).get("var", {})
     lines = []
     for cond, (first, last) in plan(rules, size).items():
-        cmd = ["/usr/bin/python3", "tools/report/ensemble.py", *ensemble_args(cond, size),
-               "--first-seed", str(first), "--seeds", str(last - first + 1), "--jobs", str(jobs)]
-        for name, value in variables.items():
-            cmd += ["--var", name, str(value)]
-        cmd += ["--out", str(Path(out) / verdicts.ensemble_name(cond, size))]
-        lines.append((cond, first, last, cmd))
+        for lo, hi in ([(s, s) for s in range(first, last + 1)] if per_seed else [(first, last)]):
+            cmd = ["/usr/bin/python3", "tools/report/ensemble.py", *ensemble_args(cond, size),
+                   "--first-seed", str(lo), "--seeds", str(hi - lo + 1), "--jobs", str(1 if per_seed else jobs)]
+            for name, value in variables.items():
+                cmd += ["--var", name, str(value)]
+            cmd += ["--out", str(Path(out) / verdicts.ensemble_name(cond, size))]
+            lines.append((cond, lo, hi, cmd))
     return lines
 
 
@@ -104,12 +108,20 @@ def main(argv=None):
     ap.add_argument("--pilot", help="a measures CSV whose cpu_s gives each condition's cost")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--run", action="store_true", help="run the plan (else print it)")
+    ap.add_argument("--per-seed", action="store_true", help="print one command per seed, one job "
+                    "each (for workers that share a queue), without the comments")
     args = ap.parse_args(argv)
     rules = verdicts.load_rules(args.rules)
     cpu = {}
     if args.pilot:
         table, _ = verdicts.read_measures(args.pilot)
         cpu = {e: sum(m["cpu_s"]) / len(m["cpu_s"]) for e, m in table.items() if m.get("cpu_s")}
+    if args.per_seed:
+        if args.run:
+            raise SystemExit("registered: --per-seed prints the commands for a queue; --run runs them itself")
+        for *_, cmd in commands(rules, args.size, args.out, 1, per_seed=True):
+            print(shlex.join(cmd))
+        return 0
     total, unknown = 0.0, []
     todo = commands(rules, args.size, args.out, args.jobs)
     for cond, first, last, cmd in todo:
