@@ -86,3 +86,35 @@ def test_a_stopped_registered_seed_makes_the_pair_not_run(tmp_path):
     got = {e["mu"]: e for e in json.loads(out.read_text())["comparisons"]}
     assert got["200"]["test"]["verdict"] == "not run"
     assert "seed 12 not in the data" in got["200"]["test"]["why"]
+
+
+def test_a_paper_registration_of_the_presets_sets_the_seeds_of_its_size(tmp_path):
+    """A registration that extends the presets' rules ("seeds": {"paper": [13, 17]}) decides
+    the paper size's pairs on exactly those seeds (the earlier seeds, biased, do not count;
+    one missing makes the pair not run), while the quick size keeps the base's first_seed /
+    last_seed."""
+    base = {"level": 0.90, "first_seed": 7, "last_seed": 12,
+            "pairs": [{"scene": "friction", "mu": "0", "preset": "faster"}],
+            "measures": [{"measure": "living", "effect": "relative", "margin": 0.05, "why": "w"}]}
+    (tmp_path / "base.json").write_text(json.dumps(base))
+    (tmp_path / "paper.json").write_text(json.dumps({"extends": "base.json", "seeds": {"paper": [13, 17]}}))
+    rng = np.random.default_rng(8)
+    rows = []
+    for seed in range(1, 18):
+        bias = 1.2 if seed < 13 else 1.0      # the seeds before the registered ones are biased
+        for ens, mean in (("friction-paper-mu0", 900), ("friction-paper-mu0-faster", 900 * bias)):
+            rows.append({"ensemble": ens, "seed": seed, "living": mean + rng.normal(0, 3), "cpu_s": 1})
+    data = tmp_path / "paper.csv"
+    write_table(data, rows)
+
+    def verdict(rules, size, data):
+        out = tmp_path / "p.json"
+        assert report.main(["--size", size, "--rules", str(tmp_path / rules), "--data", str(data),
+                            "--json", str(out), "--page", str(tmp_path / "p.md")]) == 0
+        return json.loads(out.read_text())["comparisons"][0]["test"]
+    got = verdict("paper.json", "paper", data)
+    assert got["verdict"] == "equivalent" and got["seeds_of"]["friction-paper-mu0"] == [13, 14, 15, 16, 17]
+    write_table(tmp_path / "short.csv", [r for r in rows if not (r["seed"] == 17 and "faster" in r["ensemble"])])
+    assert verdict("paper.json", "paper", tmp_path / "short.csv")["verdict"] == "not run"
+    # the base's seeds 7-12 at the paper size: the biased seeds
+    assert verdict("base.json", "paper", data)["verdict"] == "not equivalent"

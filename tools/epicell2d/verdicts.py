@@ -260,6 +260,11 @@ def load_rules(path):
         return rules
     base = load_rules(path.parent / rules["extends"])
     changes = rules.get("claims", {})
+    if "claims" not in base:
+        # a file of other rules (presets-v2.json): its top-level keys replaced, nothing else
+        if changes:
+            raise SystemExit(f"{path}: {rules['extends']} has no claims to set")
+        return {**base, **{k: v for k, v in rules.items() if k != "claims"}}
     if not isinstance(changes, dict):
         raise SystemExit(f"{path}: an extending rules file's claims are a mapping of claim id to "
                          "the fields it sets, not a list")

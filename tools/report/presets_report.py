@@ -13,7 +13,8 @@ measures of a CSV of tools/report/measures.py:
 Per scene, friction and measure: the preset's seeds against the default's (ensembles
 SCENE-SIZE-muMU-PRESET and SCENE-SIZE-muMU), the difference with its 90% interval, and
 the verdict of epicell2d.verdicts.equivalence. With "last_seed" in the rules the seeds
-first_seed..last_seed are registered: a pair that lacks one of them is "not run", naming the
+first_seed..last_seed are registered (at one size, "seeds": {SIZE: [first, last]}, which a
+registration that extends the rules sets): a pair that lacks one of them is "not run", naming the
 runs that stopped (measures.py --stopped) when given. Beside it the same test on a known
 difference, the friction's own (SCENE-SIZE-mu0 against SCENE-SIZE-mu200): where the friction
 moves a measure by more than the margin, the test must say "not equivalent" there, or it
@@ -66,8 +67,11 @@ def compare(table, seeds, a, b, rule, first, level, last=None):
 
 
 def summarize(rules, table, seeds, size, stopped=None):
-    level, first = rules["level"], int(rules.get("first_seed", 1))
-    last, stopped = rules.get("last_seed"), stopped or {}
+    # the seeds registered at this size ("seeds": {"paper": [13, 22]}, a registration that
+    # extends the rules), else the rules' first_seed / last_seed
+    sized = rules.get("seeds", {}).get(size)
+    first, last = (int(sized[0]), int(sized[1])) if sized else (int(rules.get("first_seed", 1)), rules.get("last_seed"))
+    level, stopped = rules["level"], stopped or {}
     out = []
     for pair in rules["pairs"]:
         scene, mu, preset = pair["scene"], pair["mu"], pair["preset"]
