@@ -3,6 +3,7 @@
 """tools/report/design_check.py: the half-widths a design will have, against the t interval
 they stand for, and a design whose A/A control cannot fail flagged as such, with the least
 seed count at which it could."""
+import hashlib
 import importlib.util
 import json
 import math
@@ -165,10 +166,31 @@ def test_a_registration_gets_its_seeds_by_its_own_rule(tmp_path):
     table, seeds = design.verdicts.read_measures(pilot)
     row = design.check(noisy, table, seeds, "paper", 10, 0.95)
     assert row["control_least_n"] > 10          # the A/A control of a 4% spread against 5%
-    assert claims["noisy"]["seeds"] == {"paper": [13, 22]} and "cannot decide at 10" in claims["noisy"]["why_seeds"]
+    assert claims["noisy"]["seeds"] == {"paper": [13, 22]}
+    assert "at 10 seeds it cannot" in claims["noisy"]["why_seeds"] and "fail its control" in claims["noisy"]["why_seeds"]
     # clear shares friction-mu0, which runs 10 seeds for noisy: it is decided on all 10
     assert claims["clear"]["seeds"] == {"paper": [13, 22]}
     assert claims["dark"]["seeds"] == {"paper": [13, 20]} and "no pilot" in claims["dark"]["why_seeds"]
     merged = design.verdicts.load_rules(reg)
     assert [c["threshold"] for c in merged["claims"]] == [0.05, 500.0, 5.0]
     assert "| noisy | 10 |" in page.read_text()
+    # what it was set on: the pilot's file, hash and seeds
+    record = json.loads(reg.read_text())["pilot"]
+    assert record["sha256"] == hashlib.sha256(pilot.read_bytes()).hexdigest()
+    assert record["seeds"]["friction-paper-mu0"] == list(range(1, 9))
+    # the clear claim decides from few seeds; at the sd's 80% upper limit it needs more
+    row = design.check(clear, table, seeds, "paper", 10, 0.95)
+    wide = design.check(clear, table, seeds, "paper", 10, 0.95, sd_upper=0.8)
+    k = math.sqrt(7 / stats.chi2.ppf(0.2, 7))
+    assert math.isclose(wide["claim_h"], row["claim_h"] * k)
+    # a pilot that holds a seed of the registered ones is refused
+    rows.append({"ensemble": "friction-paper-mu0", "seed": 13, "living": 1100.0, "big": 1000.0, "cpu_s": 1})
+    write_table(pilot, rows)
+    reg.write_text(json.dumps({"extends": "base.json", "seed_rule": {"first": 13, "least": 5, "most": 10,
+                                                                   "no_pilot": 8}}))
+    try:
+        design.main(["--size", "paper", "--rules", str(reg), "--pilot", str(pilot), "--page", str(page), "--register"])
+    except SystemExit as e:
+        assert "friction-paper-mu0 seed 13" in str(e)
+    else:
+        raise AssertionError("a pilot with a registered seed was taken")

@@ -91,3 +91,14 @@ def test_per_seed_commands_cover_the_plan_one_seed_each(tmp_path, capsys):
     lines = capsys.readouterr().out.splitlines()
     assert len(lines) == 6 and all("--seeds 1 --jobs 1" in x for x in lines)
     assert [x.split("--first-seed ")[1].split()[0] for x in lines] == ["13", "14", "15"] * 2
+
+
+def test_a_registration_whose_rule_was_not_applied_is_refused(tmp_path):
+    """rules-paper.json before design_check --register: its claims have no seeds of their own,
+    and the base's (rules-v2's tumour claims: 13-48) must not be run in their place."""
+    (tmp_path / "base.json").write_text(json.dumps({"level": 0.95, "seeds": {"paper": [13, 20]}, "claims": [
+        {**_claim("t", "tumour-mu0"), "last_seed": 48}]}))
+    (tmp_path / "reg.json").write_text(json.dumps({"extends": "base.json", "seed_rule": {"first": 13}}))
+    rules = registered.verdicts.load_rules(tmp_path / "reg.json")
+    with pytest.raises(SystemExit, match="apply the registration's seed_rule first"):
+        registered.plan(rules, "paper")

@@ -281,3 +281,45 @@ def test_a_registration_that_extends_a_rules_file_sets_only_its_seeds(tmp_path):
             assert words in str(e)
         else:
             raise AssertionError(f"{bad} was taken")
+
+
+def test_a_control_condition_needs_every_registered_seed_too(tmp_path):
+    """With seeds a registration gives the claim (rules-paper.json's per-claim seeds), a
+    control that is another condition is run on all of them or not at all: one seed of the
+    control condition missing makes the control 'not run' (so the claim is not decided),
+    instead of a control on the seeds that happened to finish."""
+    rules = {"level": 0.95, "claims": [
+        {"id": "peak", "paper": "p", "measure": "m", "condition": "friction-mu0", "effect": "value",
+         "side": "below", "threshold": 0.1, "seeds": {"quick": [13, 18]},
+         "control": {"kind": "condition", "condition": "friction-mu0-adiv200", "why": "w"}}]}
+    rng = np.random.default_rng(11)
+    rows = [{"ensemble": e, "seed": s, "m": mean + rng.normal(0, 0.01), "cpu_s": 1.0}
+            for s in range(13, 19) for e, mean in (("friction-quick-mu0", 0.0), ("friction-quick-mu0-adiv200", 0.5))]
+    claims, _ = _report(tmp_path, rules, rows, "whole")
+    assert claims["peak"]["verdict"] == "reproduced" and claims["peak"]["control_ok"]
+    assert claims["peak"]["seeds_of"]["friction-quick-mu0-adiv200"] == list(range(13, 19))
+    part = [r for r in rows if not (r["ensemble"].endswith("adiv200") and r["seed"] == 15)]
+    claims, page = _report(tmp_path, rules, part, "part")
+    c = claims["peak"]
+    assert c["control"]["verdict"] == "not run" and not c["control_ok"]
+    assert "not every registered seed 13-18 of friction-quick-mu0-adiv200 is in the data (5 of 6)" in c["control"]["why_not"]
+
+
+def test_an_extension_cannot_change_the_rules_of_every_claim(tmp_path):
+    """An extending file that would change a key every claim is decided by (the level, the
+    definitions) or the seeds its base registers at a size is refused; a new size's seeds are
+    taken."""
+    base = {"level": 0.95, "definitions": {"a": "b"}, "seeds": {"quick": [13, 32]}, "claims": []}
+    (tmp_path / "base.json").write_text(json.dumps(base))
+    for ext, words in (({"level": 0.9}, "may not change level"),
+                       ({"definitions": {"a": "c"}}, "may not change definitions"),
+                       ({"seeds": {"quick": [13, 20]}}, "the seeds of the quick size are registered")):
+        (tmp_path / "x.json").write_text(json.dumps({"extends": "base.json", **ext}))
+        try:
+            report.verdicts.load_rules(tmp_path / "x.json")
+        except SystemExit as e:
+            assert words in str(e)
+        else:
+            raise AssertionError(f"{ext} was taken")
+    (tmp_path / "x.json").write_text(json.dumps({"extends": "base.json", "seeds": {"paper": [13, 20]}, "level": 0.95}))
+    assert report.verdicts.load_rules(tmp_path / "x.json")["seeds"] == {"paper": [13, 20]}

@@ -259,6 +259,14 @@ def load_rules(path):
     if "extends" not in rules:
         return rules
     base = load_rules(path.parent / rules["extends"])
+    changed = sorted(k for k in rules if k not in EXTENSION_KEYS and k in base and rules[k] != base[k])
+    if changed:
+        raise SystemExit(f"{path}: an extending file may not change {', '.join(changed)} of "
+                         f"{rules['extends']}: that would change every claim's rule")
+    for size, span in rules.get("seeds", {}).items():
+        if size in base.get("seeds", {}) and base["seeds"][size] != span:
+            raise SystemExit(f"{path}: the seeds of the {size} size are registered in {rules['extends']} "
+                             "already; a claim's own seeds are the way to set them")
     changes = rules.get("claims", {})
     if "claims" not in base:
         # a file of other rules (presets-v2.json): its top-level keys replaced, nothing else
@@ -285,6 +293,10 @@ def load_rules(path):
 
 # what a registration that extends a rules file may set per claim: its seeds, and why
 ALLOWED_CHANGES = {"seeds", "why_seeds"}
+# and of the file: its own text, the rule its seeds come from, what that rule was applied to,
+# the runs' variables, seeds of a size the base has none of (checked), and its claims' fields;
+# any other key of the base (level, definitions, ...) stays the base's
+EXTENSION_KEYS = {"extends", "about", "title", "fixed", "seed_rule", "pilot", "runs", "seeds", "claims"}
 
 
 def registered_seeds(claim, rules, size):

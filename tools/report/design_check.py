@@ -31,8 +31,10 @@ and spreads stand in for the registered seeds' own, which are unknown when the d
 fixed.
 """
 import argparse
+import hashlib
 import json
 import math
+import subprocess
 import sys
 from pathlib import Path
 
@@ -85,8 +87,16 @@ class Plan:
     """An interval's effect and its standard error and degrees of freedom as functions of the
     seeds per condition n, on the scale the verdict is taken on."""
 
-    def __init__(self, effect, se, df):
-        self.effect, self.se, self.df = effect, se, df
+    def __init__(self, effect, se, df, pilot_df=None):
+        self.effect, self.se, self.df, self.pilot_df = effect, se, df, pilot_df
+
+    def inflated(self, upper):
+        """The plan with the pilot's sd at its `upper` one-sided confidence limit (e.g. 0.8:
+        the sd that the pilot's seeds exceed with a chance of 80%), sqrt(df / chi2_(1-upper))
+        times the pilot's: a design set on a few pilot seeds would otherwise count on an sd
+        that is often too small."""
+        k = math.sqrt(self.pilot_df / stats.chi2.ppf(1.0 - upper, self.pilot_df))
+        return Plan(self.effect, lambda n: k * self.se(n), self.df, self.pilot_df)
 
     def t(self, n, level):
         return stats.t.ppf(0.5 + level / 2, self.df(n))
@@ -102,7 +112,7 @@ class Plan:
 
 def one_sample(values):
     m, s = spread(values)
-    return Plan(m, lambda n: s / math.sqrt(n), lambda n: n - 1)
+    return Plan(m, lambda n: s / math.sqrt(n), lambda n: n - 1, len(values) - 1)
 
 
 def two_samples(a, b, relative):
@@ -112,7 +122,7 @@ def two_samples(a, b, relative):
     else:
         effect, ra, rb = ma - mb, sa, sb
     return Plan(effect, lambda n: math.sqrt((ra * ra + rb * rb) / n),
-                lambda n: welch_df(ra * ra / n, rb * rb / n, n, n))
+                lambda n: welch_df(ra * ra / n, rb * rb / n, n, n), min(len(a), len(b)) - 1)
 
 
 def paired(a, b, relative):
@@ -123,12 +133,16 @@ def paired(a, b, relative):
 def halves(values, relative):
     """An 'aa' control: the condition against itself, n/2 seeds against n - n/2."""
     m, s = spread(values)
-    r = s / m if relative else s
+    r = s / abs(m) if relative else s
     return Plan(0.0, lambda n: r * math.sqrt(1.0 / (n // 2) + 1.0 / (n - n // 2)),
-                lambda n: welch_df(r * r / (n // 2), r * r / (n - n // 2), n // 2, n - n // 2))
+                lambda n: welch_df(r * r / (n // 2), r * r / (n - n // 2), n // 2, n - n // 2),
+                len(values) - 1)
 
 
-def check(claim, table, seeds, size, n, level):
+def check(claim, table, seeds, size, n, level, sd_upper=None):
+    """One claim's row of the design page at n seeds per condition. With `sd_upper`, every
+    plan's sd is taken at that upper confidence limit of the pilot's (Plan.inflated)."""
+    grow = (lambda plan: plan.inflated(sd_upper)) if sd_upper else (lambda plan: plan)
     m, kind = claim["measure"], claim["effect"]
     relative = kind == "relative"
     cond = ensemble_name(claim["condition"], size)
@@ -138,38 +152,58 @@ def check(claim, table, seeds, size, n, level):
         math.isfinite(v) for v in table[e][mm])
     if not have(cond, m) or (ref and not have(ref, m)):
         row["claim"] = "no pilot"
+        row["why_no_pilot"] = lacks(table, [cond, ref], m)
         return row
     thr = math.log1p(claim["threshold"]) if relative else claim["threshold"]
     above = claim["side"] == "above"
     if ref and claim.get("pairing") == "seed":
         common = sorted(set(seeds[cond]) & set(seeds[ref]))
+        if len(common) < 3:
+            row.update(claim="no pilot", why_no_pilot=f"fewer than 3 seeds that {cond} and {ref} share")
+            return row
         pick = lambda e: [table[e][m][seeds[e].index(sd)] for sd in common]
         plan = paired(pick(cond), pick(ref), relative)
     elif ref:
         plan = two_samples(table[cond][m], table[ref][m], relative)
     else:
         plan = one_sample(table[cond][m])
+    plan = grow(plan)
     row.update(effect=plan.effect, claim_h=plan.half(n, level),
                can_decide=bool(plan.clears(thr, n, level, True) or plan.clears(thr, n, level, False)),
                least_n=least_n(lambda k: plan.clears(thr, k, level, True) or plan.clears(thr, k, level, False), 4))
     control = claim["control"]
     if control["kind"] == "aa":
-        c_plan = halves(table[cond][m], relative)
+        c_plan = grow(halves(table[cond][m], relative))
     elif control["kind"] == "swapped":
-        c_plan = Plan(-plan.effect, plan.se, plan.df)
+        c_plan = Plan(-plan.effect, plan.se, plan.df, plan.pilot_df)
     else:
         source = (cond, control["measure"]) if control["kind"] == "measure" else \
             (ensemble_name(control["condition"], size), m)
         if not have(*source):
             row["control"] = "no pilot"
+            row["why_no_pilot"] = "the control: " + lacks(table, [source[0]], source[1])
             return row
         values = table[source[0]][source[1]]
-        c_plan = two_samples(values, table[ref][m], relative) if ref else one_sample(values)
+        c_plan = grow(two_samples(values, table[ref][m], relative) if ref else one_sample(values))
     # the control must land on the not-reproduced side: below an 'above' threshold
     fails = lambda k: c_plan.clears(thr, k, level, not above)
     row.update(control_effect=c_plan.effect, control_h=c_plan.half(n, level),
                control_can_fail=bool(fails(n)), control_least_n=least_n(fails, 4))
     return row
+
+
+def lacks(table, ensembles, measure):
+    """Why a pilot cannot stand for a measure: which ensemble has too few seeds or a seed
+    without a value."""
+    for e in ensembles:
+        if e is None:
+            continue
+        values = table.get(e, {}).get(measure, [])
+        if len(values) < 3:
+            return f"{e} has {len(values)} pilot seeds of {measure} (3 needed)"
+        if not all(math.isfinite(v) for v in values):
+            return f"a pilot seed of {e} has no value of {measure}"
+    return "no pilot"
 
 
 def conditions_of(claim, size):
@@ -242,23 +276,42 @@ def register(claims, rows, size, rule):
     needs, runs = {}, {}
     for claim, row in zip(claims, rows):
         if "claim_h" not in row or row.get("control") == "no pilot":
-            need, why = int(rule["no_pilot"]), "no pilot of the claim or its control"
-        elif row["least_n"] is None or row.get("control_least_n") is None:
-            need, why = most, f"no n up to {LEAST_N_LIMIT} lets it decide and its control fail"
+            need, why = int(rule["no_pilot"]), f"no pilot ({row.get('why_no_pilot', 'none')})"
+            gaps = []
         else:
-            need = max(row["least_n"], row["control_least_n"])
-            why = f"decides from {row['least_n']} seeds, its control fails from {row['control_least_n']}"
-        needs[claim["id"]] = (need, why)
+            need = max(most if v is None else v for v in (row["least_n"], row["control_least_n"]))
+            why = (f"decides from {fmt(row['least_n'])} seeds, its control fails from "
+                   f"{fmt(row['control_least_n'])} ('-': no n up to {LEAST_N_LIMIT})")
+            gaps = [(what, v) for what, v in (("decide", row["least_n"]), ("fail its control", row["control_least_n"]))]
+        needs[claim["id"]] = (need, why, gaps)
         for e in conditions_of(claim, size):
             runs[e] = max(runs.get(e, least), min(max(need, least), most))
     out = {}
     for claim in claims:
         n = min(runs[e] for e in conditions_of(claim, size))
-        need, why = needs[claim["id"]]
-        short = "" if need <= n else f"; fewer than it needs: its design cannot decide at {n}"
+        need, why, gaps = needs[claim["id"]]
+        short = [what for what, v in gaps if v is None or v > n]
+        note = f"; at {n} seeds it cannot {' or '.join(short)}: no test" if short else ""
         out[claim["id"]] = {"seeds": {size: [first, first + n - 1]},
-                            "why_seeds": f"{why}; its conditions run {n} seeds{short}"}
+                            "why_seeds": f"{why}; its conditions run {n} seeds{note}"}
     return out
+
+
+def pilot_record(path, table, seeds, claims, size, first):
+    """What a registration was set on: the pilot file, its SHA-256, its seeds per ensemble a
+    claim uses, and the commit of the tools. Refuses a pilot with a seed from `first` on:
+    the registered seeds must be new."""
+    used = {e for c in claims for e in conditions_of(c, size)}
+    late = sorted(f"{e} seed {sd}" for e in used for sd in seeds.get(e, []) if sd >= first)
+    if late:
+        raise SystemExit(f"design_check: --register: the pilot {path} holds registered seeds "
+                         f"({', '.join(late)}): a pilot must be of earlier seeds")
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True,
+                            text=True).stdout.strip() or None
+    rel = Path(path).resolve()
+    return {"file": str(rel.relative_to(ROOT)) if rel.is_relative_to(ROOT) else str(path),
+            "sha256": hashlib.sha256(Path(path).read_bytes()).hexdigest(),
+            "seeds": {e: seeds[e] for e in sorted(used) if e in seeds}, "tools_commit": commit}
 
 
 EQUIV_Z = 1.2816     # one-sided normal quantile of 90%: both one-sided tests, 80% power together
@@ -370,6 +423,9 @@ def main(argv=None):
     pilot = Path(args.pilot or ROOT / "examples" / "verdicts" / f"{args.size}.csv")
     table, seeds = verdicts.read_measures(pilot)
 
+    # a registration's seed rule may take the pilot's sd at an upper confidence limit
+    sd_upper = rules.get("seed_rule", {}).get("sd_upper")
+
     def registered(claim):    # the claim's own seeds at this size win over the file's
         first, last = verdicts.registered_seeds(claim, rules, args.size)
         if last is None:
@@ -381,11 +437,12 @@ def main(argv=None):
         if "extends" not in raw or "seed_rule" not in raw:
             raise SystemExit(f"design_check: --register: {args.rules} must extend a rules file and "
                              "give its seed_rule")
-        rows = [check(c, table, seeds, args.size, 4, rules["level"]) for c in rules["claims"]]
+        rows = [check(c, table, seeds, args.size, 4, rules["level"], sd_upper) for c in rules["claims"]]
+        raw["pilot"] = pilot_record(pilot, table, seeds, rules["claims"], args.size, int(raw["seed_rule"]["first"]))
         raw["claims"] = register(rules["claims"], rows, args.size, raw["seed_rule"])
         Path(args.rules).write_text(json.dumps(raw, indent=1) + "\n")
         rules = verdicts.load_rules(args.rules)
-    rows = [check(c, table, seeds, args.size, registered(c), rules["level"]) for c in rules["claims"]]
+    rows = [check(c, table, seeds, args.size, registered(c), rules["level"], sd_upper) for c in rules["claims"]]
     name = lambda p: str(Path(p).resolve().relative_to(ROOT)) if Path(p).resolve().is_relative_to(ROOT) else str(p)
     out = Path(args.page or ROOT / "examples" / "verdicts" / f"DESIGN-{args.size}.md")
     conds = per_condition(rules["claims"], rows, args.size, table)

@@ -71,6 +71,10 @@ def plan(rules, size):
     it (its condition, reference and control condition), in the order to run them."""
     spans, claims = {}, {}
     for claim in rules["claims"]:
+        if "seed_rule" in rules and size not in claim.get("seeds", {}):
+            # a registration whose rule has not been applied: the base's seeds would run
+            raise SystemExit(f"registered: claim {claim['id']} has no seeds of its own at the {size} "
+                             "size: apply the registration's seed_rule first (design_check.py --register)")
         first, last = verdicts.registered_seeds(claim, rules, size)
         if last is None:
             raise SystemExit(f"registered: claim {claim['id']}: no registered seeds at the {size} size")

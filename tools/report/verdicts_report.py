@@ -110,6 +110,7 @@ def judge(claim, table, seeds, size, level, rules=None, stopped=None):
     if any(not math.isfinite(v) for v in values + (reference or [])):
         entry.update(verdict="not measured", why="a seed has no value of the measure (no such cells)")
         return entry
+    c_short = None
     if control["kind"] == "swapped":
         if ref is None:
             raise SystemExit(f"verdicts_report: claim {claim['id']}: a swapped control needs a reference")
@@ -119,6 +120,14 @@ def judge(claim, table, seeds, size, level, rules=None, stopped=None):
     elif control["kind"] == "condition":
         have = picked.get(c_cond, ({}, []))
         c_values, c_ref = (have[0].get(m) if len(have[1]) >= 2 else None), reference
+        if size in claim.get("seeds", {}) and set(have[1]) != set(range(first, int(last) + 1)):
+            # seeds a registration gave the claim itself (rules-paper.json): the control too is
+            # run on all of them or not at all. (rules-v2.json's controls used their own
+            # condition's registered seeds: pf-tail-tumour's claim names 13-48, its one-type
+            # control ran 13-32 with the friction scene's conditions.)
+            c_values = None
+            c_short = (f"not every registered seed {first}-{last} of {c_cond} is in the data "
+                       f"({len(set(have[1]))} of {int(last) - first + 1})")
         if paired and ref and c_values is not None:
             # paired with the reference seed by seed: the control needs every one of its seeds
             pos = {sd: k for k, sd in enumerate(have[1])}
@@ -155,7 +164,7 @@ def judge(claim, table, seeds, size, level, rules=None, stopped=None):
     entry["seeds_of"] = {cond: picked[cond][1], **({ref: picked[ref][1]} if ref else {})}
     if not usable:
         why = (f"fewer than 2 seeds of {cond} on each side of seed {split}" if aa and c_values is None
-               else f"no seeds from seed {first} of {c_cond} in the data" if c_values is None
+               else c_short if c_short else f"no seeds from seed {first} of {c_cond} in the data" if c_values is None
                else "a seed of the control has no value of the measure")
         entry["control"] = {"verdict": "not run", "why_not": why}
         entry["control_ok"] = False
