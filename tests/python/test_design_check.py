@@ -111,26 +111,44 @@ def test_the_conditions_ask_for_the_seeds_of_their_most_demanding_claim(tmp_path
 
 
 def test_a_preset_can_be_equivalent_only_where_the_seeds_resolve_its_margin(tmp_path):
-    """The presets' part of the check: with no bias at all, a margin of 1% on a measure whose
-    seeds spread by 2% needs (t + z) sd sqrt(2 / n) <= 1%, about 66 seeds; a margin of 10%
-    is met at the registered 8. The least n is the first n at which the inequality holds."""
+    """The presets' part of the check. Without a preset pilot, at best (no bias, the
+    default's 2% spread for both): a 1% margin needs about 66 seeds (at zero bias the power
+    is 80% when (t + 1.28) se reaches the margin), a 10% margin is met at 8. With a paired
+    pilot of the preset whose seeds move with the default's, the same 1% margin is met at
+    far fewer seeds; a pilot bias of 0.8% against it needs more again."""
     rng = np.random.default_rng(9)
     x = rng.normal(0, 1, 10)
     x = 1000 * (1 + 0.02 * (x - x.mean()) / x.std(ddof=1))      # a relative sd of exactly 2%
     rows = [{"ensemble": "friction-paper-mu0", "seed": s, "living": v, "cpu_s": 1} for s, v in enumerate(x, 1)]
     pilot = tmp_path / "pilot.csv"
     write_table(pilot, rows)
-    table, _ = design.verdicts.read_measures(pilot)
+    table, seeds = design.verdicts.read_measures(pilot)
     presets = {"level": 0.9, "pairs": [{"scene": "friction", "mu": "0", "preset": "faster"},
                                        {"scene": "tumour", "mu": "0", "preset": "faster"}],
                "measures": [{"measure": "living", "effect": "relative", "margin": m, "why": "w"}
                             for m in (0.01, 0.1)]}
-    tight, wide, none, _ = design.preset_rows(presets, table, "paper", 8)
-    assert math.isclose(tight["spread"], 0.02, rel_tol=1e-9)
+    tight, wide, none, _ = design.preset_rows(presets, table, seeds, "paper", 8)
+    assert tight["basis"].startswith("best case") and math.isclose(tight["spread"], 0.02 * math.sqrt(2), rel_tol=1e-9)
     assert tight["enough"] is False and wide["enough"] is True and none["spread"] is None
     k = tight["least_n"]
-    at = lambda n: (stats.t.ppf(0.95, 2 * n - 2) + design.EQUIV_Z) * 0.02 * math.sqrt(2.0 / n)
-    assert at(k) <= 0.01 < at(k - 1) and 60 <= k <= 72
+    power = lambda n: design.equivalence_power(0.0, 0.02 * math.sqrt(2.0 / n), 2 * n - 2, math.log1p(-0.01),
+                                               math.log1p(0.01), 0.9)
+    assert power(k) >= 0.8 > power(k - 1) and 60 <= k <= 72
+    # at zero bias and symmetric bounds the power is 80% where (t + 1.2816) se = margin
+    se = 0.004
+    t90 = stats.t.ppf(0.95, 20)
+    assert math.isclose(design.equivalence_power(0.0, se, 20, -(t90 + 1.2816) * se, (t90 + 1.2816) * se, 0.9),
+                        0.8, abs_tol=1e-3)
+    # a paired pilot: the preset follows the default's seeds within 0.2%
+    for bias, ceiling in ((0.0, 8), (0.008, 40)):
+        extra = [{"ensemble": "friction-paper-mu0-faster", "seed": s, "living": v * (1 + bias) * (1 + 0.002 * rng.normal()),
+                  "cpu_s": 1} for s, v in enumerate(x, 1)]
+        write_table(pilot, rows + extra)
+        table, seeds = design.verdicts.read_measures(pilot)
+        row = design.preset_rows({**presets, "pairing": "seed"}, table, seeds, "paper", 8)[0]
+        assert row["basis"] == "preset pilot, paired" and math.isclose(row["bias"], math.log1p(bias), abs_tol=0.002)
+        assert row["least_n"] <= ceiling
+        assert (row["least_n"] <= 5) is (bias == 0.0)
 
 
 def test_a_registration_gets_its_seeds_by_its_own_rule(tmp_path):

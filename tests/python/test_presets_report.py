@@ -118,3 +118,36 @@ def test_a_paper_registration_of_the_presets_sets_the_seeds_of_its_size(tmp_path
     assert verdict("paper.json", "paper", tmp_path / "short.csv")["verdict"] == "not run"
     # the base's seeds 7-12 at the paper size: the biased seeds
     assert verdict("base.json", "paper", data)["verdict"] == "not equivalent"
+
+
+def test_pairing_by_seed_removes_the_spread_the_seeds_share(tmp_path):
+    """The preset and the default on the same seeds share each seed's placement: with a
+    spread between seeds of 5% and 0.2% within a seed, the independent test cannot resolve a
+    1.7% margin at 8 seeds, the paired one ("pairing": "seed") calls the preset equivalent;
+    a 3% bias is then found (not equivalent) as it must be."""
+    rng = np.random.default_rng(12)
+    shared = 1000 * (1 + 0.05 * rng.normal(size=8))
+
+    def rows(bias):
+        out = []
+        for k, seed in enumerate(range(13, 21)):
+            out.append({"ensemble": "friction-paper-mu0", "seed": seed, "living": shared[k] * (1 + 0.002 * rng.normal()), "cpu_s": 1})
+            out.append({"ensemble": "friction-paper-mu0-faster", "seed": seed,
+                        "living": shared[k] * (1 + bias) * (1 + 0.002 * rng.normal()), "cpu_s": 1})
+        return out
+    rules = {"level": 0.90, "seeds": {"paper": [13, 20]},
+             "pairs": [{"scene": "friction", "mu": "0", "preset": "faster"}],
+             "measures": [{"measure": "living", "effect": "relative", "margin": 0.016667, "why": "w"}]}
+
+    def verdict(rules, data_rows):
+        write_table(tmp_path / "d.csv", data_rows)
+        (tmp_path / "r.json").write_text(json.dumps(rules))
+        out = tmp_path / "p.json"
+        assert report.main(["--size", "paper", "--rules", str(tmp_path / "r.json"), "--data", str(tmp_path / "d.csv"),
+                            "--json", str(out), "--page", str(tmp_path / "p.md")]) == 0
+        return json.loads(out.read_text())["comparisons"][0]["test"]
+    same = rows(0.0)
+    assert verdict(rules, same)["verdict"] == "undecided"
+    got = verdict({**rules, "pairing": "seed"}, same)
+    assert got["verdict"] == "equivalent" and got["pairing"] == "seed"
+    assert verdict({**rules, "pairing": "seed"}, rows(0.03))["verdict"] == "not equivalent"

@@ -158,15 +158,20 @@ def seeds_needed(interval, threshold, limit=1000):
 EQUIVALENCE = ("equivalent", "not equivalent", "undecided")
 
 
-def equivalence(a, b, margin, relative=False, level=0.90):
+def equivalence(a, b, margin, relative=False, level=0.90, paired=False):
     """Two settings' seeds compared within a margin (two one-sided tests at (1 - level) / 2
     each): the difference mean(a) - mean(b), or with `relative` mean(a) / mean(b) - 1, with
     its `level` interval; "equivalent" when the interval lies inside (-margin, margin), "not
     equivalent" when it lies wholly outside it, "undecided" otherwise. "Inside the noise" is
-    not equivalence: a small set of seeds is undecided, not equivalent."""
+    not equivalence: a small set of seeds is undecided, not equivalent. With `paired`, a[k] and
+    b[k] come from the same seed and the interval is paired_interval's."""
     if not margin > 0.0:
         raise ValueError(f"equivalence: margin must be positive, got {margin}")
-    iv = relative_interval(a, b, level) if relative else difference_interval(a, b, level)
+    if paired:
+        # a[k] and b[k] from the same seed (paired_interval)
+        iv = paired_interval(a, b, relative, level)
+    else:
+        iv = relative_interval(a, b, level) if relative else difference_interval(a, b, level)
     if -margin < iv.lo and iv.hi < margin:
         result = EQUIVALENCE[0]
     elif iv.lo >= margin or iv.hi <= -margin:

@@ -314,37 +314,58 @@ def pilot_record(path, table, seeds, claims, size, first):
             "seeds": {e: seeds[e] for e in sorted(used) if e in seeds}, "tools_commit": commit}
 
 
-EQUIV_Z = 1.2816     # one-sided normal quantile of 90%: both one-sided tests, 80% power together
+def equivalence_power(bias, se, df, lower, upper, level):
+    """The chance that a two one-sided tests' interval (level, e.g. 90%) of an effect with
+    true value `bias` and standard error `se` lies inside (lower, upper): the normal
+    approximation Phi((upper - bias) / se - t) + Phi((bias - lower) / se - t) - 1."""
+    t = stats.t.ppf(0.5 + level / 2.0, df)
+    return max(0.0, stats.norm.cdf((upper - bias) / se - t) + stats.norm.cdf((bias - lower) / se - t) - 1.0)
 
 
-def preset_rows(presets, table, size, n):
-    """Can the presets' equivalence rules (presets-v2.json) be met at n seeds per setting?
-    At best the preset has no bias at all; then its 90% interval (two one-sided tests)
-    lies inside +-margin with a power of 80% when (t + z) se <= margin, se from the
-    default's pilot spread, which stands in for both settings' (the preset's own spread is
-    unknown before its runs). Per pair and measure: the pilot's spread, whether n is
-    enough, and the least n that is ('no pilot' without 3 seeds of the default)."""
-    level = presets["level"]
+def preset_rows(presets, table, seeds, size, n, sd_upper=None):
+    """Can the presets' equivalence rules (presets-v2.json) be met at n seeds per setting,
+    with a power of 80%? On the verdict's scale (the log ratio for a relative margin, whose
+    bounds are log(1 - margin) and log(1 + margin)):
+      - with a pilot of the preset (3 seeds or more), at the pilot's bias and spread: per-seed
+        differences when the rules pair by seed ("pairing": "seed"), else two independent sets;
+      - without one, at best: no bias at all, the default's spread for both settings
+        (independent), which a preset with a bias can only do worse than.
+    With `sd_upper` the pilot's sd is taken at that upper confidence limit (Plan.inflated).
+    Per pair and measure: the basis, the bias and spread, whether n is enough and the least n
+    that is ('no pilot' without 3 seeds of the default)."""
+    level, paired_rules = presets["level"], presets.get("pairing") == "seed"
     rows = []
     for pair in presets["pairs"]:
         default = f"{pair['scene']}-{size}-mu{pair['mu']}"
+        cheap = f"{default}-{pair['preset']}"
         for rule in presets["measures"]:
             m, relative = rule["measure"], rule["effect"] == "relative"
             row = {"pair": f"{pair['scene']} mu = {pair['mu']}, {pair['preset']}", "measure": m,
                    "margin": rule["margin"], "n": n}
-            values = table.get(default, {}).get(m, [])
-            if len(values) < 3 or not all(math.isfinite(v) for v in values):
+            ok = lambda e: len(table.get(e, {}).get(m, [])) >= 3 and all(math.isfinite(v) for v in table[e][m])
+            if not ok(default):
                 row["spread"] = None
                 rows.append(row)
                 continue
-            mean, sd = spread(values)
-            sd = sd / mean if relative else sd
-
-            def enough(k):
-                se = sd * math.sqrt(2.0 / k)
-                t = stats.t.ppf(0.5 + level / 2.0, 2 * k - 2)
-                return (t + EQUIV_Z) * se <= rule["margin"]
-            row.update(spread=sd, enough=bool(enough(n)), least_n=least_n(enough, 4))
+            if ok(cheap) and paired_rules and len(set(seeds[cheap]) & set(seeds[default])) >= 3:
+                common = sorted(set(seeds[cheap]) & set(seeds[default]))
+                pick = lambda e: [table[e][m][seeds[e].index(sd)] for sd in common]
+                plan, basis = paired(pick(cheap), pick(default), relative), "preset pilot, paired"
+            elif ok(cheap):
+                plan, basis = two_samples(table[cheap][m], table[default][m], relative), "preset pilot"
+            else:
+                mean, sd = spread(table[default][m])
+                r = sd / abs(mean) if relative else sd
+                plan = Plan(0.0, lambda k, r=r: r * math.sqrt(2.0 / k), lambda k: 2 * k - 2, len(table[default][m]) - 1)
+                basis = "best case: no bias, the default's spread"
+            if sd_upper:
+                plan = plan.inflated(sd_upper)
+            lower, upper = ((math.log1p(-rule["margin"]), math.log1p(rule["margin"])) if relative
+                            else (-rule["margin"], rule["margin"]))
+            enough = lambda k, plan=plan, lower=lower, upper=upper: equivalence_power(
+                plan.effect, plan.se(k), plan.df(k), lower, upper, level) >= 0.8
+            row.update(basis=basis, bias=plan.effect, spread=plan.se(1), enough=bool(enough(n)),
+                       least_n=least_n(enough, 4))
             rows.append(row)
     return rows
 
@@ -352,18 +373,19 @@ def preset_rows(presets, table, size, n):
 def preset_lines(rows, presets_name, level):
     yes = lambda b: "yes" if b else "**no**"
     lines = ["", f"## The presets ({presets_name})", "",
-             f"Can a preset be shown equivalent to the default at n seeds each, even with no bias at "
-             f"all? With the default's pilot spread for both settings, its {level:.0%} interval lies "
-             "inside +-margin with a power of 80% when (t + 1.28) se <= margin (`preset_rows`). The "
-             "spread is the relative sd for a relative margin.", "",
-             "| pair | measure | margin | pilot spread | n | can be equivalent (least n) |",
-             "| --- | --- | --- | --- | --- | --- |"]
+             f"Can a preset be shown equivalent to the default at n seeds each? The chance that its "
+             f"{level:.0%} interval (two one-sided tests) lies inside the margin must be 80%, at the "
+             "preset pilot's bias and spread where there is one, else at best: no bias and the "
+             "default's spread (`preset_rows`). Bias and spread (the sd of one seed, or of one "
+             "seed's difference) on the verdict's scale: the log ratio for a relative margin.", "",
+             "| pair | measure | margin | basis | bias | spread | n | can be equivalent (least n) |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:
         if r["spread"] is None:
-            lines.append(f"| {r['pair']} | {r['measure']} | {fmt(r['margin'])} | no pilot | {r['n']} | |")
+            lines.append(f"| {r['pair']} | {r['measure']} | {fmt(r['margin'])} | no pilot | | | {r['n']} | |")
             continue
-        lines.append(f"| {r['pair']} | {r['measure']} | {fmt(r['margin'])} | {fmt(r['spread'])} | {r['n']} | "
-                     f"{yes(r['enough'])} ({fmt(r['least_n'])}) |")
+        lines.append(f"| {r['pair']} | {r['measure']} | {fmt(r['margin'])} | {r['basis']} | {fmt(r['bias'])} | "
+                     f"{fmt(r['spread'])} | {r['n']} | {yes(r['enough'])} ({fmt(r['least_n'])}) |")
     have = [r for r in rows if r["spread"] is not None]
     lines += ["", f"Of {len(rows)} pairs of a preset and a measure, {len(have)} have a pilot; at n = "
               f"{rows[0]['n'] if rows else '-'}, {sum(r['enough'] for r in have)} can come out equivalent."]
@@ -449,7 +471,7 @@ def main(argv=None):
     text = page(rows, name(args.rules), name(pilot), args.size, rules["level"], conds)
     if args.presets:
         presets = verdicts.load_rules(args.presets)
-        text += "\n".join(preset_lines(preset_rows(presets, table, args.size, args.preset_seeds),
+        text += "\n".join(preset_lines(preset_rows(presets, table, seeds, args.size, args.preset_seeds),
                                         name(args.presets), presets["level"]) + [""])
     out.write_text(text)
     for r in rows:

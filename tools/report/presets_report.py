@@ -48,20 +48,27 @@ def missing(seeds, ensembles, first, last, stopped):
             "once or not at all; missing: " + "; ".join(gaps)}
 
 
-def compare(table, seeds, a, b, rule, first, level, last=None):
+def compare(table, seeds, a, b, rule, first, level, last=None, paired=False):
     """One measure of ensemble a against ensemble b from seed `first` on (to `last`); None
-    when either lacks 2 seeds or a value."""
+    when either lacks 2 seeds or a value. `paired`: seed by seed, on the seeds both have."""
     if a not in table or b not in table:
         return None
     va, sa = verdicts.seeds_from(table, seeds, a, first, last)
     vb, sb = verdicts.seeds_from(table, seeds, b, first, last)
     m = rule["measure"]
     xa, xb = va.get(m, []), vb.get(m, [])
+    if paired:
+        common = sorted(set(sa) & set(sb))
+        xa = [xa[sa.index(sd)] for sd in common] if m in va else []
+        xb = [xb[sb.index(sd)] for sd in common] if m in vb else []
+        sa = sb = common
     if len(xa) < 2 or len(xb) < 2 or not all(math.isfinite(x) for x in xa + xb):
         return None
     if rule["effect"] == "relative" and not (sum(xa) > 0 and sum(xb) > 0):
         return None
-    out = verdicts.equivalence(xa, xb, rule["margin"], relative=rule["effect"] == "relative", level=level)
+    out = verdicts.equivalence(xa, xb, rule["margin"], relative=rule["effect"] == "relative", level=level,
+                               paired=paired)
+    out["pairing"] = "seed" if paired else "independent"
     out["seeds_of"] = {a: sa, b: sb}
     return out
 
@@ -72,6 +79,7 @@ def summarize(rules, table, seeds, size, stopped=None):
     sized = rules.get("seeds", {}).get(size)
     first, last = (int(sized[0]), int(sized[1])) if sized else (int(rules.get("first_seed", 1)), rules.get("last_seed"))
     level, stopped = rules["level"], stopped or {}
+    paired = rules.get("pairing") == "seed"     # the preset and the default on the same seeds
     out = []
     for pair in rules["pairs"]:
         scene, mu, preset = pair["scene"], pair["mu"], pair["preset"]
@@ -83,10 +91,10 @@ def summarize(rules, table, seeds, size, stopped=None):
                      "effect_kind": rule["effect"], "margin": rule["margin"], "why": rule["why"],
                      "preset_ensemble": cheap, "default_ensemble": default}
             test = (missing(seeds, (cheap, default), first, last, stopped)
-                    or compare(table, seeds, cheap, default, rule, first, level, last))
+                    or compare(table, seeds, cheap, default, rule, first, level, last, paired))
             entry["test"] = test if test else {"verdict": "not measured"}
             power = (missing(seeds, (power_a, power_b), first, last, stopped)
-                     or compare(table, seeds, power_a, power_b, rule, first, level, last))
+                     or compare(table, seeds, power_a, power_b, rule, first, level, last, paired))
             entry["power"] = power if power else {"verdict": "not measured"}
             out.append(entry)
     return out
