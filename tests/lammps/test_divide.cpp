@@ -501,29 +501,39 @@ TEST(Divide, TheCheckSeesGhostNeighboursAtTheStepsPositions)
 }
 
 // displace_atoms between two runs reorders and re-wraps the beads without a run: the
-// ring table and the cell slots of the check must follow. A growing cluster moved by 30 um
-// (across the periodic boundary) after 1500 steps makes the same divisions and deaths as
-// the unmoved one and ends at the same positions, shifted, to round-off.
+// ring table and the cell slots of the check must follow, and with `cycle` each cell's
+// birth step (per-bead state). A growing cluster moved by 30 um (across the periodic
+// boundary) after 1537 steps makes the same divisions and deaths as the unmoved one and
+// ends at the same positions, shifted, to round-off. Its first divisions come at about
+// step 2000 (10 us); `cycle 12` holds them past step 2100, after the move.
 TEST(Divide, DisplaceAtomsBetweenRunsKeepsTheDivisions)
 {
-  std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> end;
-  std::map<int, std::array<double, 3>> counts;    // divisions, deaths, atoms
-  for (int moved = 0; moved < 2; moved++) {
-    LammpsSession s;
-    growing_cluster(s, "fix div all epicell/divide 100 pressure p file " + params + " stiff soft");
-    s.cmd("run 1537 post no");
-    if (moved) s.cmd("displace_atoms all move 30.0 0.0 0.0 units box");
-    s.cmd("run 1463 post no");
-    counts[moved] = {s.fix_value("div", 3), s.fix_value("div", 4),
-                     double(s.lmp()->atom->natoms)};
-    auto *atom = s.lmp()->atom;
-    for (int i = 0; i < atom->nlocal; i++) {
-      double xu[3];
-      s.lmp()->domain->unmap(atom->x[i], atom->image[i], xu);
-      end[moved][atom->tag[i]] = {xu[0] - (moved ? 30.0 : 0.0), xu[1]};
+  std::map<std::string, double> by_2100;    // divisions by step 2100, unmoved
+  for (const std::string cycle : {"", " cycle 12.0"}) {
+    SCOPED_TRACE("fix epicell/divide ..." + cycle);
+    std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> end;
+    std::map<int, std::array<double, 3>> counts;    // divisions, deaths, atoms
+    for (int moved = 0; moved < 2; moved++) {
+      LammpsSession s;
+      growing_cluster(s, "fix div all epicell/divide 100 pressure p file " + params + " stiff soft" + cycle);
+      s.cmd("run 1537 post no");
+      if (moved) s.cmd("displace_atoms all move 30.0 0.0 0.0 units box");
+      s.cmd("run 563 post no");
+      if (!moved) by_2100[cycle] = s.fix_value("div", 3);
+      s.cmd("run 900 post no");
+      counts[moved] = {s.fix_value("div", 3), s.fix_value("div", 4),
+                       double(s.lmp()->atom->natoms)};
+      auto *atom = s.lmp()->atom;
+      for (int i = 0; i < atom->nlocal; i++) {
+        double xu[3];
+        s.lmp()->domain->unmap(atom->x[i], atom->image[i], xu);
+        end[moved][atom->tag[i]] = {xu[0] - (moved ? 30.0 : 0.0), xu[1]};
+      }
     }
+    EXPECT_GT(counts[0][0], 0.0) << "the cluster divides by step 3000";
+    expect_same_tissue(counts, end, "moved vs unmoved position difference (um)");
   }
-  expect_same_tissue(counts, end, "moved vs unmoved position difference (um)");
+  EXPECT_LT(by_2100[" cycle 12.0"], by_2100[""]) << "the cycle holds the first divisions past the move";
 }
 
 // A bending term of LAMMPS's angle styles (atom_style angle, one angle prev-i-next per
@@ -706,25 +716,30 @@ TEST(Divide, CycleAgeSurvivesARestart)
 
 // 'cycle T' with atom sorting and a run split in two (at step 1537, neither a check nor a
 // sort step): the birth steps move with their beads, so the growing cluster makes the same
-// divisions at the same steps as one unsorted run in one piece.
+// divisions at the same steps as one unsorted run in one piece. Its first divisions come at
+// about step 2000 without a cycle (DisplaceAtomsBetweenRunsKeepsTheDivisions); `cycle 12`
+// holds them past step 2100, after the split.
 TEST(Divide, CycleKeepsTheDivisionsUnderSortingAndASplitRun)
 {
   std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> end;
   std::map<int, std::array<double, 3>> counts;    // divisions, deaths, atoms
   for (int variant = 0; variant < 2; variant++) {
     LammpsSession s;
-    growing_cluster(s, "fix div all epicell/divide 100 pressure p file " + params + " stiff soft cycle 5.0");
+    growing_cluster(s, "fix div all epicell/divide 100 pressure p file " + params + " stiff soft cycle 12.0");
     if (variant) {
       s.cmd("atom_modify sort 100 2.0");
       s.cmd("run 1537 post no");
-      s.cmd("run 3000 upto post no");
+      s.cmd("run 2100 upto post no");
     } else {
       s.cmd("atom_modify sort 0 0.0");
-      s.cmd("run 3000 post no");
+      s.cmd("run 2100 post no");
     }
+    EXPECT_DOUBLE_EQ(s.fix_value("div", 3), 0.0) << "held by the cycle at step 2100";
+    s.cmd("run 3000 upto post no");
     counts[variant] = {s.fix_value("div", 3), s.fix_value("div", 4), double(s.lmp()->atom->natoms)};
     auto *atom = s.lmp()->atom;
     for (int i = 0; i < atom->nlocal; i++) end[variant][atom->tag[i]] = {atom->x[i][0], atom->x[i][1]};
   }
+  EXPECT_GT(counts[0][0], 0.0) << "divided by step 3000";
   expect_same_tissue(counts, end, "cycle: sorted and split vs one run position difference (um)", 1e-6);
 }
