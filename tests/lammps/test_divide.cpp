@@ -33,9 +33,9 @@ namespace {
 
 const std::string params = std::string(EPICELL_POTENTIALS) + "/epicell2d.params";
 
-void tissue_box(LammpsSession &s, double half = 40.0, bool periodic = true)
+void tissue_box(LammpsSession &s, double half = 40.0, bool periodic = true, bool angles = false)
 {
-  s.cmds(box_commands(half, 2, periodic));
+  s.cmds(box_commands(half, 2, periodic, 1000.0 / 76, angles));
   s.cmd("special_bonds lj 0.0 0.0 0.0");
   s.cmd("bond_coeff * file " + params + " stiff soft");
   s.cmd("pair_style epicell/contact self yes");
@@ -399,9 +399,12 @@ void expect_same_tissue(std::map<int, std::array<double, 3>> &counts,
 // A soft cell ringed by six stiff and soft ones in a periodic box, under the parameter
 // file's pressure and medium and the given fix epicell/divide command: a cluster that grows
 // and divides within a few thousand steps.
-void growing_cluster(LammpsSession &s, const std::string &divide)
+// `bend`: with a bending term, angle_style cosine on every ring angle (K = 20 and 5 uJ-ish
+// units for the two types; E = K (1 + cos theta)).
+void growing_cluster(LammpsSession &s, const std::string &divide, bool bend = false)
 {
-  tissue_box(s, 40.0, true);
+  tissue_box(s, 40.0, true, bend);
+  if (bend) s.cmds({"angle_style cosine", "angle_coeff 1 20.0", "angle_coeff 2 5.0"});
   add_cell(s, 2, 0.0, 0.0);
   for (int k = 0; k < 6; k++)
     add_cell(s, 1 + k % 2, 8.3 * std::cos(k * M_PI / 3), 8.3 * std::sin(k * M_PI / 3));
@@ -742,4 +745,49 @@ TEST(Divide, CycleKeepsTheDivisionsUnderSortingAndASplitRun)
   }
   EXPECT_GT(counts[0][0], 0.0) << "divided by step 3000";
   expect_same_tissue(counts, end, "cycle: sorted and split vs one run position difference (um)", 1e-6);
+}
+
+// The bending term's ring angles through what reorders or re-wraps the beads without a
+// division's say: atom sorting, a run split in two, displace_atoms across the boundary. The
+// growing cluster with angles divides as one unsorted run in one piece does, to round-off,
+// and every bead keeps one ring angle, before and after the divisions (at about step 2000
+// and 3500; the split and the move at step 2537, between them).
+TEST(Divide, RingAnglesSurviveSortingASplitRunAndDisplaceAtoms)
+{
+  std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> end;
+  std::map<int, std::array<double, 3>> counts;    // divisions, deaths, atoms
+  std::map<int, double> bending;                  // the angle energy at the end
+  double at_split = 0.0;                          // divisions by step 2537
+  for (int variant = 0; variant < 3; variant++) {
+    SCOPED_TRACE(variant == 0 ? "one run" : variant == 1 ? "sorted, split" : "displaced");
+    LammpsSession s;
+    growing_cluster(s, "fix div all epicell/divide 100 pressure p file " + params + " stiff soft", true);
+    s.cmd(variant == 1 ? "atom_modify sort 100 2.0" : "atom_modify sort 0 0.0");
+    s.cmd("run 2537 post no");
+    at_split = s.fix_value("div", 3);
+    ASSERT_GT(at_split, 0.0) << "divided before the split";
+    if (variant == 2) s.cmd("displace_atoms all move 30.0 0.0 0.0 units box");
+    s.cmd("run 4000 upto post no");
+    auto *atom = s.lmp()->atom;
+    EXPECT_EQ(atom->nangles, atom->natoms) << "one ring angle per bead";
+    expect_valid_rings(s);
+    s.cmd("compute ea all pe angle");
+    s.cmd("thermo_style custom step c_ea");
+    s.cmd("run 0 post no");
+    bending[variant] = s.compute_value("ea", 0);
+    counts[variant] = {s.fix_value("div", 3), s.fix_value("div", 4), double(atom->natoms)};
+    for (int i = 0; i < atom->nlocal; i++) {
+      double xu[3];
+      s.lmp()->domain->unmap(atom->x[i], atom->image[i], xu);
+      end[variant][atom->tag[i]] = {xu[0] - (variant == 2 ? 30.0 : 0.0), xu[1]};
+    }
+  }
+  EXPECT_GT(counts[0][0], at_split) << "daughters divide again after the split";
+  for (int variant = 1; variant < 3; variant++) {
+    std::map<int, std::map<LAMMPS_NS::tagint, std::array<double, 2>>> pair{{0, end[0]}, {1, end[variant]}};
+    std::map<int, std::array<double, 3>> pair_counts{{0, counts[0]}, {1, counts[variant]}};
+    expect_same_tissue(pair_counts, pair, variant == 1 ? "bending: sorted and split vs one run (um)"
+                                                       : "bending: displaced vs one run (um)", 1e-6);
+    EXPECT_NEAR(bending[variant], bending[0], 1e-6 * std::abs(bending[0]));
+  }
 }
