@@ -212,3 +212,23 @@ def test_a_registration_gets_its_seeds_by_its_own_rule(tmp_path):
         assert "friction-paper-mu0 seed 13" in str(e)
     else:
         raise AssertionError("a pilot with a registered seed was taken")
+
+
+def test_a_paired_claim_s_condition_control_is_planned_paired_as_it_is_judged():
+    """verdicts_report pairs a paired claim's condition control with the reference seed by
+    seed; the design check must plan it so: with seeds that share most of their spread, the
+    paired control's half-width is the spread of the per-seed log ratios, far below Welch's."""
+    rng = np.random.default_rng(13)
+    shared = 1000 * (1 + 0.05 * rng.normal(size=6))
+    table = {"friction-paper-mu0": {"m": list(shared * 1.2 * (1 + 0.002 * rng.normal(size=6)))},
+             "friction-paper-mu200": {"m": list(shared * (1 + 0.002 * rng.normal(size=6)))},
+             "friction-paper-mu0-soft": {"m": list(shared * 1.01 * (1 + 0.002 * rng.normal(size=6)))}}
+    seeds = {e: list(range(7, 13)) for e in table}
+    claim = {"id": "c", "measure": "m", "condition": "friction-mu0", "reference": "friction-mu200",
+             "effect": "relative", "side": "above", "threshold": 0.05, "pairing": "seed",
+             "control": {"kind": "condition", "condition": "friction-mu0-soft", "why": "w"}}
+    row = design.check(claim, table, seeds, "paper", 8, 0.95)
+    d = np.log(np.array(table["friction-paper-mu0-soft"]["m"]) / np.array(table["friction-paper-mu200"]["m"]))
+    want = stats.t.ppf(0.975, 7) * d.std(ddof=1) / math.sqrt(8)
+    assert math.isclose(row["control_h"], want, rel_tol=1e-9)
+    assert row["control_can_fail"] and row["control_least_n"] == 4

@@ -184,7 +184,14 @@ def check(claim, table, seeds, size, n, level, sd_upper=None):
             row["why_no_pilot"] = "the control: " + lacks(table, [source[0]], source[1])
             return row
         values = table[source[0]][source[1]]
-        c_plan = grow(two_samples(values, table[ref][m], relative) if ref else one_sample(values))
+        shared = sorted(set(seeds[source[0]]) & set(seeds[ref])) if ref else []
+        if ref and claim.get("pairing") == "seed" and len(shared) >= 3:
+            # as judge() pairs it: the control's seeds against the reference's, seed by seed
+            c_plan = paired([table[source[0]][source[1]][seeds[source[0]].index(sd)] for sd in shared],
+                            [table[ref][m][seeds[ref].index(sd)] for sd in shared], relative)
+        else:
+            c_plan = two_samples(values, table[ref][m], relative) if ref else one_sample(values)
+        c_plan = grow(c_plan)
     # the control must land on the not-reproduced side: below an 'above' threshold
     fails = lambda k: c_plan.clears(thr, k, level, not above)
     row.update(control_effect=c_plan.effect, control_h=c_plan.half(n, level),
