@@ -5,9 +5,11 @@ are known: each claim's verdict and its control's, a claim whose ensemble did no
 the summary's numbers all from the table."""
 import importlib.util
 import json
+import re
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from synthetic import write_table
 
@@ -275,12 +277,8 @@ def test_a_registration_that_extends_a_rules_file_sets_only_its_seeds(tmp_path):
     for bad, words in (({"count": {"threshold": 800.0}}, "a changed rule is a new claim"),
                        ({"counts": {"seeds": {"paper": [13, 22]}}}, "not claims of base.json")):
         (tmp_path / "bad.json").write_text(json.dumps({"extends": "base.json", "claims": bad}))
-        try:
+        with pytest.raises(SystemExit, match=re.escape(words)):
             report.verdicts.load_rules(tmp_path / "bad.json")
-        except SystemExit as e:
-            assert words in str(e)
-        else:
-            raise AssertionError(f"{bad} was taken")
 
 
 def test_a_control_condition_needs_every_registered_seed_too(tmp_path):
@@ -315,11 +313,7 @@ def test_an_extension_cannot_change_the_rules_of_every_claim(tmp_path):
                        ({"definitions": {"a": "c"}}, "may not change definitions"),
                        ({"seeds": {"quick": [13, 20]}}, "the seeds of the quick size are registered")):
         (tmp_path / "x.json").write_text(json.dumps({"extends": "base.json", **ext}))
-        try:
+        with pytest.raises(SystemExit, match=re.escape(words)):
             report.verdicts.load_rules(tmp_path / "x.json")
-        except SystemExit as e:
-            assert words in str(e)
-        else:
-            raise AssertionError(f"{ext} was taken")
     (tmp_path / "x.json").write_text(json.dumps({"extends": "base.json", "seeds": {"paper": [13, 20]}, "level": 0.95}))
     assert report.verdicts.load_rules(tmp_path / "x.json")["seeds"] == {"paper": [13, 20]}
