@@ -127,8 +127,8 @@ def main(argv=None):
             print(shlex.join(cmd))
         return 0
     total, unknown = 0.0, []
-    todo = commands(rules, args.size, args.out, args.jobs)
-    for cond, first, last, cmd in todo:
+    runs = commands(rules, args.size, args.out, args.jobs)
+    for cond, first, last, cmd in runs:
         e = verdicts.ensemble_name(cond, args.size)
         n = last - first + 1
         cost = f"{n * cpu[e] / 3600:.2f} CPU h at the pilot's {cpu[e] / 60:.1f} min a run" if e in cpu else "no pilot"
@@ -142,7 +142,7 @@ def main(argv=None):
     if not args.run:
         return 0
     failed = []
-    for cond, _, _, cmd in todo:
+    for cond, _, _, cmd in runs:
         if subprocess.run(cmd, cwd=ROOT).returncode != 0:
             failed.append(cond)
     if failed:
