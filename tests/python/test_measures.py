@@ -193,3 +193,35 @@ def test_stopped_runs_name_the_step_and_the_error(tmp_path):
     assert [(r["ensemble"], r["seed"], r["step"]) for r in got] == [("friction-quick-mu200-fast", 2, 4530)]
     assert got[0]["error"].startswith("bond style epicell/membrane: the bond between atoms 881 and 882")
     assert "4.84 times its rest length" in got[0]["error"]
+
+
+def test_jobs_give_the_same_rows_in_the_same_order(tmp_path, monkeypatch):
+    """measures.py --jobs N measures the runs in N processes: the CSV is the one of --jobs 1,
+    row for row (ensembles in the order given, seeds in the order of their index), and each
+    row carries its run's CPU time from run.json. A refused --jobs 0 names the argument."""
+    import json
+    import sys
+    folders = []
+    for name, seeds in (("friction-paper-mu0", [13, 11, 12]), ("tumour-paper-mu200", [2])):
+        ens = tmp_path / name
+        for seed in seeds:
+            (ens / f"seed-{seed}").mkdir(parents=True)
+            (ens / f"seed-{seed}" / "run.json").write_text(json.dumps({"complete": True, "cpu_s": 10.0 * seed}))
+        (ens / "ensemble.json").write_text(json.dumps({"seeds": seeds, "complete": seeds}))
+        folders.append(str(ens))
+
+    def fake(folder, seed):     # a measure that depends on the run: its folder and its seed
+        return {name: (len(Path(folder).parent.name) + seed) * (k + 1) for k, name in enumerate(measures.MEASURES)}
+    monkeypatch.setattr(measures, "measure", fake)
+    monkeypatch.setitem(sys.modules, "measures", measures)    # the pool finds measured_row by name
+    text = {}
+    for jobs in (1, 2):
+        measures.main([*folders, "-o", str(tmp_path / f"jobs{jobs}.csv"), "--jobs", str(jobs)])
+        text[jobs] = (tmp_path / f"jobs{jobs}.csv").read_text()
+    assert text[1] == text[2]
+    lines = text[2].splitlines()
+    assert [ln.split(",")[:2] for ln in lines[1:]] == [["friction-paper-mu0", "13"], ["friction-paper-mu0", "11"],
+                                                       ["friction-paper-mu0", "12"], ["tumour-paper-mu200", "2"]]
+    assert lines[1].split(",")[-1] == "130"     # seed 13's cpu_s
+    with pytest.raises(SystemExit):
+        measures.main([*folders, "-o", str(tmp_path / "x.csv"), "--jobs", "0"])

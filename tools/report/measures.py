@@ -4,7 +4,7 @@
 """The measures the verdict rules name (examples/verdicts/rules.json), one value each per
 run, from the run's last frame:
 
-    PYTHONPATH=tools /usr/bin/python3 tools/report/measures.py ENSEMBLE_DIR [...] -o FILE.csv
+    PYTHONPATH=tools /usr/bin/python3 tools/report/measures.py ENSEMBLE_DIR [...] -o FILE.csv [--jobs N]
 
 For every seed folder of each ensemble (tools/report/ensemble.py) it writes one row: the
 ensemble, the seed, and each measure. The CSV is small and is committed: it is what the
@@ -87,6 +87,7 @@ run's values are reproducible.
 """
 import argparse
 import json
+import multiprocessing
 import re
 import sys
 from pathlib import Path
@@ -522,23 +523,35 @@ def stopped_runs(ens, index):
     return out
 
 
+def measured_row(run):
+    """One CSV row: the run's measures and its CPU time (from its run.json)."""
+    ens, seed = run
+    record = json.loads((ens / f"seed-{seed}" / "run.json").read_text())
+    return {"ensemble": ens.name, "seed": seed, **measure(ens / f"seed-{seed}", seed),
+            "cpu_s": record["cpu_s"]}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("ensembles", nargs="+", help="ensemble folders of tools/report/ensemble.py")
     ap.add_argument("-o", "--output", required=True, help="the CSV to write")
     ap.add_argument("--stopped", help="also write the runs that stopped (ensemble, seed, step, "
                     "error: from their run.json) to this CSV")
+    ap.add_argument("--jobs", type=int, default=1, help="measure this many runs at once "
+                    "(processes; the rows and their order do not depend on it)")
     args = ap.parse_args(argv)
-    rows, stopped = [], []
+    if args.jobs < 1:
+        ap.error(f"--jobs {args.jobs}: give at least 1 (the number of runs measured at once)")
+    runs, stopped = [], []
     for ens in map(Path, args.ensembles):
         index = json.loads((ens / "ensemble.json").read_text())
-        name = ens.name
         stopped += stopped_runs(ens, index)
-        for seed in index["complete"]:
-            row = {"ensemble": name, "seed": seed, **measure(ens / f"seed-{seed}", seed)}
-            record = json.loads((ens / f"seed-{seed}" / "run.json").read_text())
-            row["cpu_s"] = record["cpu_s"]
-            rows.append(row)
+        runs += [(ens, seed) for seed in index["complete"]]
+    if args.jobs == 1:
+        rows = [measured_row(run) for run in runs]
+    else:
+        with multiprocessing.Pool(args.jobs) as pool:
+            rows = pool.map(measured_row, runs, chunksize=1)
     write_rows(args.output, rows, ["ensemble", "seed", *MEASURES, "cpu_s"])
     print(f"measures: {len(rows)} runs of {len(args.ensembles)} ensembles -> {args.output}")
     if args.stopped:
