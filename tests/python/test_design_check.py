@@ -10,6 +10,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+import pytest
 from scipy import stats
 
 from synthetic import write_table
@@ -232,3 +233,41 @@ def test_a_paired_claim_s_condition_control_is_planned_paired_as_it_is_judged():
     want = stats.t.ppf(0.975, 7) * d.std(ddof=1) / math.sqrt(8)
     assert math.isclose(row["control_h"], want, rel_tol=1e-9)
     assert row["control_can_fail"] and row["control_least_n"] == 4
+
+
+def test_the_presets_part_reads_their_seeds_their_pilot_and_the_sd_rule(tmp_path):
+    """design_check --presets: the presets' n is their registered span at the size ("seeds":
+    {"paper": [13, 22]}: 10), else --preset-seeds; a preset pilot in its own CSV
+    (--preset-pilot) is read beside the pilot, and one that repeats an ensemble of the pilot
+    is refused; the rules' sd_upper inflates the presets' spread as it does the claims'."""
+    assert design.preset_seeds({"seeds": {"paper": [13, 22]}}, "paper", 8) == 10
+    assert design.preset_seeds({"seeds": {"paper": [13, 22]}}, "quick", 8) == 8
+    rng = np.random.default_rng(4)
+    x = 1000 * (1 + 0.02 * rng.normal(size=4))
+    pilot, presets_pilot = tmp_path / "pilot.csv", tmp_path / "presets-pilot.csv"
+    write_table(pilot, [{"ensemble": "friction-paper-mu0", "seed": s, "living": v, "cpu_s": 1}
+                        for s, v in enumerate(x, 7)])
+    write_table(presets_pilot, [{"ensemble": "friction-paper-mu0-faster", "seed": s,
+                                 "living": v * (1 + 0.003 * rng.normal()), "cpu_s": 1} for s, v in enumerate(x[:3], 7)])
+    presets = {"level": 0.9, "pairing": "seed", "seeds": {"paper": [13, 22]},
+               "pairs": [{"scene": "friction", "mu": "0", "preset": "faster"}],
+               "measures": [{"measure": "living", "effect": "relative", "margin": 0.01, "why": "w"}]}
+    (tmp_path / "presets.json").write_text(json.dumps(presets))
+    table, seeds = design.verdicts.read_measures(pilot)
+    more, more_seeds = design.verdicts.read_measures(presets_pilot)
+    plain = design.preset_rows(presets, {**table, **more}, {**seeds, **more_seeds}, "paper", 10)[0]
+    wide = design.preset_rows(presets, {**table, **more}, {**seeds, **more_seeds}, "paper", 10, 0.8)[0]
+    assert plain["basis"] == wide["basis"] == "preset pilot, paired"
+    # 3 paired seeds: df 2, the sd at its 80% upper limit is sqrt(2 / chi2_0.2(2)) = 2.12 times
+    assert math.isclose(wide["spread"] / plain["spread"], math.sqrt(2 / stats.chi2.ppf(0.2, 2)), rel_tol=1e-9)
+    assert wide["least_n"] > plain["least_n"]
+    rules = {"level": 0.95, "seed_rule": {"sd_upper": 0.8}, "claims": []}
+    (tmp_path / "rules.json").write_text(json.dumps(rules))
+    common = ["--size", "paper", "--rules", str(tmp_path / "rules.json"), "--pilot", str(pilot),
+              "--presets", str(tmp_path / "presets.json"), "--page", str(tmp_path / "DESIGN.md")]
+    design.main([*common, "--preset-pilot", str(presets_pilot)])
+    page = (tmp_path / "DESIGN.md").read_text()
+    assert "| friction mu = 0, faster | living | 0.01 | preset pilot, paired |" in page
+    assert f"| {wide['n']} |" in page and "80% upper confidence limit" in page
+    with pytest.raises(SystemExit, match="in --pilot already"):
+        design.main([*common, "--preset-pilot", str(pilot)])

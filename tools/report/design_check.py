@@ -377,14 +377,23 @@ def preset_rows(presets, table, seeds, size, n, sd_upper=None):
     return rows
 
 
-def preset_lines(rows, presets_name, level):
+def preset_seeds(presets, size, default):
+    """The seeds each setting of a presets file runs at `size`: its registered span
+    ("seeds": {SIZE: [first, last]}), else `default`."""
+    span = presets.get("seeds", {}).get(size)
+    return int(span[1]) - int(span[0]) + 1 if span else default
+
+
+def preset_lines(rows, presets_name, level, sd_upper=None):
     yes = lambda b: "yes" if b else "**no**"
     lines = ["", f"## The presets ({presets_name})", "",
              f"Can a preset be shown equivalent to the default at n seeds each? The chance that its "
              f"{level:.0%} interval (two one-sided tests) lies inside the margin must be 80%, at the "
              "preset pilot's bias and spread where there is one, else at best: no bias and the "
              "default's spread (`preset_rows`). Bias and spread (the sd of one seed, or of one "
-             "seed's difference) on the verdict's scale: the log ratio for a relative margin.", "",
+             "seed's difference) on the verdict's scale: the log ratio for a relative margin"
+             + (f"; a pilot's sd taken at its {sd_upper:.0%} upper confidence limit, as the claims' are."
+                if sd_upper else "."), "",
              "| pair | measure | margin | basis | bias | spread | n | can be equivalent (least n) |",
              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:
@@ -444,7 +453,10 @@ def main(argv=None):
     ap.add_argument("--page", default=None)
     ap.add_argument("--presets", help="a presets rules file (presets-v2.json): can its equivalence "
                     "tests be met at --preset-seeds seeds each?")
-    ap.add_argument("--preset-seeds", type=int, default=8)
+    ap.add_argument("--preset-seeds", type=int, default=8, help="the seeds each of the presets' "
+                    "settings runs, when the presets file registers none at --size")
+    ap.add_argument("--preset-pilot", help="a CSV of measures.py with the presets' pilot runs "
+                    "(SCENE-SIZE-muMU-PRESET), read beside --pilot")
     ap.add_argument("--register", action="store_true", help="--rules is a registration that "
                     "extends another rules file: write its claims' seeds by its seed_rule (register())")
     args = ap.parse_args(argv)
@@ -478,8 +490,16 @@ def main(argv=None):
     text = page(rows, name(args.rules), name(pilot), args.size, rules["level"], conds)
     if args.presets:
         presets = verdicts.load_rules(args.presets)
-        text += "\n".join(preset_lines(preset_rows(presets, table, seeds, args.size, args.preset_seeds),
-                                        name(args.presets), presets["level"]) + [""])
+        if args.preset_pilot:
+            more, more_seeds = verdicts.read_measures(args.preset_pilot)
+            both = sorted(set(more) & set(table))
+            if both:
+                raise SystemExit(f"design_check: --preset-pilot {args.preset_pilot}: ensembles "
+                                 f"{', '.join(both)} are in --pilot already: give each run once")
+            table, seeds = {**table, **more}, {**seeds, **more_seeds}
+        text += "\n".join(preset_lines(preset_rows(presets, table, seeds, args.size,
+                                                    preset_seeds(presets, args.size, args.preset_seeds), sd_upper),
+                                        name(args.presets), presets["level"], sd_upper) + [""])
     out.write_text(text)
     for r in rows:
         print(f"{r['id']}: " + ("no pilot" if "claim_h" not in r else
