@@ -187,6 +187,10 @@ def test_a_registration_gets_its_seeds_by_its_own_rule(tmp_path):
     assert row["control_least_n"] > 10          # the A/A control of a 4% spread against 5%
     assert claims["noisy"]["seeds"] == {"paper": [13, 22]}
     assert "at 10 seeds it cannot" in claims["noisy"]["why_seeds"] and "fail its control" in claims["noisy"]["why_seeds"]
+    # the mark verdicts_report lists such a claim by
+    assert claims["noisy"]["why_seeds"].endswith(design.verdicts.NO_TEST)
+    assert claims["clear"]["why_seeds"].endswith(design.verdicts.NO_TEST)   # its control, living > 500, cannot fail
+    assert not claims["dark"]["why_seeds"].endswith(design.verdicts.NO_TEST)  # no pilot: not known to be no test
     # clear shares friction-mu0, which runs 10 seeds for noisy: it is decided on all 10
     assert claims["clear"]["seeds"] == {"paper": [13, 22]}
     assert claims["dark"]["seeds"] == {"paper": [13, 20]} and "no pilot" in claims["dark"]["why_seeds"]

@@ -317,3 +317,25 @@ def test_an_extension_cannot_change_the_rules_of_every_claim(tmp_path):
             report.verdicts.load_rules(tmp_path / "x.json")
     (tmp_path / "x.json").write_text(json.dumps({"extends": "base.json", "seeds": {"paper": [13, 20]}, "level": 0.95}))
     assert report.verdicts.load_rules(tmp_path / "x.json")["seeds"] == {"paper": [13, 20]}
+
+
+def test_a_claim_registered_as_no_test_is_listed_with_its_verdict(tmp_path):
+    """A registration's why_seeds that ends in verdicts.NO_TEST (design_check --register: at
+    its seeds the claim cannot decide or its control cannot fail) travels to the summary and
+    is listed under the page's table with the claim's verdict; a claim the design check
+    passed is not listed, and a report of rules without why_seeds has no such list."""
+    rng = np.random.default_rng(3)
+    rows = [{"ensemble": "friction-quick-mu0", "seed": s, "living": 1000 + rng.normal(0, 5),
+             "dead": 10 + rng.normal(0, 1), "cpu_s": 1.0} for s in range(13, 19)]
+    claim = lambda cid, why: {"id": cid, "paper": "p", "measure": "living", "condition": "friction-mu0",
+                              "effect": "value", "side": "above", "threshold": 900.0,
+                              "seeds": {"quick": [13, 18]}, "control": {"kind": "measure", "measure": "dead", "why": "w"},
+                              **({"why_seeds": why} if why else {})}
+    weak = "decides from 4 seeds, its control fails from 26; at 6 seeds it cannot fail its control" + report.verdicts.NO_TEST
+    rules = {"level": 0.95, "claims": [claim("weak", weak), claim("fine", "decides from 4 seeds"), claim("bare", None)]}
+    claims, page = _report(tmp_path, rules, rows, "marked")
+    assert claims["weak"]["why_seeds"] == weak and "why_seeds" not in claims["bare"]
+    listed = page.split("Registered as no test at their seeds", 1)[1]
+    assert listed.startswith(" (1 of 3") and f"weak (reproduced; {weak})" in listed and "fine (" not in listed
+    _, plain_page = _report(tmp_path, {**rules, "claims": [claim("bare", None)]}, rows, "plain")
+    assert "Registered as no test" not in plain_page

@@ -298,6 +298,9 @@ def load_rules(path):
 
 # what a registration that extends a rules file may set per claim: its seeds, and why
 ALLOWED_CHANGES = {"seeds", "why_seeds"}
+# how a registration's why_seeds ends when the design check found the claim no test at its
+# seeds (it cannot decide, or its control cannot fail, with 80% power at the pilot's effect)
+NO_TEST = ": no test"
 # and of the file: its own text, the rule its seeds come from, what that rule was applied to,
 # the runs' variables, seeds of a size the base has none of (checked), and its claims' fields;
 # any other key of the base (level, definitions, ...) stays the base's

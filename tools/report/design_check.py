@@ -298,7 +298,7 @@ def register(claims, rows, size, rule):
         n = min(runs[e] for e in conditions_of(claim, size))
         need, why, gaps = needs[claim["id"]]
         short = [what for what, v in gaps if v is None or v > n]
-        note = f"; at {n} seeds it cannot {' or '.join(short)}: no test" if short else ""
+        note = f"; at {n} seeds it cannot {' or '.join(short)}{verdicts.NO_TEST}" if short else ""
         out[claim["id"]] = {"seeds": {size: [first, first + n - 1]},
                             "why_seeds": f"{why}; its conditions run {n} seeds{note}"}
     return out

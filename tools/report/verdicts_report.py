@@ -41,7 +41,7 @@ def judge(claim, table, seeds, size, level, rules=None, stopped=None):
     first, last = verdicts.registered_seeds(claim, rules or {}, size)
     entry = {"id": claim["id"], "paper": claim["paper"], "measure": claim["measure"],
              "condition": cond, "reference": ref, "effect_kind": claim["effect"],
-             "first_seed": first}
+             "first_seed": first, **({"why_seeds": claim["why_seeds"]} if "why_seeds" in claim else {})}
     if claim["effect"] not in ("value", "relative", "difference"):
         raise SystemExit(f"verdicts_report: claim {claim['id']}: unknown effect {claim['effect']!r}")
     if (claim["effect"] == "value") != (ref is None):
@@ -241,6 +241,13 @@ def page(summary, size):
               f"claims could come out reproduced with no effect at all (one-sided, each). "
               f"CPU time of the runs: "
               f"{summary['cpu_s'] / 60:.1f} min.", ""]
+    weak = [c for c in summary["claims"] if c.get("why_seeds", "").endswith(verdicts.NO_TEST)]
+    if weak:
+        lines += [f"Registered as no test at their seeds ({len(weak)} of {len(summary['claims'])}: "
+                  "the design check of the pilot, before the runs, found that at their seeds they "
+                  "cannot decide or their control cannot fail with 80% power; their verdicts stand "
+                  "as the rule gives them, but a referee should read them as such): "
+                  + "; ".join(f"{c['id']} ({c['verdict']}; {c['why_seeds']})" for c in weak) + ".", ""]
     return "\n".join(lines)
 
 
