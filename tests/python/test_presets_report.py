@@ -148,6 +148,9 @@ def test_pairing_by_seed_removes_the_spread_the_seeds_share(tmp_path):
         return json.loads(out.read_text())["comparisons"][0]["test"]
     same = rows(0.0)
     assert verdict(rules, same)["verdict"] == "undecided"
+    assert "(independent seeds)" in (tmp_path / "p.md").read_text()
     got = verdict({**rules, "pairing": "seed"}, same)
     assert got["verdict"] == "equivalent" and got["pairing"] == "seed"
+    # the page says how the seeds were compared
+    assert "(paired by seed" in (tmp_path / "p.md").read_text() and "independent" not in (tmp_path / "p.md").read_text()
     assert verdict({**rules, "pairing": "seed"}, rows(0.03))["verdict"] == "not equivalent"

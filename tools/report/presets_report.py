@@ -117,7 +117,9 @@ def page(summary, size):
              f"Written by `tools/report/presets_report.py --size {size}` from `{summary['data']}` "
              f"under the margins of `{summary['rules']}`, fixed before the runs. A preset is "
              "equivalent on a measure when the 90% interval of its difference from the default "
-             "(independent seeds) lies inside the margin. The last column applies the same test to "
+             + ("(paired by seed: the mean of the per-seed differences, the preset and the default "
+                "run on the same seeds) " if summary.get("pairing") == "seed" else "(independent seeds) ")
+             + "lies inside the margin. The last column applies the same test to "
              "a known difference, the friction's own (the default at mu = 0 against mu = 200): "
              "where it says not equivalent, the test has shown it can flag a bias of that size.", "",
              "| scene, mu, preset | measure | margin | preset against default | mu = 0 against mu = 200 (power) |",
@@ -150,7 +152,7 @@ def main(argv=None):
     io = verdicts.report_inputs(argv, __doc__, ROOT, "presets.json", "presets-{size}.json", "PRESETS-{size}.md")
     summary = {"size": io["size"], "rules": io["rules_name"], "data": io["data_name"],
                "level": io["rules"]["level"],
-               "stopped": io["stopped_name"],
+               "stopped": io["stopped_name"], "pairing": io["rules"].get("pairing", "independent"),
                "comparisons": summarize(io["rules"], io["table"], io["seeds"], io["size"], io["stopped"])}
     io["json"].write_text(json.dumps(summary, indent=1, allow_nan=False) + "\n")
     io["page"].write_text(page(summary, io["size"]))
