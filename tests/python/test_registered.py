@@ -102,3 +102,36 @@ def test_a_registration_whose_rule_was_not_applied_is_refused(tmp_path):
     rules = registered.verdicts.load_rules(tmp_path / "reg.json")
     with pytest.raises(SystemExit, match="apply the registration's seed_rule first"):
         registered.plan(rules, "paper")
+
+
+def test_the_presets_runs_follow_the_claims_with_frames_at_the_default_s_times(tmp_path, capsys):
+    """--presets: each pair's preset at the presets' seeds, after the claims' conditions, its
+    frame interval the rules' over the preset's time-step factor (7000 -> 3500 fast, 1750
+    faster); a default that no claim runs at those seeds is added; the CPU of two pilots."""
+    rules = {"level": 0.95, "runs": {"paper": {"var": {"every": 7000}}}, "claims": [
+        _claim("a", "friction-mu0", "friction-mu200", seeds=[13, 22])]}
+    presets = {"level": 0.9, "pairing": "seed", "seeds": {"paper": [13, 22]},
+               "pairs": [{"scene": "friction", "mu": "0", "preset": "faster"},
+                         {"scene": "tumour", "mu": "200", "preset": "fast"}], "measures": []}
+    plan = registered.plan(rules, "paper")
+    more = registered.preset_plan(presets, "paper", plan)
+    assert more == {"friction-mu0-faster": (13, 22), "tumour-mu200": (13, 22), "tumour-mu200-fast": (13, 22)}
+    (tmp_path / "r.json").write_text(json.dumps(rules))
+    (tmp_path / "p.json").write_text(json.dumps(presets))
+    pilots = [tmp_path / "a.csv", tmp_path / "b.csv"]
+    pilots[0].write_text("ensemble,seed,living,cpu_s\nfriction-paper-mu0,1,5,1200\n")
+    pilots[1].write_text("ensemble,seed,living,cpu_s\nfriction-paper-mu0-faster,1,5,300\n")
+    assert registered.main(["--rules", str(tmp_path / "r.json"), "--size", "paper", "--out", "/x",
+                            "--presets", str(tmp_path / "p.json"), "--pilot", str(pilots[0]),
+                            "--pilot", str(pilots[1])]) == 0
+    out = capsys.readouterr().out
+    names = [ln.split(":")[0][2:] for ln in out.splitlines() if ln.startswith("# ") and "seeds" in ln]
+    assert names == ["friction-mu0", "friction-mu200", "friction-mu0-faster", "tumour-mu200", "tumour-mu200-fast"]
+    assert ("ensemble.py friction --size paper --mu 0 --fidelity faster --first-seed 13 --seeds 10 --jobs 2 "
+            "--var every 1750 --out /x/friction-paper-mu0-faster") in out
+    assert "--fidelity fast --first-seed 13 --seeds 10 --jobs 2 --var every 3500 --out /x/tumour-paper-mu200-fast" in out
+    assert "ensemble.py tumour --size paper --mu 200 --first-seed 13 --seeds 10 --jobs 2 --var every 7000" in out
+    assert "# friction-mu0-faster: seeds 13-22 (10 runs), 0.83 CPU h" in out
+    # an interval the factor does not divide would put the frames off the default's times
+    with pytest.raises(SystemExit, match="not a multiple"):
+        registered.frame_variables({"every": 7001}, "friction-mu0-faster")

@@ -12,13 +12,20 @@ skips a seed whose run is complete.
         --rules examples/verdicts/rules-paper.json --size paper \\
         [--out /tmp/epicell-ensembles/paper] [--pilot examples/verdicts/paper-pilot.csv] [--run] [--jobs 2]
         [--per-seed]    # one command a seed, for workers that share a queue
+        [--presets examples/verdicts/presets-paper.json]   # and the presets' runs after them
 
 A condition's name says how it is run: SCENE-muMU, then optional parts: 'soft' (the
 one-type tissue, --tissue soft), 'fast' / 'faster' (--fidelity), KEYVALUE (--set KEY VALUE,
 KEY a cell value of the parameter file, matched without regard to case: adiv200 -> --set Adiv
 200). The scene variables every run takes (the frame interval) are the registration's
-"runs": {SIZE: {"var": {NAME: VALUE}}}. With --pilot, the plan adds the CPU time each
-condition will take at the pilot's mean per run.
+"runs": {SIZE: {"var": {NAME: VALUE}}}. With --pilot (one or more), the plan adds the CPU
+time each condition will take at the pilot's mean per run.
+
+With --presets, a presets rules file's runs follow the claims': per pair, the preset's
+condition (SCENE-muMU-PRESET) at the presets' registered seeds, its frame interval the
+rules' divided by the preset's time-step factor (examples/common/tissue.lmp: 2 for fast, 4
+for faster), so that its frames fall at the default's times. The defaults they are compared
+with are conditions of the claims already, or are added at the presets' seeds.
 """
 import argparse
 import re
@@ -32,6 +39,8 @@ from epicell2d import verdicts
 ROOT = Path(__file__).resolve().parents[2]
 PARAMS = ROOT / "potentials" / "epicell2d.params"
 FIDELITIES = ("fast", "faster")
+# the presets' time steps over the default's (examples/common/tissue.lmp: dt 0.005, 0.01, 0.02 us)
+DT_FACTOR = {"fast": 2, "faster": 4}
 
 
 def cell_keys(params=PARAMS):
@@ -88,16 +97,56 @@ def plan(rules, size):
     return dict(sorted(spans.items(), key=lambda kv: (-claims[kv[0]], kv[0])))
 
 
-def commands(rules, size, out, jobs, per_seed=False):
+def preset_plan(presets, size, claims_plan):
+    """{condition: (first, last)} of a presets rules file (presets-paper.json): each pair's
+    preset at the presets' registered seeds at `size`, and its default where `claims_plan`
+    does not run those seeds already."""
+    span = presets.get("seeds", {}).get(size) or (
+        [presets["first_seed"], presets["last_seed"]] if "last_seed" in presets else None)
+    if not span:
+        raise SystemExit(f"registered: the presets file registers no seeds at the {size} size "
+                         f"(\"seeds\": {{\"{size}\": [first, last]}})")
+    first, last = int(span[0]), int(span[1])
+    out = {}
+    for pair in presets["pairs"]:
+        if pair["preset"] not in DT_FACTOR:
+            raise SystemExit(f"registered: presets pair {pair}: preset {pair['preset']!r} is not "
+                             f"{' or '.join(DT_FACTOR)}")
+        default = f"{pair['scene']}-mu{pair['mu']}"
+        lo, hi = claims_plan.get(default, (first, first - 1))
+        if default not in claims_plan or lo > first or hi < last:
+            out[default] = (min(lo, first), max(hi, last))
+        out[f"{default}-{pair['preset']}"] = (first, last)
+    return out
+
+
+def frame_variables(variables, cond):
+    """The scene variables of a condition's runs: a preset's frame interval ("every") divided
+    by its time-step factor, so that its frames fall at the default's times."""
+    preset = next((p for p in cond.split("-") if p in DT_FACTOR), None)
+    if preset is None or "every" not in variables:
+        return variables
+    every = int(variables["every"])
+    if every % DT_FACTOR[preset]:
+        raise SystemExit(f"registered: condition {cond}: the frame interval {every} is not a multiple "
+                         f"of the {preset} preset's time-step factor {DT_FACTOR[preset]}")
+    return {**variables, "every": every // DT_FACTOR[preset]}
+
+
+def commands(rules, size, out, jobs, per_seed=False, presets=None):
     """(condition, first, last, ensemble.py command) per condition, or with `per_seed` one
-    command per seed (first == last; one job each), for workers that share a queue."""
+    command per seed (first == last; one job each), for workers that share a queue. With
+    `presets` (a presets rules file) the presets' runs come after the claims'."""
     variables = rules.get("runs", {}).get(size, {}).get("var", {})
     lines = []
-    for cond, (first, last) in plan(rules, size).items():
+    conditions = plan(rules, size)
+    if presets:
+        conditions = {**conditions, **preset_plan(presets, size, conditions)}
+    for cond, (first, last) in conditions.items():
         for lo, hi in ([(s, s) for s in range(first, last + 1)] if per_seed else [(first, last)]):
             cmd = ["/usr/bin/python3", "tools/report/ensemble.py", *ensemble_args(cond, size),
                    "--first-seed", str(lo), "--seeds", str(hi - lo + 1), "--jobs", str(1 if per_seed else jobs)]
-            for name, value in variables.items():
+            for name, value in frame_variables(variables, cond).items():
                 cmd += ["--var", name, str(value)]
             cmd += ["--out", str(Path(out) / verdicts.ensemble_name(cond, size))]
             lines.append((cond, lo, hi, cmd))
@@ -109,25 +158,28 @@ def main(argv=None):
     ap.add_argument("--rules", required=True)
     ap.add_argument("--size", choices=("quick", "paper"), required=True)
     ap.add_argument("--out", default="/tmp/epicell-ensembles/registered")
-    ap.add_argument("--pilot", help="a measures CSV whose cpu_s gives each condition's cost")
+    ap.add_argument("--pilot", action="append", default=[], help="a measures CSV whose cpu_s "
+                    "gives each condition's cost (may be given more than once)")
+    ap.add_argument("--presets", help="a presets rules file whose runs follow the claims' (presets-paper.json)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--run", action="store_true", help="run the plan (else print it)")
     ap.add_argument("--per-seed", action="store_true", help="print one command per seed, one job "
                     "each (for workers that share a queue), without the comments")
     args = ap.parse_args(argv)
     rules = verdicts.load_rules(args.rules)
+    presets = verdicts.load_rules(args.presets) if args.presets else None
     cpu = {}
-    if args.pilot:
-        table, _ = verdicts.read_measures(args.pilot)
-        cpu = {e: sum(m["cpu_s"]) / len(m["cpu_s"]) for e, m in table.items() if m.get("cpu_s")}
+    for pilot in args.pilot:
+        table, _ = verdicts.read_measures(pilot)
+        cpu.update({e: sum(m["cpu_s"]) / len(m["cpu_s"]) for e, m in table.items() if m.get("cpu_s")})
     if args.per_seed:
         if args.run:
             raise SystemExit("registered: --per-seed prints the commands for a queue; --run runs them itself")
-        for *_, cmd in commands(rules, args.size, args.out, 1, per_seed=True):
+        for *_, cmd in commands(rules, args.size, args.out, 1, per_seed=True, presets=presets):
             print(shlex.join(cmd))
         return 0
     total, unknown = 0.0, []
-    runs = commands(rules, args.size, args.out, args.jobs)
+    runs = commands(rules, args.size, args.out, args.jobs, presets=presets)
     for cond, first, last, cmd in runs:
         e = verdicts.ensemble_name(cond, args.size)
         n = last - first + 1
