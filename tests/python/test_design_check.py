@@ -275,3 +275,29 @@ def test_the_presets_part_reads_their_seeds_their_pilot_and_the_sd_rule(tmp_path
     assert f"| {wide['n']} |" in page and "80% upper confidence limit" in page
     with pytest.raises(SystemExit, match="in --pilot already"):
         design.main([*common, "--preset-pilot", str(pilot)])
+
+
+def test_a_precondition_the_pilot_misses_and_a_pilot_without_spread_are_named(tmp_path):
+    """A claim whose precondition (verdicts_report: decided as a value claim on the same seeds)
+    the pilot cannot meet at n is named on the page, as verdicts_report will call it 'not
+    testable'; one whose precondition the pilot clears is not; a measure every pilot seed
+    gives the same value of is named as without spread (its power is no power)."""
+    rng = np.random.default_rng(8)
+    rows = [{"ensemble": "friction-paper-mu0", "seed": s, "living": 1000 + rng.normal(0, 10),
+             "flat": 0.0, "grows": 3 + rng.normal(0, 0.1), "shrinks": -0.05 + rng.normal(0, 0.02), "cpu_s": 1}
+            for s in range(1, 5)]
+    write_table(tmp_path / "pilot.csv", rows)
+    table, seeds = design.verdicts.read_measures(tmp_path / "pilot.csv")
+    claim = lambda cid, m, pre: {"id": cid, "paper": "p", "measure": m, "condition": "friction-mu0",
+                                 "effect": "value", "side": "above", "threshold": 500.0,
+                                 "control": {"kind": "measure", "measure": "flat", "why": "w"},
+                                 **({"precondition": {"measure": pre, "side": "above", "threshold": 1.0,
+                                                      "why": "w"}} if pre else {})}
+    claims = [claim("missed", "living", "shrinks"), claim("met", "living", "grows"), claim("still", "flat", None)]
+    checked = [design.check(c, table, seeds, "paper", 10, 0.95, 0.8) for c in claims]
+    assert checked[0]["precondition"]["holds"] is False and checked[1]["precondition"]["holds"] is True
+    assert [r["no_spread"] for r in checked] == [False, False, True]
+    text = design.page(checked, "r.json", "pilot.csv", "paper", 0.95)
+    missed = text.split("A precondition the pilot does not meet", 1)[1].split("\n\n")[0]
+    assert "missed (shrinks of friction-paper-mu0" in missed and "met (" not in missed
+    assert "Measures without spread in the pilot" in text and text.rstrip().endswith("still.")

@@ -168,6 +168,20 @@ def check(claim, table, seeds, size, n, level, sd_upper=None):
     else:
         plan = one_sample(table[cond][m])
     plan = grow(plan)
+    # what the pilot cannot tell: a measure without spread (an inflated zero is zero)
+    row["no_spread"] = plan.se(1) == 0.0
+    pre = claim.get("precondition")
+    if pre is not None:
+        # verdicts_report decides the precondition as a value claim on the same seeds: can it
+        # come out reproduced at n? Without that the claim will be 'not testable'
+        pre_cond = ensemble_name(pre.get("condition", claim["condition"]), size)
+        if have(pre_cond, pre["measure"]):
+            p_plan = grow(one_sample(table[pre_cond][pre["measure"]]))
+            row["precondition"] = {"measure": pre["measure"], "condition": pre_cond, "side": pre["side"],
+                                   "threshold": pre["threshold"], "effect": p_plan.effect,
+                                   "holds": bool(p_plan.clears(pre["threshold"], n, level, pre["side"] == "above"))}
+        else:
+            row["precondition"] = {"measure": pre["measure"], "condition": pre_cond, "holds": None}
     row.update(effect=plan.effect, claim_h=plan.half(n, level),
                can_decide=bool(plan.clears(thr, n, level, True) or plan.clears(thr, n, level, False)),
                least_n=least_n(lambda k: plan.clears(thr, k, level, True) or plan.clears(thr, k, level, False), 4))
@@ -440,6 +454,19 @@ def page(rows, rules_name, pilot_name, size, level, conds=None):
               f"{sum(r['can_decide'] for r in checked)} can decide at the registered seeds, and "
               f"{sum(bool(r.get('control_can_fail')) for r in checked)} have a control that can fail "
               f"({sum(r.get('control') == 'no pilot' for r in checked)} controls have no pilot)."]
+    pre = [r for r in checked if "precondition" in r and not r["precondition"]["holds"]]
+    if pre:
+        lines += ["", "A precondition the pilot does not meet with 80% power at n (verdicts_report then "
+                  "calls the claim 'not testable', whatever the columns above say): " + "; ".join(
+                      f"{r['id']} ({r['precondition']['measure']} of {r['precondition']['condition']}: " + (
+                          f"{fmt(r['precondition']['effect'])} in the pilot, to be {r['precondition']['side']} "
+                          f"{fmt(r['precondition']['threshold'])})" if r["precondition"]["holds"] is not None
+                          else "no pilot)") for r in pre) + "."]
+    flat = [r["id"] for r in checked if r.get("no_spread")]
+    if flat:
+        lines += ["", "Measures without spread in the pilot (every pilot seed gave the same value, so "
+                  "the power above is the pilot's value taken as certain, not a power): "
+                  + ", ".join(flat) + "."]
     if conds:
         lines += condition_lines(conds)
     return "\n".join(lines + [""])
