@@ -419,10 +419,9 @@ def interpenetration(beads, cell_type, a, b):
     ids, mol = np.asarray(beads["id"], int), np.asarray(beads["mol"], int)
     xy = np.column_stack([beads["xu"], beads["yu"]])
     order = np.lexsort((ids, mol))
-    mol_sorted = mol[order]
+    mol_sorted, xy_sorted = mol[order], xy[order]     # sorted once, not once a cell
     cuts = np.flatnonzero(np.diff(mol_sorted)) + 1
-    rings = {int(m[0]): xy[order][lo:hi] for m, lo, hi in
-             zip(np.split(mol_sorted, cuts), np.r_[0, cuts], np.r_[cuts, len(order)])}
+    rings = {int(mol_sorted[lo]): xy_sorted[lo:hi] for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(order)])}
     polygons = {}
     kinds = {(STIFF, STIFF): "stiff_stiff", (STIFF, SOFT): "stiff_soft", (SOFT, STIFF): "stiff_soft",
              (SOFT, SOFT): "soft_soft"}
