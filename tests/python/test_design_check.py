@@ -301,3 +301,28 @@ def test_a_precondition_the_pilot_misses_and_a_pilot_without_spread_are_named(tm
     missed = text.split("A precondition the pilot does not meet", 1)[1].split("\n\n")[0]
     assert "missed (shrinks of friction-paper-mu0" in missed and "met (" not in missed
     assert "Measures without spread in the pilot" in text and text.rstrip().endswith("still.")
+
+
+def test_a_twin_control_is_planned_paired_with_its_twin_and_needs_a_pilot_of_it():
+    """design_check plans a 'twin' control as verdicts_report judges it: the condition against
+    its twin seed by seed (the shared placement spread drops out, so it can fail at few
+    seeds where the A/A of independent halves cannot); without 3 pilot seeds of the twin it
+    has no pilot, and the rule counts it as needing no_pilot seeds."""
+    rng = np.random.default_rng(5)
+    place = 1000 * (1 + 0.05 * rng.normal(size=4))
+    table = {"friction-paper-mu0": {"living": list(place * 1.02)},
+             "friction-paper-mu200": {"living": list(place * (1 + 0.003 * rng.normal(size=4)))},
+             "friction-paper-mu0-stream1": {"living": list(place * 1.02 * (1 + 0.003 * rng.normal(size=4)))}}
+    seeds = {e: [7, 8, 9, 10] for e in table}
+    claim = {"id": "c", "measure": "living", "condition": "friction-mu0", "reference": "friction-mu200",
+             "effect": "relative", "side": "above", "threshold": 0.05, "pairing": "seed"}
+    twin = design.check({**claim, "control": {"kind": "twin", "condition": "friction-mu0-stream1", "why": "w"}},
+                        table, seeds, "paper", 10, 0.95, 0.8)
+    aa = design.check({**claim, "control": {"kind": "aa", "split": "half", "why": "w"}},
+                      table, seeds, "paper", 10, 0.95, 0.8)
+    assert twin["control_can_fail"] and twin["control_least_n"] <= 5 and abs(twin["control_effect"]) < 0.01
+    assert not aa["control_can_fail"] and twin["control_h"] < aa["control_h"] / 5
+    del table["friction-paper-mu0-stream1"]
+    none = design.check({**claim, "control": {"kind": "twin", "condition": "friction-mu0-stream1", "why": "w"}},
+                        table, seeds, "paper", 10, 0.95, 0.8)
+    assert none["control"] == "no pilot" and "friction-paper-mu0-stream1 has 0 pilot seeds" in none["why_no_pilot"]

@@ -59,6 +59,20 @@ def test_seeds_differ_resume_and_are_timed(tmp_path, capsys):
     assert json.loads((out / "ensemble.json").read_text())["complete"] == [1, 2, 3, 4]
     with pytest.raises(SystemExit, match="other settings"):
         ensemble.main(argv + ["--mu", "200"])
+    # the twin of seed 1 (--stream 1): its placement, other division planes
+    twin = tmp_path / "twin"
+    assert ensemble.main(["mixture", "--seeds", "1", "--stream", "1"] + argv[3:-4] + ["--out", str(twin)]) == 0
+    record = json.loads((twin / "seed-1" / "run.json").read_text())
+    assert record["stream"] == 1 and record["variables"]["seed"] == str(1 + ensemble.STREAM_STRIDE)
+    body = lambda d: (d / "seed-1" / "cells.data").read_text().split("\n", 1)[1]    # the title names the file
+    assert body(twin) == body(out)
+    import gzip
+    last = lambda d: gzip.decompress((d / "seed-1" / "beads.dump.gz").read_bytes()).decode().rsplit("ITEM: TIMESTEP", 1)[1]
+    assert last(twin) != last(out), "the twin divides along other planes"
+    assert json.loads((twin / "ensemble.json").read_text())["stream"] == 1
+    with pytest.raises(SystemExit, match="other settings"):       # a stream's folder is its own
+        ensemble.main(["mixture", "--seeds", "1"] + argv[3:-4] + ["--out", str(twin)])
+    assert ensemble.folder_name("friction", "paper", 0.0, "paper", stream=1) == "friction-paper-mu0-stream1"
 
 
 def test_a_seeds_placement_is_the_scenes_own_with_that_seed(tmp_path):

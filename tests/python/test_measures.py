@@ -142,7 +142,7 @@ def test_every_rule_names_a_measure_that_measures_py_writes():
         assert c["side"] in ("above", "below") and c["effect"] in ("value", "relative", "difference")
         assert (c["effect"] == "value") == ("reference" not in c), c["id"]
         control = c["control"]
-        assert control["kind"] in ("swapped", "measure", "condition", "aa") and control["why"]
+        assert control["kind"] in ("swapped", "measure", "condition", "aa", "twin") and control["why"]
         if control["kind"] == "measure":
             assert control["measure"] in measures.MEASURES, c["id"]
         if control["kind"] == "swapped":

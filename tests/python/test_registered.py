@@ -35,11 +35,11 @@ def _claim(cid, cond, ref=None, control=None, seeds=None):
 
 
 @pytest.mark.parametrize("cond", ["friction-mu0", "friction-mu200-soft", "friction-mu0-adiv200",
-                                  "tumour-mu0-faster", "friction-mu0-soft-adiv150-fast"])
+                                  "tumour-mu0-faster", "friction-mu0-soft-adiv150-fast", "friction-mu0-stream1"])
 def test_a_condition_runs_into_the_ensemble_the_reports_read(cond):
     args = registered.ensemble_args(cond, "paper")
     scene, rest = args[0], args[1:]
-    opts = {"--mu": None, "--tissue": "mixture", "--fidelity": "paper"}
+    opts = {"--mu": None, "--tissue": "mixture", "--fidelity": "paper", "--stream": "0"}
     sets = []
     for k, v in zip(rest, rest[1:]):
         if k in opts:
@@ -47,7 +47,8 @@ def test_a_condition_runs_into_the_ensemble_the_reports_read(cond):
     for i, a in enumerate(rest):
         if a == "--set":
             sets.append((rest[i + 1], rest[i + 2]))
-    folder = ensemble.folder_name(scene, "paper", float(opts["--mu"]), opts["--fidelity"], opts["--tissue"], sets)
+    folder = ensemble.folder_name(scene, "paper", float(opts["--mu"]), opts["--fidelity"], opts["--tissue"], sets,
+                                  int(opts["--stream"]))
     assert folder == registered.verdicts.ensemble_name(cond, "paper")
     if "adiv" in cond:
         assert ["--set", "Adiv"] == args[args.index("--set"):args.index("--set") + 2]

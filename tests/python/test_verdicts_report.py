@@ -339,3 +339,45 @@ def test_a_claim_registered_as_no_test_is_listed_with_its_verdict(tmp_path):
     assert listed.startswith(" (1 of 3") and f"weak (reproduced; {weak})" in listed and "fine (" not in listed
     _, plain_page = _report(tmp_path, {**rules, "claims": [claim("bare", None)]}, rows, "plain")
     assert "Registered as no test" not in plain_page
+
+
+def test_a_twin_control_compares_the_condition_with_its_twin_seed_by_seed(tmp_path):
+    """A paired claim's 'twin' control: its condition against the same placements with another
+    division stream (ensemble.py --stream 1), seed by seed. With a placement spread of 5%
+    shared by a seed's runs and 0.5% between the twin streams, a 10% effect is reproduced and
+    the twin (the same physics) comes out not reproduced, with an interval a fraction of the
+    A/A split's (independent halves, whose interval spans the 5% spread); a missing twin seed makes the control
+    'not run'; an unpaired claim cannot take a twin control. A new claim of an extending
+    registration ("new_claims") is judged with the base's; its id must be new."""
+    rng = np.random.default_rng(21)
+    place = 1000 * (1 + 0.05 * rng.normal(size=10))
+    rows = []
+    for k, s in enumerate(range(13, 23)):
+        for e, gain in (("friction-quick-mu0", 1.10), ("friction-quick-mu0-stream1", 1.10), ("friction-quick-mu200", 1.0)):
+            rows.append({"ensemble": e, "seed": s, "living": place[k] * gain * (1 + 0.005 * rng.normal()), "cpu_s": 1.0})
+    claim = {"id": "count", "paper": "p", "measure": "living", "condition": "friction-mu0",
+             "reference": "friction-mu200", "effect": "relative", "side": "above", "threshold": 0.05,
+             "pairing": "seed", "seeds": {"quick": [13, 22]}}
+    twin = {**claim, "id": "count-twin", "control": {"kind": "twin", "condition": "friction-mu0-stream1", "why": "w"}}
+    aa = {**claim, "control": {"kind": "aa", "split": "half", "why": "w"}}
+    base = {"level": 0.95, "claims": [aa]}
+    (tmp_path / "base.json").write_text(json.dumps(base))
+    (tmp_path / "reg.json").write_text(json.dumps({"extends": "base.json", "new_claims": [twin]}))
+    write_table(tmp_path / "d.csv", rows)
+    assert report.main(["--size", "quick", "--rules", str(tmp_path / "reg.json"), "--data", str(tmp_path / "d.csv"),
+                        "--json", str(tmp_path / "o.json"), "--page", str(tmp_path / "o.md")]) == 0
+    got = {c["id"]: c for c in json.loads((tmp_path / "o.json").read_text())["claims"]}
+    assert got["count"]["verdict"] == got["count-twin"]["verdict"] == "reproduced"
+    assert got["count-twin"]["control"]["verdict"] == "not reproduced" and got["count-twin"]["control_ok"]
+    assert got["count-twin"]["control"]["seeds"] == 10 and abs(got["count-twin"]["control"]["effect"]) < 0.01
+    width = lambda c: c["control"]["hi"] - c["control"]["lo"]
+    assert width(got["count"]) > 5 * width(got["count-twin"])     # the A/A of independent halves
+    # one twin seed missing: not run, however clear the others
+    claims, _ = _report(tmp_path, {"level": 0.95, "claims": [twin]},
+                        [r for r in rows if not (r["ensemble"].endswith("stream1") and r["seed"] == 17)], "short")
+    assert claims["count-twin"]["control"]["verdict"] == "not run" and "9 of 10" in claims["count-twin"]["control"]["why_not"]
+    with pytest.raises(SystemExit, match="paired by seed"):
+        _report(tmp_path, {"level": 0.95, "claims": [{**twin, "pairing": "independent"}]}, rows, "unpaired")
+    (tmp_path / "clash.json").write_text(json.dumps({"extends": "base.json", "new_claims": [{**twin, "id": "count"}]}))
+    with pytest.raises(SystemExit, match="an id of its own"):
+        report.verdicts.load_rules(tmp_path / "clash.json")

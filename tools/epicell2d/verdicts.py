@@ -258,7 +258,9 @@ def load_rules(path):
     to it) is the base's claims, measures and controls unchanged, with its own top-level keys
     (about, seeds, title, ...) in place of the base's and, under "claims", per claim id the
     fields it sets (e.g. the seeds a size registers): a registration of another size cannot
-    then change a claim's rule by accident. Every id it names must be a claim of the base."""
+    then change a claim's rule by accident. Every id it names must be a claim of the base or
+    one of its "new_claims": whole claims with ids of their own, added after the base's (a
+    changed rule is a new claim)."""
     path = Path(path)
     rules = json.loads(path.read_text())
     if "extends" not in rules:
@@ -275,13 +277,18 @@ def load_rules(path):
     changes = rules.get("claims", {})
     if "claims" not in base:
         # a file of other rules (presets-v2.json): its top-level keys replaced, nothing else
-        if changes:
-            raise SystemExit(f"{path}: {rules['extends']} has no claims to set")
+        if changes or rules.get("new_claims"):
+            raise SystemExit(f"{path}: {rules['extends']} has no claims to set or add to")
         return {**base, **{k: v for k, v in rules.items() if k != "claims"}}
     if not isinstance(changes, dict):
         raise SystemExit(f"{path}: an extending rules file's claims are a mapping of claim id to "
                          "the fields it sets, not a list")
-    ids = [c["id"] for c in base["claims"]]
+    added = rules.get("new_claims", [])
+    clash = sorted({c["id"] for c in added} & {c["id"] for c in base["claims"]})
+    if clash or len({c["id"] for c in added}) != len(added):
+        raise SystemExit(f"{path}: new_claims {', '.join(clash) or '(a repeated id)'}: a new claim "
+                         f"needs an id of its own, not one of {rules['extends']} or another new claim")
+    ids = [c["id"] for c in base["claims"]] + [c["id"] for c in added]
     unknown = sorted(set(changes) - set(ids))
     if unknown:
         raise SystemExit(f"{path}: claims {', '.join(unknown)} are not claims of {rules['extends']}")
@@ -291,8 +298,8 @@ def load_rules(path):
             raise SystemExit(f"{path}: claim {cid}: an extending file sets only "
                              f"{', '.join(sorted(ALLOWED_CHANGES))}, not {', '.join(touched)}: a "
                              "changed rule is a new claim with its own id")
-    out = {**base, **{k: v for k, v in rules.items() if k != "claims"}}
-    out["claims"] = [{**c, **changes.get(c["id"], {})} for c in base["claims"]]
+    out = {**base, **{k: v for k, v in rules.items() if k not in ("claims", "new_claims")}}
+    out["claims"] = [{**c, **changes.get(c["id"], {})} for c in base["claims"] + added]
     return out
 
 
@@ -304,7 +311,12 @@ NO_TEST = ": no test"
 # and of the file: its own text, the rule its seeds come from, what that rule was applied to,
 # the runs' variables, seeds of a size the base has none of (checked), and its claims' fields;
 # any other key of the base (level, definitions, ...) stays the base's
-EXTENSION_KEYS = {"extends", "about", "title", "fixed", "seed_rule", "pilot", "runs", "seeds", "claims"}
+EXTENSION_KEYS = {"extends", "about", "title", "fixed", "seed_rule", "pilot", "runs", "seeds", "claims",
+                  "new_claims"}
+# the controls that run a condition of their own: another condition in the claim's place
+# ("condition"), or the claim's condition's twin, the same placements with another division
+# stream (ensemble.py --stream), compared with it seed by seed ("twin")
+CONDITION_CONTROLS = ("condition", "twin")
 
 
 def registered_seeds(claim, rules, size):

@@ -190,6 +190,17 @@ def check(claim, table, seeds, size, n, level, sd_upper=None):
         c_plan = grow(halves(table[cond][m], relative))
     elif control["kind"] == "swapped":
         c_plan = Plan(-plan.effect, plan.se, plan.df, plan.pilot_df)
+    elif control["kind"] == "twin":
+        # as judge() takes it: the condition against its twin, seed by seed
+        twin = ensemble_name(control["condition"], size)
+        shared = sorted(set(seeds.get(twin, [])) & set(seeds[cond])) if have(twin, m) else []
+        if len(shared) < 3:
+            row["control"] = "no pilot"
+            row["why_no_pilot"] = "the control: " + (lacks(table, [twin], m) if not have(twin, m) else
+                                                     f"fewer than 3 seeds that {cond} and {twin} share")
+            return row
+        c_plan = grow(paired([table[cond][m][seeds[cond].index(sd)] for sd in shared],
+                             [table[twin][m][seeds[twin].index(sd)] for sd in shared], relative))
     else:
         source = (cond, control["measure"]) if control["kind"] == "measure" else \
             (ensemble_name(control["condition"], size), m)
@@ -231,7 +242,7 @@ def conditions_of(claim, size):
     """The ensembles a claim's verdict runs on: its condition, its reference and a control
     condition."""
     names = [claim["condition"], claim.get("reference"),
-             claim["control"].get("condition") if claim["control"]["kind"] == "condition" else None]
+             claim["control"].get("condition") if claim["control"]["kind"] in verdicts.CONDITION_CONTROLS else None]
     return [ensemble_name(c, size) for c in names if c]
 
 

@@ -7,13 +7,16 @@ claims are decided over (one run per scene is no test). A script, not a test:
     PYTHONPATH=tools /usr/bin/python3 tools/report/ensemble.py SCENE [--size quick|paper]
         [--seeds 5] [--first-seed 1] [--mu MU] [--fidelity paper|fast|faster]
         [--jobs N] [--out DIR] [--var NAME VALUE ...] [--tissue soft] [--set KEY VALUE ...]
+        [--stream K]
 
 Each seed varies the division planes (`-var seed`) and, for the scenes whose cells are
 placed at random (mixture, friction), the initial placement too: the seed's own starting
 cells are written as examples/data/make.sh writes the scene's, with that seed. --tissue soft
 places the same cells all soft (the one-type tissue of the controls); --set KEY VALUE changes
 one value of both cell types in a copy of the parameter file in DIR (e.g. --set Adiv 150, a
-control whose division area differs). Up to
+control whose division area differs). --stream K (K >= 1) keeps each seed's placement and
+gives its divisions another random stream, -var seed S + 100000 K: the seed's twin, which a
+paired claim's control compares it with seed by seed (the same physics, other chances). Up to
 --jobs runs go at once (default: the cores), each on one rank. The runs land in
 DIR/seed-S/ (default /tmp/epicell-ensembles/SCENE-SIZE[-muMU][-FIDELITY]; dumps stay out
 of the repository), each with run.json: the seed, the scene's settings, the CPU and wall
@@ -51,9 +54,10 @@ PLACED[("friction", "paper")] = PLACED[("mixture", "paper")]
 
 PARAMS = ROOT / "potentials" / "epicell2d.params"
 DEFAULT_RADIUS = 4.0    # um, the placements' rest radius (epicell-cells' default, the file's radius)
+STREAM_STRIDE = 100000  # --stream K: the divisions' seed is the seed + K times this
 
 
-def folder_name(scene, size, mu, fidelity, tissue="mixture", settings=()):
+def folder_name(scene, size, mu, fidelity, tissue="mixture", settings=(), stream=0):
     name = f"{scene}-{size}"
     if mu is not None:
         name += f"-mu{mu:g}"
@@ -61,6 +65,8 @@ def folder_name(scene, size, mu, fidelity, tissue="mixture", settings=()):
         name += f"-{tissue}"
     for key, value in settings:
         name += f"-{key.lower()}{value}"
+    if stream:
+        name += f"-stream{stream}"
     if fidelity != "paper":
         name += f"-{fidelity}"
     return name
@@ -115,8 +121,10 @@ def placement(scene, size, seed, folder, tissue="mixture", radius=None, angles=F
     return path
 
 
-def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False, tissue="mixture", radius=None):
-    """One seed's run in out/seed-S; returns its run.json record."""
+def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False, tissue="mixture", radius=None,
+             stream=0):
+    """One seed's run in out/seed-S; returns its run.json record. `stream`: the divisions'
+    seed is seed + STREAM_STRIDE * stream, the placement the seed's own."""
     folder = Path(out) / f"seed-{seed}"
     record_path = folder / "run.json"
     if record_path.exists() and not force:
@@ -124,7 +132,7 @@ def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False, tissue
         if record.get("complete"):
             return dict(record, skipped=True)
     folder.mkdir(parents=True, exist_ok=True)
-    values = dict(variables, seed=seed)
+    values = dict(variables, seed=seed + STREAM_STRIDE * stream)
     data = placement(scene, size, seed, folder, tissue, radius,
                      angles=float(variables.get("bend", 0)) > 0)
     if data is not None:
@@ -135,7 +143,7 @@ def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False, tissue
               "variables": {k: str(v) for k, v in values.items()}, "wall_s": r.wall,
               "cpu_s": sum(r.cpu), "peak_rss_mb": max(r.peaks) if r.peaks else None,
               "placement": "seeded" if data is not None else "the scene's committed cells",
-              "tissue": tissue}
+              "tissue": tissue, **({"stream": stream} if stream else {})}
     if r.returncode == 0:
         thermo = dumps.read_log(folder / "log.log")[-1]
         record.update(complete=True, steps=int(thermo["Step"][-1]),
@@ -165,15 +173,20 @@ def main(argv=None):
                     help="soft: the random placement's cells all soft (one cell type)")
     ap.add_argument("--set", nargs=2, action="append", default=[], metavar=("KEY", "VALUE"),
                     help="a parameter-file value for both cell types, e.g. --set Adiv 150")
+    ap.add_argument("--stream", type=int, default=0, help="K >= 1: each seed's placement with "
+                    "another division stream (the seed's twin, for a paired control)")
     ap.add_argument("--force", action="store_true", help="run every seed again")
     ap.add_argument("--lmp")
     ap.add_argument("--plugin")
     args = ap.parse_args(argv)
     if args.seeds < 1 or args.jobs < 1:
         sys.exit("ensemble: --seeds and --jobs must be at least 1")
+    if args.stream < 0 or args.first_seed + args.seeds > STREAM_STRIDE:
+        sys.exit(f"ensemble: --stream {args.stream}: give K >= 0 (0, the default, is the seed's own "
+                 f"stream) with seeds below {STREAM_STRIDE}")
     lmp, plugin = bench.lammps_and_plugin(args.lmp, args.plugin)
     out = Path(args.out or Path("/tmp/epicell-ensembles") /
-               folder_name(args.scene, args.size, args.mu, args.fidelity, args.tissue, args.set))
+               folder_name(args.scene, args.size, args.mu, args.fidelity, args.tissue, args.set, args.stream))
     out.mkdir(parents=True, exist_ok=True)
     variables = dict(args.var)
     if args.set:
@@ -188,18 +201,21 @@ def main(argv=None):
         variables["fidelity"] = args.fidelity
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
     settings = {"scene": args.scene, "size": args.size, "tissue": args.tissue, "set": args.set,
-                "variables": {k: str(v) for k, v in variables.items()}}
+                "variables": {k: str(v) for k, v in variables.items()},
+                **({"stream": args.stream} if args.stream else {})}   # absent at 0: earlier folders match
     earlier = out / "ensemble.json"
     if earlier.exists():
         # more seeds may join an ensemble, but only under its settings
         before = json.loads(earlier.read_text())
-        differ = [k for k in settings if before.get(k) != json.loads(json.dumps(settings[k]))]
+        mine = {**settings, "stream": args.stream}      # a folder without "stream" ran stream 0
+        theirs = {k: before.get(k, 0 if k == "stream" else None) for k in mine}
+        differ = [k for k in mine if theirs[k] != json.loads(json.dumps(mine[k]))]
         if differ:
             sys.exit(f"ensemble: {out} holds runs made with other settings ({', '.join(differ)}: "
                      f"{', '.join(str(before.get(k)) for k in differ)}); give another --out")
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         jobs = {pool.submit(run_seed, lmp, plugin, args.scene, args.size, s, out, variables,
-                            args.force, args.tissue, radius): s for s in seeds}
+                            args.force, args.tissue, radius, args.stream): s for s in seeds}
         records = []
         for done in concurrent.futures.as_completed(jobs):
             r = done.result()

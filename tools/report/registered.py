@@ -15,7 +15,8 @@ skips a seed whose run is complete.
         [--presets examples/verdicts/presets-paper.json]   # and the presets' runs after them
 
 A condition's name says how it is run: SCENE-muMU, then optional parts: 'soft' (the
-one-type tissue, --tissue soft), 'fast' / 'faster' (--fidelity), KEYVALUE (--set KEY VALUE,
+one-type tissue, --tissue soft), 'streamK' (--stream K: the seeds' twins, their placements
+with another division stream), 'fast' / 'faster' (--fidelity), KEYVALUE (--set KEY VALUE,
 KEY a cell value of the parameter file, matched without regard to case: adiv200 -> --set Adiv
 200). The scene variables every run takes (the frame interval) are the registration's
 "runs": {SIZE: {"var": {NAME: VALUE}}}. With --pilot (one or more), the plan adds the CPU
@@ -60,9 +61,12 @@ def ensemble_args(condition, size, params=PARAMS):
     keys = {k.lower(): k for k in cell_keys(params)}
     for part in parts:
         mu = re.fullmatch(r"mu([0-9.]+)", part)
+        stream = re.fullmatch(r"stream([0-9]+)", part)
         kv = re.fullmatch(r"([a-z]+)([0-9.]+)", part)
         if mu:
             args += ["--mu", mu.group(1)]
+        elif stream:
+            args += ["--stream", stream.group(1)]
         elif part == "soft":
             args += ["--tissue", "soft"]
         elif part in FIDELITIES:
@@ -70,7 +74,7 @@ def ensemble_args(condition, size, params=PARAMS):
         elif kv and kv.group(1) in keys:
             args += ["--set", keys[kv.group(1)], kv.group(2)]
         else:
-            raise SystemExit(f"registered: condition {condition}: {part!r} is neither muMU, soft, "
+            raise SystemExit(f"registered: condition {condition}: {part!r} is neither muMU, soft, streamK, "
                              f"{' nor '.join(FIDELITIES)}, nor a cell value of {params.name} with a number")
     return args
 
@@ -89,7 +93,7 @@ def plan(rules, size):
             raise SystemExit(f"registered: claim {claim['id']}: no registered seeds at the {size} size")
         control = claim["control"]
         for cond in (claim["condition"], claim.get("reference"),
-                     control.get("condition") if control["kind"] == "condition" else None):
+                     control.get("condition") if control["kind"] in verdicts.CONDITION_CONTROLS else None):
             if cond:
                 lo, hi = spans.get(cond, (first, last))
                 spans[cond] = (min(lo, first), max(hi, last))

@@ -30,13 +30,15 @@ def judge(claim, table, seeds, size, level, rules=None, stopped=None):
     """One claim's entry of the summary. A claim's first_seed (rules.json) restricts it to the
     seeds from that one on; a control is another measure of the same runs ("measure"), the
     conditions exchanged ("swapped") or another condition in the claim's place
-    ("condition"), or the claim's condition against itself on disjoint seeds ("aa", split at
+    ("condition"), the claim's condition against its twin seed by seed (the same placements,
+    another division stream: "twin", for a paired claim), or the claim's condition against
+    itself on disjoint seeds ("aa", split at
     seed S: the noise of the placements alone, which must not pass). A claim with "pairing": "seed" compares two conditions seed by seed
     (verdicts.paired_interval) on the seeds both have; without it they are independent."""
     cond = ensemble_name(claim["condition"], size)
     ref = ensemble_name(claim["reference"], size) if claim.get("reference") else None
     control = claim["control"]
-    c_cond = ensemble_name(control["condition"], size) if control["kind"] == "condition" else None
+    c_cond = ensemble_name(control["condition"], size) if control["kind"] in verdicts.CONDITION_CONTROLS else None
     # the registered seeds at this size: the claim's own, else the rules file's
     first, last = verdicts.registered_seeds(claim, rules or {}, size)
     entry = {"id": claim["id"], "paper": claim["paper"], "measure": claim["measure"],
@@ -133,6 +135,23 @@ def judge(claim, table, seeds, size, level, rules=None, stopped=None):
             pos = {sd: k for k, sd in enumerate(have[1])}
             c_values = [c_values[pos[sd]] for sd in picked[ref][1]] if all(
                 sd in pos for sd in picked[ref][1]) else None
+    elif control["kind"] == "twin":
+        # the claim's condition against its twin (the same placements, another division
+        # stream), seed by seed on the claim's seeds: the same physics on both sides, with the
+        # claim's own pairing, so the paired test's noise alone must not pass
+        if not (paired and ref):
+            raise SystemExit(f"verdicts_report: claim {claim['id']}: a 'twin' control needs a claim "
+                             "paired by seed with a reference")
+        have = picked.get(c_cond, ({}, []))
+        pos = {sd: k for k, sd in enumerate(have[1])}
+        if last is not None and set(have[1]) != set(range(first, int(last) + 1)):
+            c_values, c_ref = None, None
+            c_short = (f"not every registered seed {first}-{last} of {c_cond} is in the data "
+                       f"({len(set(have[1]))} of {int(last) - first + 1})")
+        elif have[0].get(m) and all(sd in pos for sd in picked[cond][1]):
+            c_values, c_ref = values, [have[0][m][pos[sd]] for sd in picked[cond][1]]
+        else:
+            c_values, c_ref = None, None
     elif control["kind"] == "aa":
         # the same condition against itself on disjoint seeds: [first_seed, split) against
         # [split, ...), independent, with the claim's effect: the noise alone must not pass
