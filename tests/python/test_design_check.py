@@ -273,8 +273,11 @@ def test_the_presets_part_reads_their_seeds_their_pilot_and_the_sd_rule(tmp_path
     page = (tmp_path / "DESIGN.md").read_text()
     assert "| friction mu = 0, faster | living | 0.01 | preset pilot, paired |" in page
     assert f"| {wide['n']} |" in page and "80% upper confidence limit" in page
-    with pytest.raises(SystemExit, match="in --pilot already"):
+    with pytest.raises(SystemExit, match="in the pilot already"):
         design.main([*common, "--preset-pilot", str(pilot)])
+    # a registration's seeds rest on the one pilot it records
+    with pytest.raises(SystemExit, match="--register sets the seeds on --pilot alone"):
+        design.main([*common, "--more-pilot", str(presets_pilot), "--register"])
 
 
 def test_a_precondition_the_pilot_misses_and_a_pilot_without_spread_are_named(tmp_path):

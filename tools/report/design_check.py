@@ -439,8 +439,9 @@ def fmt(x):
 
 def page(rows, rules_name, pilot_name, size, level, conds=None):
     yes = lambda b: "yes" if b else "**no**"
+    shown = pilot_name if pilot_name.startswith("`") else f"`{pilot_name}`"   # one file, or a list
     lines = [f"# Design check of {rules_name} ({size} size)", "",
-             f"Written by `tools/report/design_check.py --size {size}` from the pilot `{pilot_name}` "
+             f"Written by `tools/report/design_check.py --size {size}` from the pilot {shown} "
              f"(earlier seeds, not the registered ones), at the rules' level of {level:.0%}. For each "
              "claim: the half-width its interval will have at the registered seeds per condition "
              "(n), whether that lets it decide, and whether its control can come out 'not "
@@ -493,8 +494,10 @@ def main(argv=None):
                     "tests be met at --preset-seeds seeds each?")
     ap.add_argument("--preset-seeds", type=int, default=8, help="the seeds each of the presets' "
                     "settings runs, when the presets file registers none at --size")
-    ap.add_argument("--preset-pilot", help="a CSV of measures.py with the presets' pilot runs "
-                    "(SCENE-SIZE-muMU-PRESET), read beside --pilot")
+    ap.add_argument("--more-pilot", "--preset-pilot", dest="more_pilot", action="append", default=[],
+                    help="a CSV of measures.py with more pilot runs (the presets' SCENE-SIZE-muMU-PRESET, "
+                    "a twin's ...-streamK), read beside --pilot for the page; not with --register, "
+                    "whose seeds rest on the one pilot it records")
     ap.add_argument("--register", action="store_true", help="--rules is a registration that "
                     "extends another rules file: write its claims' seeds by its seed_rule (register())")
     args = ap.parse_args(argv)
@@ -511,6 +514,9 @@ def main(argv=None):
             raise SystemExit(f"design_check: claim {claim['id']}: no registered seeds at the "
                              f"{args.size} size (the rules' \"seeds\": {{\"{args.size}\": [first, last]}})")
         return last - first + 1
+    if args.register and args.more_pilot:
+        raise SystemExit("design_check: --register sets the seeds on --pilot alone (the pilot it "
+                         "records); run --more-pilot without --register")
     if args.register:
         raw = json.loads(Path(args.rules).read_text())
         if "extends" not in raw or "seed_rule" not in raw:
@@ -521,20 +527,21 @@ def main(argv=None):
         raw["claims"] = register(rules["claims"], rows, args.size, raw["seed_rule"])
         Path(args.rules).write_text(json.dumps(raw, indent=1) + "\n")
         rules = verdicts.load_rules(args.rules)
-    rows = [check(c, table, seeds, args.size, registered(c), rules["level"], sd_upper) for c in rules["claims"]]
     name = lambda p: str(Path(p).resolve().relative_to(ROOT)) if Path(p).resolve().is_relative_to(ROOT) else str(p)
+    for extra in args.more_pilot:
+        more, more_seeds = verdicts.read_measures(extra)
+        both = sorted(set(more) & set(table))
+        if both:
+            raise SystemExit(f"design_check: --more-pilot {extra}: ensembles {', '.join(both)} are "
+                             "in the pilot already: give each run once")
+        table, seeds = {**table, **more}, {**seeds, **more_seeds}
+    rows = [check(c, table, seeds, args.size, registered(c), rules["level"], sd_upper) for c in rules["claims"]]
     out = Path(args.page or ROOT / "examples" / "verdicts" / f"DESIGN-{args.size}.md")
     conds = per_condition(rules["claims"], rows, args.size, table)
-    text = page(rows, name(args.rules), name(pilot), args.size, rules["level"], conds)
+    pilots = " and ".join(f"`{name(p)}`" for p in [pilot, *args.more_pilot])
+    text = page(rows, name(args.rules), pilots, args.size, rules["level"], conds)
     if args.presets:
         presets = verdicts.load_rules(args.presets)
-        if args.preset_pilot:
-            more, more_seeds = verdicts.read_measures(args.preset_pilot)
-            both = sorted(set(more) & set(table))
-            if both:
-                raise SystemExit(f"design_check: --preset-pilot {args.preset_pilot}: ensembles "
-                                 f"{', '.join(both)} are in --pilot already: give each run once")
-            table, seeds = {**table, **more}, {**seeds, **more_seeds}
         text += "\n".join(preset_lines(preset_rows(presets, table, seeds, args.size,
                                                     preset_seeds(presets, args.size, args.preset_seeds), sd_upper),
                                         name(args.presets), presets["level"], sd_upper) + [""])
