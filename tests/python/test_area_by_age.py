@@ -2,17 +2,13 @@
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """tools/report/area_by_age.py on a dump whose cells' ages and areas are known."""
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 
 from synthetic import write_dump
 
-ROOT = Path(__file__).resolve().parents[2]
-spec = importlib.util.spec_from_file_location("area_by_age", ROOT / "tools" / "report" / "area_by_age.py")
-area_by_age = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(area_by_age)
+import reporttools
+
+area_by_age = reporttools.load("area_by_age")
 
 
 def test_cells_fall_into_their_age_classes_with_their_areas(tmp_path, capsys):

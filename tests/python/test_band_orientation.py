@@ -2,18 +2,14 @@
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """tools/report/band_orientation.py on dumps whose cells' axes are known."""
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from synthetic import bead_columns, ellipse, write_dump
 
-ROOT = Path(__file__).resolve().parents[2]
-spec = importlib.util.spec_from_file_location("band_orientation", ROOT / "tools" / "report" / "band_orientation.py")
-band_orientation = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(band_orientation)
+import reporttools
+
+band_orientation = reporttools.load("band_orientation")
 
 BOX = (-50.0, 50.0, -60.0, 60.0)
 

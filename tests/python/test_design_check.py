@@ -4,10 +4,8 @@
 they stand for, and a design whose A/A control cannot fail flagged as such, with the least
 seed count at which it could."""
 import hashlib
-import importlib.util
 import json
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,10 +13,9 @@ from scipy import stats
 
 from synthetic import write_table
 
-ROOT = Path(__file__).resolve().parents[2]
-spec = importlib.util.spec_from_file_location("design_check", ROOT / "tools" / "report" / "design_check.py")
-design = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(design)
+import reporttools
+
+design = reporttools.load("design_check")
 
 
 def test_half_widths_are_t_intervals():

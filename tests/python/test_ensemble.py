@@ -2,7 +2,6 @@
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """tools/report/ensemble.py: a scene over seeds, each seed its own placement and division
 planes, resumable, with the CPU time of each run."""
-import importlib.util
 import json
 import os
 from pathlib import Path
@@ -10,13 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import reporttools
+
 ROOT = Path(__file__).resolve().parents[2]
-spec = importlib.util.spec_from_file_location("ensemble", ROOT / "tools" / "report" / "ensemble.py")
-ensemble = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(ensemble)
-spec = importlib.util.spec_from_file_location("measures", ROOT / "tools" / "report" / "measures.py")
-measures = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(measures)
+ensemble = reporttools.load("ensemble")
+measures = reporttools.load("measures")
 
 
 def test_seeds_differ_resume_and_are_timed(tmp_path, capsys):

@@ -4,15 +4,12 @@
 into expected/ (quick) or expected/paper/ with their logs named per run, a picture another
 expected/ folder holds byte for byte is not copied twice, and a missing or unfinished run is
 refused with the command that makes it, copying nothing."""
-import importlib.util
-from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-spec = importlib.util.spec_from_file_location("expected", ROOT / "tools" / "report" / "expected.py")
-expected = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(expected)
+import reporttools
+
+expected = reporttools.load("expected")
 
 DONE = "Loop time of 1 on 1 procs\nTotal wall time: 0:00:01\n"
 

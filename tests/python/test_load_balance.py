@@ -3,9 +3,7 @@
 """tools/report/load_balance.py: a cell's load per length from its own balance,
 q = P - 2 pi K l0 eps / L, on a synthetic cells dump whose numbers are known, with the rest
 length from the parameter file's radius and beads (or its l0)."""
-import importlib.util
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,10 +11,9 @@ import pytest
 import synthetic
 from epicell2d import columns
 
-ROOT = Path(__file__).resolve().parents[2]
-spec = importlib.util.spec_from_file_location("load_balance", ROOT / "tools" / "report" / "load_balance.py")
-load_balance = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(load_balance)
+import reporttools
+
+load_balance = reporttools.load("load_balance")
 
 
 def test_balance_of_known_cells(tmp_path):

@@ -5,7 +5,6 @@ answer is known analytically: the tail share of a Gaussian and of an exponential
 mode of a kernel density, an exponential growth rate, nearest-neighbour ratios of a
 clustered and of a random labelling, the shuffles' null expectations, and the orientation
 order of cells drawn as ellipses along and across an interface."""
-import importlib.util
 from pathlib import Path
 
 import numpy as np
@@ -14,10 +13,10 @@ import pytest
 from epicell2d import columns, dumps
 from epicell2d.celltypes import SOFT, STIFF
 
+import reporttools
+
 ROOT = Path(__file__).resolve().parents[2]
-spec = importlib.util.spec_from_file_location("measures", ROOT / "tools" / "report" / "measures.py")
-measures = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(measures)
+measures = reporttools.load("measures")
 
 
 def test_tail_share_tells_a_gaussian_from_an_exponential():

@@ -3,18 +3,15 @@
 """tools/report/presets_report.py on synthetic seeds whose differences are known: a preset
 inside its margin is equivalent, a biased one is flagged, the friction's known effect shows
 the test's power, and a measure the table lacks is not measured."""
-import importlib.util
 import json
-from pathlib import Path
 
 import numpy as np
 
 from synthetic import write_table
 
-ROOT = Path(__file__).resolve().parents[2]
-spec = importlib.util.spec_from_file_location("presets_report", ROOT / "tools" / "report" / "presets_report.py")
-report = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(report)
+import reporttools
+
+report = reporttools.load("presets_report")
 
 
 def test_equivalent_biased_and_power(tmp_path):

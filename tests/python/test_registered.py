@@ -4,24 +4,15 @@
 condition's seeds span its claims', each condition runs as its name says (the folder
 ensemble.py would name it is the ensemble the reports read), and a name it cannot run is
 refused."""
-import importlib.util
 import json
-from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
+import reporttools
 
 
-def _load(name):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / "report" / f"{name}.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-registered = _load("registered")
-ensemble = _load("ensemble")
+registered = reporttools.load("registered")
+ensemble = reporttools.load("ensemble")
 
 
 def _claim(cid, cond, ref=None, control=None, seeds=None):

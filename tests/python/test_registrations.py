@@ -7,7 +7,6 @@ pilot file's SHA-256, seeds disjoint from the registered ones), with presets-pap
 seeds run by the defaults they are paired with. An edit of a pilot CSV or of a rule after
 registration fails here."""
 import hashlib
-import importlib.util
 import json
 from pathlib import Path
 
@@ -15,19 +14,14 @@ import pytest
 
 from epicell2d import verdicts
 
+import reporttools
+
 ROOT = Path(__file__).resolve().parents[2]
 VERDICTS = ROOT / "examples" / "verdicts"
 
 
-def _load(name):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / "report" / f"{name}.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-measures = _load("measures")
-registered = _load("registered")
+measures = reporttools.load("measures")
+registered = reporttools.load("registered")
 
 
 @pytest.mark.parametrize("name", ["rules.json", "rules-v2.json", "rules-paper.json"])

@@ -3,20 +3,17 @@
 """tools/report/verdicts_report.py on a synthetic table of per-seed measures whose effects
 are known: each claim's verdict and its control's, a claim whose ensemble did not run, and
 the summary's numbers all from the table."""
-import importlib.util
 import json
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from synthetic import write_table
 
-ROOT = Path(__file__).resolve().parents[2]
-spec = importlib.util.spec_from_file_location("verdicts_report", ROOT / "tools" / "report" / "verdicts_report.py")
-report = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(report)
+import reporttools
+
+report = reporttools.load("verdicts_report")
 
 
 def test_rules_applied_to_known_effects(tmp_path):
