@@ -319,6 +319,17 @@ EXTENSION_KEYS = {"extends", "about", "title", "fixed", "seed_rule", "pilot", "r
 CONDITION_CONTROLS = ("condition", "twin")
 
 
+def preset_span(presets, size):
+    """The seeds a presets rules file registers at `size`, (first, last), last None when it
+    registers none: its "seeds": {SIZE: [first, last]} (a registration that extends it),
+    else its first_seed / last_seed."""
+    sized = presets.get("seeds", {}).get(size)
+    if sized:
+        return int(sized[0]), int(sized[1])
+    last = presets.get("last_seed")
+    return int(presets.get("first_seed", 1)), (None if last is None else int(last))
+
+
 def registered_seeds(claim, rules, size):
     """The claim's registered seeds at `size`, (first, last), last None when none are
     registered: the claim's own "seeds": {SIZE: [first, last]}, else its first_seed /

@@ -74,10 +74,7 @@ def compare(table, seeds, a, b, rule, first, level, last=None, paired=False):
 
 
 def summarize(rules, table, seeds, size, stopped=None):
-    # the seeds registered at this size ("seeds": {"paper": [13, 22]}, a registration that
-    # extends the rules), else the rules' first_seed / last_seed
-    sized = rules.get("seeds", {}).get(size)
-    first, last = (int(sized[0]), int(sized[1])) if sized else (int(rules.get("first_seed", 1)), rules.get("last_seed"))
+    first, last = verdicts.preset_span(rules, size)
     level, stopped = rules["level"], stopped or {}
     paired = rules.get("pairing") == "seed"     # the preset and the default on the same seeds
     out = []

@@ -105,12 +105,10 @@ def preset_plan(presets, size, claims_plan):
     """{condition: (first, last)} of a presets rules file (presets-paper.json): each pair's
     preset at the presets' registered seeds at `size`, and its default where `claims_plan`
     does not run those seeds already."""
-    span = presets.get("seeds", {}).get(size) or (
-        [presets["first_seed"], presets["last_seed"]] if "last_seed" in presets else None)
-    if not span:
+    first, last = verdicts.preset_span(presets, size)
+    if last is None:
         raise SystemExit(f"registered: the presets file registers no seeds at the {size} size "
                          f"(\"seeds\": {{\"{size}\": [first, last]}})")
-    first, last = int(span[0]), int(span[1])
     out = {}
     for pair in presets["pairs"]:
         if pair["preset"] not in DT_FACTOR:

@@ -113,6 +113,13 @@ def judge(claim, table, seeds, size, level, rules=None, stopped=None):
         entry.update(verdict="not measured", why="a seed has no value of the measure (no such cells)")
         return entry
     c_short = None
+
+    def lacks_registered(have):
+        """Why a control condition's seeds (`have`) are not the registered ones, or None."""
+        if set(have[1]) == set(range(first, int(last) + 1)):
+            return None
+        return (f"not every registered seed {first}-{last} of {c_cond} is in the data "
+                f"({len(set(have[1]))} of {int(last) - first + 1})")
     if control["kind"] == "swapped":
         if ref is None:
             raise SystemExit(f"verdicts_report: claim {claim['id']}: a swapped control needs a reference")
@@ -122,14 +129,12 @@ def judge(claim, table, seeds, size, level, rules=None, stopped=None):
     elif control["kind"] == "condition":
         have = picked.get(c_cond, ({}, []))
         c_values, c_ref = (have[0].get(m) if len(have[1]) >= 2 else None), reference
-        if size in claim.get("seeds", {}) and set(have[1]) != set(range(first, int(last) + 1)):
+        if size in claim.get("seeds", {}) and (c_short := lacks_registered(have)):
             # seeds a registration gave the claim itself (rules-paper.json): the control too is
             # run on all of them or not at all. (rules-v2.json's controls used their own
             # condition's registered seeds: pf-tail-tumour's claim names 13-48, its one-type
             # control ran 13-32 with the friction scene's conditions.)
             c_values = None
-            c_short = (f"not every registered seed {first}-{last} of {c_cond} is in the data "
-                       f"({len(set(have[1]))} of {int(last) - first + 1})")
         if paired and ref and c_values is not None:
             # paired with the reference seed by seed: the control needs every one of its seeds
             pos = {sd: k for k, sd in enumerate(have[1])}
@@ -144,10 +149,8 @@ def judge(claim, table, seeds, size, level, rules=None, stopped=None):
                              "paired by seed with a reference")
         have = picked.get(c_cond, ({}, []))
         pos = {sd: k for k, sd in enumerate(have[1])}
-        if last is not None and set(have[1]) != set(range(first, int(last) + 1)):
+        if last is not None and (c_short := lacks_registered(have)):
             c_values, c_ref = None, None
-            c_short = (f"not every registered seed {first}-{last} of {c_cond} is in the data "
-                       f"({len(set(have[1]))} of {int(last) - first + 1})")
         elif have[0].get(m) and all(sd in pos for sd in picked[cond][1]):
             c_values, c_ref = values, [have[0][m][pos[sd]] for sd in picked[cond][1]]
         else:
