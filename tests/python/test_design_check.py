@@ -272,6 +272,20 @@ def test_the_presets_part_reads_their_seeds_their_pilot_and_the_sd_rule(tmp_path
     assert f"| {wide['n']} |" in page and "80% upper confidence limit" in page
     with pytest.raises(SystemExit, match="in the pilot already"):
         design.main([*common, "--preset-pilot", str(pilot)])
+    # new measures of the pilot's own runs are read beside it; the same runs with a value
+    # changed, or other seeds, are refused
+    remeasured = [{"ensemble": "friction-paper-mu0", "seed": s, "living": v, "cpu_s": 1, "added": 0.5 * s}
+                  for s, v in enumerate(x, 7)]
+    write_table(tmp_path / "remeasured.csv", remeasured)
+    merged, merged_seeds = design.with_more_pilot(table, seeds, *design.verdicts.read_measures(
+        tmp_path / "remeasured.csv"), "remeasured.csv")
+    assert merged["friction-paper-mu0"]["added"] == [3.5, 4.0, 4.5, 5.0]
+    assert merged["friction-paper-mu0"]["living"] == table["friction-paper-mu0"]["living"]
+    assert "added" not in table["friction-paper-mu0"]          # the pilot itself is not changed
+    for changed in ([{**remeasured[0], "living": x[0] + 1}] + remeasured[1:], remeasured[:3]):
+        write_table(tmp_path / "changed.csv", changed)
+        with pytest.raises(SystemExit, match="in the pilot already"):
+            design.with_more_pilot(table, seeds, *design.verdicts.read_measures(tmp_path / "changed.csv"), "c")
     # a registration's seeds rest on the one pilot it records
     with pytest.raises(SystemExit, match="--register sets the seeds on --pilot alone"):
         design.main([*common, "--more-pilot", str(presets_pilot), "--register"])

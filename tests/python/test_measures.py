@@ -67,6 +67,13 @@ def test_place_excess_and_its_shuffle():
     shuffled = [measures.shuffled_excess(values, group, ~group, rng) for _ in range(300)]
     assert abs(np.mean(shuffled)) < 0.01
     assert np.isnan(measures.ratio_excess(values, np.zeros(200, bool), ~group))
+    # two places of different types (the tumour's inside soft and far stiff cells): the mean
+    # of the shuffles is the null, near 0 whatever the gap, as the control needs
+    soft_far = np.concatenate([np.full(40, 180.0), np.full(160, 100.0)]) + rng.normal(0, 5, 200)
+    inside = np.arange(200) < 40
+    assert abs(measures.ratio_excess(soft_far, inside, ~inside) - 0.8) < 0.03
+    null = np.mean([measures.shuffled_excess(soft_far, inside, ~inside, rng) for _ in range(200)])
+    assert abs(null) < 0.01
     alive = np.ones(200, bool)
     alive[:10] = False                  # 10 of the 50 first cells dead, none of the others
     assert abs(measures.dead_share_gap(alive, group, ~group) - 0.2) < 1e-12
@@ -127,28 +134,6 @@ def test_orientation_rows_of_cells_across_and_along_the_interface(tmp_path, angl
     assert np.allclose(row2, order, atol=0.1)
     # the control: each axis turned at random, whatever the cells' order
     assert np.all(np.abs(turned1) <= 1.0) and not np.allclose(turned1, order, atol=0.2)
-
-
-def test_every_rule_names_a_measure_that_measures_py_writes():
-    """rules.json and presets.json name only measures that measures.py computes, and every
-    rule is complete: a typo would otherwise make a claim 'not measured' for good."""
-    import json
-    rules = json.loads((ROOT / "examples" / "verdicts" / "rules.json").read_text())
-    ids = [c["id"] for c in rules["claims"]]
-    assert len(ids) == len(set(ids)), "claim ids are unique"
-    for c in rules["claims"]:
-        assert c["measure"] in measures.MEASURES, c["id"]
-        assert c["side"] in ("above", "below") and c["effect"] in ("value", "relative", "difference")
-        assert (c["effect"] == "value") == ("reference" not in c), c["id"]
-        control = c["control"]
-        assert control["kind"] in ("swapped", "measure", "condition", "aa", "twin") and control["why"]
-        if control["kind"] == "measure":
-            assert control["measure"] in measures.MEASURES, c["id"]
-        if control["kind"] == "swapped":
-            assert "reference" in c, c["id"]
-    presets = json.loads((ROOT / "examples" / "verdicts" / "presets.json").read_text())
-    for m in presets["measures"]:
-        assert m["measure"] in measures.MEASURES and m["margin"] > 0
 
 
 def ring(cx, cy, r, n=24, first=1):

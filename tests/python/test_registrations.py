@@ -34,6 +34,12 @@ def test_every_claim_names_measures_that_measures_py_writes(name):
         if c["control"]["kind"] == "measure":
             named.append(c["control"]["measure"])
         assert set(named) <= set(measures.MEASURES), c["id"]
+        # every rule complete: a typo would otherwise make a claim 'not measured' for good
+        assert c["side"] in ("above", "below") and c["effect"] in ("value", "relative", "difference")
+        assert (c["effect"] == "value") == ("reference" not in c), c["id"]
+        assert c["control"]["kind"] in ("swapped", "measure", "condition", "aa", "twin"), c["id"]
+        assert c["control"]["why"], c["id"]
+        assert c["control"]["kind"] != "swapped" or "reference" in c, c["id"]
 
 
 @pytest.mark.parametrize("name", ["presets.json", "presets-v2.json", "presets-paper.json"])

@@ -38,6 +38,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 from scipy import stats
 
 from epicell2d import verdicts
@@ -329,6 +330,28 @@ def register(claims, rows, size, rule):
     return out
 
 
+def with_more_pilot(table, seeds, more, more_seeds, path):
+    """The pilot with the runs of another measures CSV (`more`, `more_seeds`: read_measures'):
+    ensembles of their own, or new measures of the pilot's own runs (a measure added to
+    measures.py after the pilot was measured, its runs measured again: the same seeds, and
+    every measure the pilot has equal to it). Anything else gives a run twice, refused."""
+    table = {e: dict(m) for e, m in table.items()}
+    seeds = dict(seeds)
+    for e, measured in more.items():
+        if e not in table:
+            table[e], seeds[e] = dict(measured), more_seeds[e]
+            continue
+        shared = set(measured) & set(table[e])
+        if (more_seeds[e] != seeds[e] or not set(measured) - shared
+                or any(not np.allclose(measured[m], table[e][m], rtol=1e-9, atol=0, equal_nan=True)
+                       for m in shared)):
+            raise SystemExit(f"design_check: --more-pilot {path}: ensemble {e} is in the pilot "
+                             "already: give each run once (new measures of the same runs only: "
+                             "the same seeds, and every measure the pilot has unchanged)")
+        table[e].update({m: v for m, v in measured.items() if m not in shared})
+    return table, seeds
+
+
 def pilot_record(path, table, seeds, claims, size, first):
     """What a registration was set on: the pilot file, its SHA-256, its seeds per ensemble a
     claim uses, and the commit of the tools. Refuses a pilot with a seed from `first` on:
@@ -496,7 +519,8 @@ def main(argv=None):
                     "settings runs, when the presets file registers none at --size")
     ap.add_argument("--more-pilot", "--preset-pilot", dest="more_pilot", action="append", default=[],
                     help="a CSV of measures.py with more pilot runs (the presets' SCENE-SIZE-muMU-PRESET, "
-                    "a twin's ...-streamK), read beside --pilot for the page; not with --register, "
+                    "a twin's ...-streamK) or new measures of the pilot's own runs "
+                    "(with_more_pilot), read beside --pilot for the page; not with --register, "
                     "whose seeds rest on the one pilot it records")
     ap.add_argument("--register", action="store_true", help="--rules is a registration that "
                     "extends another rules file: write its claims' seeds by its seed_rule (register())")
@@ -529,12 +553,7 @@ def main(argv=None):
         rules = verdicts.load_rules(args.rules)
     name = lambda p: str(Path(p).resolve().relative_to(ROOT)) if Path(p).resolve().is_relative_to(ROOT) else str(p)
     for extra in args.more_pilot:
-        more, more_seeds = verdicts.read_measures(extra)
-        both = sorted(set(more) & set(table))
-        if both:
-            raise SystemExit(f"design_check: --more-pilot {extra}: ensembles {', '.join(both)} are "
-                             "in the pilot already: give each run once")
-        table, seeds = {**table, **more}, {**seeds, **more_seeds}
+        table, seeds = with_more_pilot(table, seeds, *verdicts.read_measures(extra), extra)
     rows = [check(c, table, seeds, args.size, registered(c), rules["level"], sd_upper) for c in rules["claims"]]
     out = Path(args.page or ROOT / "examples" / "verdicts" / f"DESIGN-{args.size}.md")
     conds = per_condition(rules["claims"], rows, args.size, table)

@@ -55,7 +55,10 @@ inside, rows and the last frames are):
                 of a type over that of its far (stiff) or inside (soft) cells, minus 1;
                 shuffled_... with the place labels shuffled among the same cells
   inside_over_far, far_over_inside  mean fmean of the inside soft cells over that of the
-                far stiff cells, minus 1, and the reverse
+                far stiff cells, minus 1, and the reverse; shuffled_inside_over_far the mean of
+                inside_over_far over 200 shuffles of the place labels (inside, far) among
+                the same cells (its own generator, seeded 3000 + the run's seed, so the
+                other shuffles stay as they were)
   soft_at_stiff_force_excess  mean fmean of soft cells touching a stiff cell over that of
                 the other soft cells, minus 1; shuffled_... with the labels shuffled
   stiff_nn_ratio  mean distance from each living stiff cell's centroid to the nearest other
@@ -119,7 +122,8 @@ MEASURES = ("living", "soft_living", "stiff_living", "porosity", "soft_matrix", 
             "tail_excess", "exponential_tail_excess", "stiff_doublings", "stiff_load_excess",
             "shuffled_load_excess", "relaxation_ratio",
             "interpenetration_stiff_stiff", "interpenetration_stiff_soft", "interpenetration_soft_soft",
-            "inside_beads_stiff_stiff", "inside_beads_stiff_soft", "inside_beads_soft_soft")
+            "inside_beads_stiff_stiff", "inside_beads_stiff_soft", "inside_beads_soft_soft",
+            "shuffled_inside_over_far")
 SHUFFLES = 200
 LAST_FRAMES = 5         # the last frames pooled for distributions (rules.json: last frames)
 A_DIV = 100.0           # um^2, the division area the area claims name
@@ -391,6 +395,13 @@ def later_measures(folder, seed, c, contacts, beads):
     out["shuffled_soft_boundary_force_excess"] = shuffled_excess(fmean, b_soft, inside, rng)
     out["inside_over_far"] = ratio_excess(fmean, inside, far)
     out["far_over_inside"] = ratio_excess(fmean, far, inside)
+    # far_over_inside mirrors inside_over_far (1 / (1 + x) - 1), so it cannot fail on its own;
+    # this control can: the inside and far labels shuffled among the same cells
+    # (the mean of 200 shuffles: one shuffle's spread, with the two types' forces 0.7-1.1
+    # apart, is as large as the threshold)
+    shuffles = np.random.default_rng(3000 + int(seed))
+    out["shuffled_inside_over_far"] = float(np.mean(
+        [shuffled_excess(fmean, inside, far, shuffles) for _ in range(SHUFFLES)]))
     # the mixture's soft cells at stiff cells: the same quantity as the tumour's soft boundary
     out["soft_at_stiff_force_excess"] = out["soft_boundary_force_excess"]
     out["shuffled_soft_at_stiff_force_excess"] = out["shuffled_soft_boundary_force_excess"]
