@@ -397,8 +397,8 @@ def later_measures(folder, seed, c, contacts, beads):
     out["far_over_inside"] = ratio_excess(fmean, far, inside)
     # far_over_inside mirrors inside_over_far (1 / (1 + x) - 1), so it cannot fail on its own;
     # this control can: the inside and far labels shuffled among the same cells
-    # (the mean of 200 shuffles: one shuffle's spread, with the two types' forces 0.7-1.1
-    # apart, is as large as the threshold)
+    # (the mean of 200 shuffles, the null expectation: with the types' forces far apart, one
+    # shuffle's spread alone would reach the claim's threshold)
     shuffles = np.random.default_rng(3000 + int(seed))
     out["shuffled_inside_over_far"] = float(np.mean(
         [shuffled_excess(fmean, inside, far, shuffles) for _ in range(SHUFFLES)]))
