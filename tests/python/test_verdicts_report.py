@@ -52,7 +52,8 @@ def test_rules_applied_to_known_effects(tmp_path):
     assert claims["forces-on-stiff"]["verdict"] == "not measured"
     assert summary["cpu_s"] == 120.0
     text = page.read_text()
-    assert "| more cells at mu = 0 than at mu = 200" in text and "reproduced" in text
+    # each row names its claim by id, then the paper's words: twin claims share the words
+    assert "| `friction-count`: more cells at mu = 0 than at mu = 200" in text and "reproduced" in text
 
 
 def test_first_seed_condition_control_and_difference(tmp_path):

@@ -229,12 +229,12 @@ def page(summary, size):
              "when the interval lies wholly on the paper's side of the threshold. A claim counts "
              "as decided only when its control, a case where it must fail, comes out not "
              "reproduced.", "",
-             "| claim (the paper) | measure, effect | seeds | effect [95% interval] | threshold "
+             "| claim: id, the paper | measure, effect | seeds | effect [95% interval] | threshold "
              "| verdict | control | control's verdict |",
              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for c in summary["claims"]:
         if "lo" not in c:
-            lines.append(f"| {c['paper']} | {c['measure']} | - | - | - | {c['verdict']}: {c['why']} | - | - |")
+            lines.append(f"| `{c['id']}`: {c['paper']} | {c['measure']} | - | - | - | {c['verdict']}: {c['why']} | - | - |")
             continue
         effect = {"relative": "relative difference", "difference": "difference"}.get(c["effect_kind"], "value")
         rel = f" of {c['condition']} against {c['reference']}" if c.get("reference") else f" in {c['condition']}"
@@ -250,7 +250,7 @@ def page(summary, size):
         shown = (f"{ctl['verdict']} {fmt(ctl['effect'])} [{fmt(ctl['lo'])}, {fmt(ctl['hi'])}]"
                  if "lo" in ctl else f"{ctl['verdict']}: {ctl['why_not']}")
         seeds = f"{c['seeds']} (from seed {c['first_seed']})" if c["first_seed"] > 1 else f"{c['seeds']}"
-        lines.append(f"| {c['paper']} | {c['measure']}, {effect}{rel} | {seeds} | "
+        lines.append(f"| `{c['id']}`: {c['paper']} | {c['measure']}, {effect}{rel} | {seeds} | "
                      f"{fmt(c['effect'])} [{fmt(c['lo'])}, {fmt(c['hi'])}] | {c['side']} "
                      f"{fmt(c['threshold'])} | {verdict} | {ctl['why']} | {shown}{ok} |")
     decided = [c for c in summary["claims"] if c.get("control_ok") and c["verdict"] in ("reproduced", "not reproduced")]
