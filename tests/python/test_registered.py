@@ -85,6 +85,41 @@ def test_per_seed_commands_cover_the_plan_one_seed_each(tmp_path, capsys):
     assert [x.split("--first-seed ")[1].split()[0] for x in lines] == ["13", "14", "15"] * 2
 
 
+def test_status_counts_the_complete_seeds_and_prices_the_rest(tmp_path, capsys):
+    """--status: a seed counts when its run.json says complete (a killed run, complete false,
+    and a seed outside the plan do not); the runs left are priced at the pilot's CPU a run,
+    else at the condition's own mean so far, else named as of unknown cost."""
+    rules = {"level": 0.95, "seeds": {"paper": [13, 16]}, "claims": [
+        _claim("a", "friction-mu0", "friction-mu200", {"kind": "aa", "split": "half", "why": "w"}),
+        _claim("b", "tumour-mu0")]}
+    (tmp_path / "r.json").write_text(json.dumps(rules))
+    out = tmp_path / "runs"
+    def record(ensemble_, seed, complete, cpu):
+        folder = out / ensemble_ / f"seed-{seed}"
+        folder.mkdir(parents=True)
+        (folder / "run.json").write_text(json.dumps({"complete": complete, "cpu_s": cpu}))
+    record("friction-paper-mu0", 13, True, 1000)
+    record("friction-paper-mu0", 14, True, 1400)
+    record("friction-paper-mu0", 15, False, 300)     # killed mid-run: not complete
+    record("friction-paper-mu0", 12, True, 900)      # a pilot seed: not the plan's
+    record("friction-paper-mu200", 13, True, 1800)
+    pilot = tmp_path / "pilot.csv"
+    pilot.write_text("ensemble,seed,living,cpu_s\nfriction-paper-mu200,7,5,3600\n")
+    runs = registered.commands(registered.verdicts.load_rules(tmp_path / "r.json"), "paper", out, 2)
+    rows, done, planned, spent, left, unpriced = registered.status(
+        runs, "paper", out, {"friction-paper-mu200": 3600.0})
+    assert dict((r[0], r[1:]) for r in rows) == {
+        "friction-mu0": (2, 4, 2400, 2 * 1200), "friction-mu200": (1, 4, 1800, 3 * 3600),
+        "tumour-mu0": (0, 4, 0, None)}
+    assert (done, planned, spent, left, unpriced) == (3, 12, 4200, 2400 + 10800, ["tumour-mu0"])
+    assert registered.main(["--rules", str(tmp_path / "r.json"), "--size", "paper", "--out", str(out),
+                            "--pilot", str(pilot), "--status"]) == 0
+    text = capsys.readouterr().out
+    assert "friction-mu0: 2 of 4 seeds complete, 0.67 CPU h, about 0.67 CPU h left" in text
+    assert ("# in all: 3 of 12 runs complete, 1.2 CPU h spent, about 3.7 CPU h left (1.8 h on 2 cores) "
+            "and the runs of tumour-mu0 (no cost known)") in text
+
+
 def test_a_registration_whose_rule_was_not_applied_is_refused(tmp_path):
     """rules-paper.json before design_check --register: its claims have no seeds of their own,
     and the base's (rules-v2's tumour claims: 13-48) must not be run in their place."""

@@ -12,6 +12,7 @@ skips a seed whose run is complete.
         --rules examples/verdicts/rules-paper.json --size paper \\
         [--out /tmp/epicell-ensembles/paper] [--pilot examples/verdicts/paper-pilot.csv] [--run] [--jobs 2]
         [--per-seed]    # one command a seed, for workers that share a queue
+        [--status]      # how far the plan is in --out: complete seeds, CPU spent and left
         [--presets examples/verdicts/presets-paper.json]   # and the presets' runs after them
 
 A condition's name says how it is run: SCENE-muMU, then optional parts: 'soft' (the
@@ -29,6 +30,7 @@ for faster), so that its frames fall at the default's times. The defaults they a
 with are conditions of the claims already, or are added at the presets' seeds.
 """
 import argparse
+import json
 import re
 import shlex
 import subprocess
@@ -155,6 +157,32 @@ def commands(rules, size, out, jobs, per_seed=False, presets=None):
     return lines
 
 
+def status(runs, size, out, cpu=None):
+    """How far the plan (commands()' rows) is in `out`: per condition (complete seeds of the
+    planned ones, the CPU they took, the runs left), from each seed's run.json as ensemble.py
+    writes it. `cpu` {ensemble: CPU s a run} prices the runs left (else the condition's own
+    mean so far). Returns (rows, done, planned, spent_s, left_s, unpriced conditions)."""
+    rows, done_all, planned, spent, left, unpriced = [], 0, 0, 0.0, 0.0, []
+    for cond, first, last, _ in runs:
+        e = verdicts.ensemble_name(cond, size)
+        seeds = range(first, last + 1)
+        records = []
+        for seed in seeds:
+            path = Path(out) / e / f"seed-{seed}" / "run.json"
+            record = json.loads(path.read_text()) if path.exists() else {}
+            if record.get("complete"):
+                records.append(record)
+        cost = sum(r["cpu_s"] for r in records)
+        per_run = (cpu or {}).get(e, cost / len(records) if records else None)
+        rest = len(seeds) - len(records)
+        if rest and per_run is None:
+            unpriced.append(cond)
+        rows.append((cond, len(records), len(seeds), cost, rest * per_run if per_run else None))
+        done_all, planned, spent = done_all + len(records), planned + len(seeds), spent + cost
+        left += rest * per_run if rest and per_run else 0.0
+    return rows, done_all, planned, spent, left, unpriced
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--rules", required=True)
@@ -165,6 +193,9 @@ def main(argv=None):
     ap.add_argument("--presets", help="a presets rules file whose runs follow the claims' (presets-paper.json)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--run", action="store_true", help="run the plan (else print it)")
+    ap.add_argument("--status", action="store_true", help="how far the plan is in --out: per "
+                    "condition the complete seeds, the CPU they took and (at --pilot's cost, else "
+                    "their own) the CPU left")
     ap.add_argument("--per-seed", action="store_true", help="print one command per seed, one job "
                     "each (for workers that share a queue), without the comments")
     args = ap.parse_args(argv)
@@ -182,6 +213,15 @@ def main(argv=None):
         return 0
     total, unknown = 0.0, []
     runs = commands(rules, args.size, args.out, args.jobs, presets=presets)
+    if args.status:
+        rows, done, planned, spent, left, unpriced = status(runs, args.size, args.out, cpu)
+        for cond, k, n, cost, rest in rows:
+            print(f"{cond}: {k} of {n} seeds complete, {cost / 3600:.2f} CPU h" +
+                  (f", about {rest / 3600:.2f} CPU h left" if rest else ""))
+        print(f"# in all: {done} of {planned} runs complete, {spent / 3600:.1f} CPU h spent, about "
+              f"{left / 3600:.1f} CPU h left ({left / 3600 / args.jobs:.1f} h on {args.jobs} cores)" +
+              (f" and the runs of {', '.join(unpriced)} (no cost known)" if unpriced else ""))
+        return 0
     for cond, first, last, cmd in runs:
         e = verdicts.ensemble_name(cond, args.size)
         n = last - first + 1
