@@ -282,7 +282,8 @@ def test_the_presets_part_reads_their_seeds_their_pilot_and_the_sd_rule(tmp_path
     assert merged["friction-paper-mu0"]["added"] == [3.5, 4.0, 4.5, 5.0]
     assert merged["friction-paper-mu0"]["living"] == table["friction-paper-mu0"]["living"]
     assert "added" not in table["friction-paper-mu0"]          # the pilot itself is not changed
-    for changed in ([{**remeasured[0], "living": x[0] + 1}] + remeasured[1:], remeasured[:3]):
+    only_new = [{"ensemble": r["ensemble"], "seed": r["seed"], "added": r["added"]} for r in remeasured]
+    for changed in ([{**remeasured[0], "living": x[0] + 1}] + remeasured[1:], remeasured[:3], only_new):
         write_table(tmp_path / "changed.csv", changed)
         with pytest.raises(SystemExit, match="in the pilot already"):
             design.with_more_pilot(table, seeds, *design.verdicts.read_measures(tmp_path / "changed.csv"), "c")

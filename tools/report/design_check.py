@@ -334,7 +334,7 @@ def with_more_pilot(table, seeds, more, more_seeds, path):
     """The pilot with the runs of another measures CSV (`more`, `more_seeds`: read_measures'):
     ensembles of their own, or new measures of the pilot's own runs (a measure added to
     measures.py after the pilot was measured, its runs measured again: the same seeds, and
-    every measure the pilot has equal to it). Anything else gives a run twice, refused."""
+    every measure the pilot has in it and equal). Anything else gives a run twice, refused."""
     table = {e: dict(m) for e, m in table.items()}
     seeds = dict(seeds)
     for e, measured in more.items():
@@ -342,7 +342,8 @@ def with_more_pilot(table, seeds, more, more_seeds, path):
             table[e], seeds[e] = dict(measured), more_seeds[e]
             continue
         shared = set(measured) & set(table[e])
-        if (more_seeds[e] != seeds[e] or not set(measured) - shared
+        # measures.py writes every measure: a file without all of the pilot's proves nothing
+        if (more_seeds[e] != seeds[e] or shared != set(table[e]) or not set(measured) - shared
                 or any(not np.allclose(measured[m], table[e][m], rtol=1e-9, atol=0, equal_nan=True)
                        for m in shared)):
             raise SystemExit(f"design_check: --more-pilot {path}: ensemble {e} is in the pilot "
