@@ -341,3 +341,27 @@ def test_a_twin_control_is_planned_paired_with_its_twin_and_needs_a_pilot_of_it(
     none = design.check({**claim, "control": {"kind": "twin", "condition": "friction-mu0-stream1", "why": "w"}},
                         table, seeds, "paper", 10, 0.95, 0.8)
     assert none["control"] == "no pilot" and "friction-paper-mu0-stream1 has 0 pilot seeds" in none["why_no_pilot"]
+
+
+def test_power_is_80_percent_where_a_plan_just_clears_and_both_multiply():
+    """Plan.power at the effect that clears() just passes, (t + z) se from the threshold, is
+    Phi(z) = 80%; a plan without spread is certain; check() gives the claim's and the
+    control's power and their product, as the page's 'both' column shows."""
+    n, level = 10, 0.95
+    se = 0.2 / math.sqrt(n)
+    t = stats.t.ppf(0.975, n - 1)
+    plan = design.Plan(0.5 + (t + design.POWER_Z) * se + 1e-12, lambda k: 0.2 / math.sqrt(k), lambda k: k - 1, 9)
+    assert plan.clears(0.5, n, level, True)
+    assert math.isclose(plan.power(0.5, n, level, True), 0.8, abs_tol=1e-3)
+    assert plan.power(0.5, n, level, False) < 1e-6
+    flat = design.Plan(0.0, lambda k: 0.0, lambda k: k - 1, 9)
+    assert flat.power(0.5, n, level, False) == 1.0 and flat.power(0.5, n, level, True) == 0.0
+    rng = np.random.default_rng(11)
+    table = {"friction-paper-mu0": {"living": list(1000 + rng.normal(0, 20, 4)),
+                                    "flat": list(rng.normal(0, 20, 4))}}
+    seeds = {"friction-paper-mu0": [1, 2, 3, 4]}
+    claim = {"id": "c", "measure": "living", "condition": "friction-mu0", "effect": "value",
+             "side": "above", "threshold": 900.0, "control": {"kind": "measure", "measure": "flat", "why": "w"}}
+    row = design.check(claim, table, seeds, "paper", 10, level)
+    assert 0 <= row["control_power"] <= 1 and 0 <= row["decide_power"] <= 1
+    assert math.isclose(row["joint_power"], row["decide_power"] * row["control_power"])

@@ -34,6 +34,7 @@ import argparse
 import hashlib
 import json
 import math
+import statistics
 import subprocess
 import sys
 from pathlib import Path
@@ -104,6 +105,15 @@ class Plan:
 
     def half(self, n, level):
         return self.t(n, level) * self.se(n)
+
+    def power(self, threshold, n, level, above):
+        """The chance, at the plan's effect, that the interval at n lies wholly on the `above`
+        side of the threshold: Phi(gap / se - t) (a plan without spread: 1 or 0)."""
+        gap = (self.effect - threshold) if above else (threshold - self.effect)
+        se = self.se(n)
+        if se == 0.0:
+            return 1.0 if gap > 0 else 0.0
+        return float(stats.norm.cdf(gap / se - self.t(n, level)))
 
     def clears(self, threshold, n, level, above):
         """The effect lies (t + z) se on the `above` side of the threshold."""
@@ -184,6 +194,7 @@ def check(claim, table, seeds, size, n, level, sd_upper=None):
         else:
             row["precondition"] = {"measure": pre["measure"], "condition": pre_cond, "holds": None}
     row.update(effect=plan.effect, claim_h=plan.half(n, level),
+               decide_power=plan.power(thr, n, level, True) + plan.power(thr, n, level, False),
                can_decide=bool(plan.clears(thr, n, level, True) or plan.clears(thr, n, level, False)),
                least_n=least_n(lambda k: plan.clears(thr, k, level, True) or plan.clears(thr, k, level, False), 4))
     control = claim["control"]
@@ -221,7 +232,11 @@ def check(claim, table, seeds, size, n, level, sd_upper=None):
     # the control must land on the not-reproduced side: below an 'above' threshold
     fails = lambda k: c_plan.clears(thr, k, level, not above)
     row.update(control_effect=c_plan.effect, control_h=c_plan.half(n, level),
-               control_can_fail=bool(fails(n)), control_least_n=least_n(fails, 4))
+               control_can_fail=bool(fails(n)), control_least_n=least_n(fails, 4),
+               control_power=c_plan.power(thr, n, level, not above))
+    # a claim is decided only when both happen; taken as independent (the same seeds give both,
+    # so this is a rough figure): 80% each is 64% together
+    row["joint_power"] = row["decide_power"] * row["control_power"]
     return row
 
 
@@ -469,27 +484,35 @@ def page(rows, rules_name, pilot_name, size, level, conds=None):
              f"(earlier seeds, not the registered ones), at the rules' level of {level:.0%}. For each "
              "claim: the half-width its interval will have at the registered seeds per condition "
              "(n), whether that lets it decide, and whether its control can come out 'not "
-             "reproduced', each with a power of 80% at the pilot's effect (the tool's docstring). "
+             "reproduced', each with a power of 80% at the pilot's effect (the tool's docstring); "
+             "'both': the chance that the claim decides and its control fails, taken as independent. "
              "Effects and half-widths are on the verdict's scale: the log ratio for a relative "
              "effect. 'least n': the seeds per condition at which it would.", "",
              "| claim | n | pilot effect | claim half-width | can decide (least n) | control's pilot effect "
-             "| control half-width | control can fail (least n) | threshold |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| control half-width | control can fail (least n) | both | threshold |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:
         if r.get("claim") == "no pilot":
-            lines.append(f"| {r['id']} | {r['n']} | no pilot of the measure | | | | | | {r['side']} {fmt(r['threshold'])} |")
+            lines.append(f"| {r['id']} | {r['n']} | no pilot of the measure | | | | | | | {r['side']} {fmt(r['threshold'])} |")
             continue
-        ctl = ("no pilot of the control", "", "") if r.get("control") == "no pilot" else (
+        ctl = ("no pilot of the control", "", "", "") if r.get("control") == "no pilot" else (
             fmt(r["control_effect"]), fmt(r["control_h"]),
-            f"{yes(r['control_can_fail'])} ({fmt(r['control_least_n'])})")
+            f"{yes(r['control_can_fail'])} ({fmt(r['control_least_n'])})", f"{r['joint_power']:.0%}")
         lines.append(f"| {r['id']} | {r['n']} | {fmt(r['effect'])} | {fmt(r['claim_h'])} | "
                      f"{yes(r['can_decide'])} ({fmt(r['least_n'])}) | {ctl[0]} | {ctl[1]} | {ctl[2]} | "
-                     f"{r['side']} {fmt(r['threshold'])} |")
+                     f"{ctl[3]} | {r['side']} {fmt(r['threshold'])} |")
     checked = [r for r in rows if "claim_h" in r]
     lines += ["", f"Of {len(rows)} claims, {len(checked)} have a pilot; of those "
               f"{sum(r['can_decide'] for r in checked)} can decide at the registered seeds, and "
               f"{sum(bool(r.get('control_can_fail')) for r in checked)} have a control that can fail "
               f"({sum(r.get('control') == 'no pilot' for r in checked)} controls have no pilot)."]
+    both = sorted(r["joint_power"] for r in checked if r.get("can_decide") and r.get("control_can_fail"))
+    if both:
+        lines += ["", f"A claim is decided only when it lands on one side and its control comes out "
+                  f"not reproduced. Taken as independent, the chance of both at the pilot's effects "
+                  f"is {both[0]:.0%} to {both[-1]:.0%} for the {len(both)} claims that pass both "
+                  f"checks (median {statistics.median(both):.0%}; the column 'both'): the checks ask "
+                  "80% of each, which alone would promise only 64% together."]
     pre = [r for r in checked if "precondition" in r and not r["precondition"]["holds"]]
     if pre:
         lines += ["", "A precondition the pilot does not meet with 80% power at n (verdicts_report then "
