@@ -4,6 +4,7 @@
 planes, resumable, with the CPU time of each run."""
 import json
 import os
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -83,6 +84,36 @@ def test_a_seeds_placement_is_the_scenes_own_with_that_seed(tmp_path):
         assert made.split("\n", 1)[1] == committed.split("\n", 1)[1], size
 
 
+def test_the_tumours_one_type_tissues_are_its_committed_cells_of_one_type(tmp_path):
+    """ensemble.COMMITTED repeats make.sh's tumour arguments: they write the committed cells
+    bead for bead; --tissue soft / stiff writes the same beads, bonds and molecules with every
+    atom and bond of one type; the mixture keeps the committed file (no data written)."""
+    import gzip
+    def sections(text):
+        body = text.split("\n", 1)[1]
+        head, atoms = body.split("Atoms", 1)
+        atoms, bonds = atoms.split("Bonds", 1)
+        rows = lambda part: [line.split() for line in part.strip().splitlines()[1:] if line.strip()]
+        return rows(atoms), rows(bonds)
+    for size in ("quick", "paper"):
+        committed = gzip.decompress((ROOT / "examples" / "data" / f"tumour-{size}.data.gz").read_bytes()).decode()
+        assert ensemble.placement("tumour", size, 3, tmp_path) is None
+        args = ensemble.COMMITTED[("tumour", size)]
+        subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells"), "data", *args,
+                        "-o", str(tmp_path / "made.data")], check=True, capture_output=True)
+        assert (tmp_path / "made.data").read_text().split("\n", 1)[1] == committed.split("\n", 1)[1], size
+        atoms, bonds = sections(committed)
+        for tissue, kind in (("soft", "2"), ("stiff", "1")):
+            folder = tmp_path / f"{size}-{tissue}"
+            folder.mkdir()
+            # the seed does not move the committed cells' beads
+            one_atoms, one_bonds = sections(ensemble.placement("tumour", size, 3, folder, tissue).read_text())
+            assert {a[2] for a in one_atoms} == {b[1] for b in one_bonds} == {kind}, (size, tissue)
+            strip = lambda rows, k: [r[:k] + r[k + 1:] for r in rows]
+            assert strip(one_atoms, 2) == strip(atoms, 2) and strip(one_bonds, 1) == strip(bonds, 1)
+    assert ensemble.folder_name("tumour", "paper", 0.0, "paper", "stiff") == "tumour-paper-mu0-stiff"
+
+
 def test_soft_tissue_and_set_parameters(tmp_path):
     """--tissue soft places the same cells all soft; --set writes a parameter file with the
     value for both types and refuses a key the file lacks."""
@@ -94,8 +125,11 @@ def test_soft_tissue_and_set_parameters(tmp_path):
         body = path.read_text().split("Atoms", 1)[1].split("Bonds", 1)[0]
         return {int(line.split()[2]) for line in body.strip().splitlines()[1:] if line.strip()}
     assert types(mixed) == {1, 2} and types(soft) == {2}
+    (tmp_path / "stiff").mkdir()
+    assert types(ensemble.placement("friction", "quick", 3, tmp_path / "stiff", "stiff")) == {1}
+    # a scene whose cells are committed and have no one-type layout
     with pytest.raises(SystemExit, match="keeps its committed cells"):
-        ensemble.placement("tumour", "quick", 3, tmp_path, "soft")
+        ensemble.placement("interface", "quick", 3, tmp_path, "soft")
     path = ensemble.parameter_file([("Adiv", "150")], tmp_path)
     values = [line.split()[:4] for line in path.read_text().splitlines() if line.startswith("cell")]
     assert sorted(v[1] for v in values if v[2] == "Adiv") == ["soft", "stiff"]

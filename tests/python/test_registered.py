@@ -26,7 +26,8 @@ def _claim(cid, cond, ref=None, control=None, seeds=None):
 
 
 @pytest.mark.parametrize("cond", ["friction-mu0", "friction-mu200-soft", "friction-mu0-adiv200",
-                                  "tumour-mu0-faster", "friction-mu0-soft-adiv150-fast", "friction-mu0-stream1"])
+                                  "tumour-mu0-faster", "friction-mu0-soft-adiv150-fast", "friction-mu0-stream1",
+                                  "tumour-mu0-stiff"])
 def test_a_condition_runs_into_the_ensemble_the_reports_read(cond):
     args = registered.ensemble_args(cond, "paper")
     scene, rest = args[0], args[1:]

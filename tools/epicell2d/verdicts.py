@@ -246,7 +246,7 @@ def seeds_from(table, seeds, ensemble, first, last=None):
 
 
 def ensemble_name(condition, size):
-    """A rules file's condition (SCENE-muMU[-soft][-KEYVALUE][-FIDELITY]) as the ensemble of
+    """A rules file's condition (SCENE-muMU[-soft|-stiff][-KEYVALUE][-FIDELITY]) as the ensemble of
     one size, the folder name tools/report/ensemble.py gives it: friction-mu0 ->
     friction-paper-mu0."""
     scene, _, rest = condition.partition("-")

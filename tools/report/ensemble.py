@@ -6,13 +6,15 @@ claims are decided over (one run per scene is no test). A script, not a test:
 
     PYTHONPATH=tools /usr/bin/python3 tools/report/ensemble.py SCENE [--size quick|paper]
         [--seeds 5] [--first-seed 1] [--mu MU] [--fidelity paper|fast|faster]
-        [--jobs N] [--out DIR] [--var NAME VALUE ...] [--tissue soft] [--set KEY VALUE ...]
+        [--jobs N] [--out DIR] [--var NAME VALUE ...] [--tissue soft|stiff] [--set KEY VALUE ...]
         [--stream K]
 
 Each seed varies the division planes (`-var seed`) and, for the scenes whose cells are
 placed at random (mixture, friction), the initial placement too: the seed's own starting
 cells are written as examples/data/make.sh writes the scene's, with that seed. --tissue soft
-places the same cells all soft (the one-type tissue of the controls); --set KEY VALUE changes
+(or stiff) places the same cells all soft (all stiff), the one-type tissue of the controls;
+for the tumour, whose cells are committed, the same cells with every one soft (stiff): the
+tumour's arena without a tumour/matrix boundary. --set KEY VALUE changes
 one value of both cell types in a copy of the parameter file in DIR (e.g. --set Adiv 150, a
 control whose division area differs). --stream K (K >= 1) keeps each seed's placement and
 gives its divisions another random stream, -var seed S + 100000 K: the seed's twin, which a
@@ -50,6 +52,16 @@ PLACED = {
 }
 PLACED[("friction", "quick")] = PLACED[("mixture", "quick")]
 PLACED[("friction", "paper")] = PLACED[("mixture", "paper")]
+# the tumour's committed cells as examples/data/make.sh writes them (a deterministic layout:
+# no seed): --tissue soft or stiff writes the same cells with the cluster of soft cells grown
+# to every cell or to none, a one-type tissue in the tumour's arena
+COMMITTED = {
+    ("tumour", "quick"): ["--layout", "cluster", "--count", "61", "--cluster", "4", "--min-gap", "0.3",
+                          "--box", "-60", "60", "-60", "60"],
+    ("tumour", "paper"): ["--layout", "cluster", "--count", "331", "--cluster", "7", "--min-gap", "0.3",
+                          "--box", "-120", "120", "-120", "120"],
+}
+TISSUES = ("mixture", "soft", "stiff")
 
 
 PARAMS = ROOT / "potentials" / "epicell2d.params"
@@ -100,14 +112,23 @@ def placement(scene, size, seed, folder, tissue="mixture", radius=None, angles=F
     --set radius changes it, so that the cells start at rest as they do at the default.
     `angles`: the cells with their ring angles (epicell-cells data --angles), for -var bend."""
     if (scene, size) not in PLACED:
-        if tissue != "mixture":
-            raise SystemExit(f"ensemble: --tissue {tissue}: {scene} keeps its committed cells")
         if angles:
             raise SystemExit(f"ensemble: --var bend: {scene} keeps its committed cells, which have no ring angles")
-        return None
-    _, args = PLACED[(scene, size)]
-    if tissue == "soft":
-        args = [("1.0" if prev == "--fraction-soft" else a) for prev, a in zip([None] + args, args)]
+        if tissue == "mixture":
+            return None
+        if (scene, size) not in COMMITTED:
+            raise SystemExit(f"ensemble: --tissue {tissue}: {scene} keeps its committed cells")
+        if radius is not None:
+            raise SystemExit(f"ensemble: --set radius: {scene} keeps its committed cells")
+        args = COMMITTED[(scene, size)]
+        count = args[args.index("--count") + 1]
+        args = [((count if tissue == "soft" else "0") if prev == "--cluster" else a)
+                for prev, a in zip([None] + args, args)]
+    else:
+        _, args = PLACED[(scene, size)]
+        if tissue != "mixture":
+            share = "1.0" if tissue == "soft" else "0.0"
+            args = [(share if prev == "--fraction-soft" else a) for prev, a in zip([None] + args, args)]
     path = Path(folder) / "cells.data"
     if radius is not None:
         # the same cells at another rest radius, in a disc scaled with it: the same packing
@@ -116,8 +137,11 @@ def placement(scene, size, seed, folder, tissue="mixture", radius=None, angles=F
                 for prev, a in zip([None] + args, args)] + ["--radius", str(radius)]
     if angles:
         args = args + ["--angles"]
+    # the committed cells were written with epicell-cells' own seed (make.sh gives none): the
+    # seed sets the rings' bead phases, so theirs is kept
+    seeded = ["--seed", str(seed)] if (scene, size) in PLACED else []
     subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells"), "data", *args,
-                    "--seed", str(seed), "-o", str(path)], check=True, capture_output=True)
+                    *seeded, "-o", str(path)], check=True, capture_output=True)
     return path
 
 
@@ -142,7 +166,8 @@ def run_seed(lmp, plugin, scene, size, seed, out, variables, force=False, tissue
     record = {"scene": scene, "size": size, "seed": seed, "complete": False,
               "variables": {k: str(v) for k, v in values.items()}, "wall_s": r.wall,
               "cpu_s": sum(r.cpu), "peak_rss_mb": max(r.peaks) if r.peaks else None,
-              "placement": "seeded" if data is not None else "the scene's committed cells",
+              "placement": ("seeded" if (scene, size) in PLACED else "the scene's committed cells") +
+                           ("" if tissue == "mixture" else f", all {tissue}"),
               "tissue": tissue, **({"stream": stream} if stream else {})}
     if r.returncode == 0:
         thermo = dumps.read_log(folder / "log.log")[-1]
@@ -169,8 +194,9 @@ def main(argv=None):
     ap.add_argument("--out", help="ensemble folder (default /tmp/epicell-ensembles/...)")
     ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                     help="more scene variables, e.g. --var cycles 2")
-    ap.add_argument("--tissue", choices=("mixture", "soft"), default="mixture",
-                    help="soft: the random placement's cells all soft (one cell type)")
+    ap.add_argument("--tissue", choices=TISSUES, default="mixture",
+                    help="soft or stiff: the same cells all of one type (a random placement's, or "
+                    "the tumour's committed cells)")
     ap.add_argument("--set", nargs=2, action="append", default=[], metavar=("KEY", "VALUE"),
                     help="a parameter-file value for both cell types, e.g. --set Adiv 150")
     ap.add_argument("--stream", type=int, default=0, help="K >= 1: each seed's placement with "

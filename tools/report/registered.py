@@ -15,8 +15,8 @@ skips a seed whose run is complete.
         [--status]      # how far the plan is in --out: complete seeds, CPU spent and left
         [--presets examples/verdicts/presets-paper.json]   # and the presets' runs after them
 
-A condition's name says how it is run: SCENE-muMU, then optional parts: 'soft' (the
-one-type tissue, --tissue soft), 'streamK' (--stream K: the seeds' twins, their placements
+A condition's name says how it is run: SCENE-muMU, then optional parts: 'soft' or 'stiff'
+(the one-type tissue, --tissue soft / stiff), 'streamK' (--stream K: the seeds' twins, their placements
 with another division stream), 'fast' / 'faster' (--fidelity), KEYVALUE (--set KEY VALUE,
 KEY a cell value of the parameter file, matched without regard to case: adiv200 -> --set Adiv
 200). The scene variables every run takes (the frame interval) are the registration's
@@ -69,14 +69,14 @@ def ensemble_args(condition, size, params=PARAMS):
             args += ["--mu", mu.group(1)]
         elif stream:
             args += ["--stream", stream.group(1)]
-        elif part == "soft":
-            args += ["--tissue", "soft"]
+        elif part in ("soft", "stiff"):
+            args += ["--tissue", part]
         elif part in FIDELITIES:
             args += ["--fidelity", part]
         elif kv and kv.group(1) in keys:
             args += ["--set", keys[kv.group(1)], kv.group(2)]
         else:
-            raise SystemExit(f"registered: condition {condition}: {part!r} is neither muMU, soft, streamK, "
+            raise SystemExit(f"registered: condition {condition}: {part!r} is neither muMU, soft, stiff, streamK, "
                              f"{' nor '.join(FIDELITIES)}, nor a cell value of {params.name} with a number")
     return args
 
