@@ -90,11 +90,12 @@ def test_the_tumours_one_type_tissues_are_its_committed_cells_of_one_type(tmp_pa
     atom and bond of one type; the mixture keeps the committed file (no data written)."""
     import gzip
     def sections(text):
+        """(the header after its first line, the atom rows, the bond rows): the numeric rows only"""
         body = text.split("\n", 1)[1]
         head, atoms = body.split("Atoms", 1)
         atoms, bonds = atoms.split("Bonds", 1)
-        rows = lambda part: [line.split() for line in part.strip().splitlines()[1:] if line.strip()]
-        return rows(atoms), rows(bonds)
+        rows = lambda part: [line.split() for line in part.splitlines() if line.strip() and line.split()[0].isdigit()]
+        return head, rows(atoms), rows(bonds)
     for size in ("quick", "paper"):
         committed = gzip.decompress((ROOT / "examples" / "data" / f"tumour-{size}.data.gz").read_bytes()).decode()
         assert ensemble.placement("tumour", size, 3, tmp_path) is None
@@ -102,12 +103,14 @@ def test_the_tumours_one_type_tissues_are_its_committed_cells_of_one_type(tmp_pa
         subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "epicell-cells"), "data", *args,
                         "-o", str(tmp_path / "made.data")], check=True, capture_output=True)
         assert (tmp_path / "made.data").read_text().split("\n", 1)[1] == committed.split("\n", 1)[1], size
-        atoms, bonds = sections(committed)
+        head, atoms, bonds = sections(committed)
+        assert len(atoms) == len(bonds) == int(head.split(" atoms")[0].split()[-1])
         for tissue, kind in (("soft", "2"), ("stiff", "1")):
             folder = tmp_path / f"{size}-{tissue}"
             folder.mkdir()
             # the seed does not move the committed cells' beads
-            one_atoms, one_bonds = sections(ensemble.placement("tumour", size, 3, folder, tissue).read_text())
+            one_head, one_atoms, one_bonds = sections(ensemble.placement("tumour", size, 3, folder, tissue).read_text())
+            assert one_head == head, (size, tissue)
             assert {a[2] for a in one_atoms} == {b[1] for b in one_bonds} == {kind}, (size, tissue)
             strip = lambda rows, k: [r[:k] + r[k + 1:] for r in rows]
             assert strip(one_atoms, 2) == strip(atoms, 2) and strip(one_bonds, 1) == strip(bonds, 1)
