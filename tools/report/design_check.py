@@ -106,19 +106,21 @@ class Plan:
     def half(self, n, level):
         return self.t(n, level) * self.se(n)
 
+    def gap(self, threshold, above):
+        """How far the effect lies on the `above` side of the threshold (negative: the other)."""
+        return (self.effect - threshold) if above else (threshold - self.effect)
+
     def power(self, threshold, n, level, above):
         """The chance, at the plan's effect, that the interval at n lies wholly on the `above`
         side of the threshold: Phi(gap / se - t) (a plan without spread: 1 or 0)."""
-        gap = (self.effect - threshold) if above else (threshold - self.effect)
-        se = self.se(n)
+        gap, se = self.gap(threshold, above), self.se(n)
         if se == 0.0:
             return 1.0 if gap > 0 else 0.0
         return float(stats.norm.cdf(gap / se - self.t(n, level)))
 
     def clears(self, threshold, n, level, above):
         """The effect lies (t + z) se on the `above` side of the threshold."""
-        gap = (self.effect - threshold) if above else (threshold - self.effect)
-        return gap >= (self.t(n, level) + POWER_Z) * self.se(n)
+        return self.gap(threshold, above) >= (self.t(n, level) + POWER_Z) * self.se(n)
 
 
 def one_sample(values):

@@ -106,6 +106,11 @@ def parameter_file(settings, folder, source=PARAMS):
     return path
 
 
+def with_value(args, flag, new):
+    """The command line `args` with the value after `flag` replaced by new(old value)."""
+    return [new(a) if prev == flag else a for prev, a in zip([None] + args, args)]
+
+
 def placement(scene, size, seed, folder, tissue="mixture", radius=None, angles=False):
     """The seed's own starting cells for a scene placed at random, else None (the scene's
     committed cells: a deterministic layout). `radius`: the cells' rest radius (um) when
@@ -121,20 +126,17 @@ def placement(scene, size, seed, folder, tissue="mixture", radius=None, angles=F
         if radius is not None:
             raise SystemExit(f"ensemble: --set radius: {scene} keeps its committed cells")
         args = COMMITTED[(scene, size)]
-        count = args[args.index("--count") + 1]
-        args = [((count if tissue == "soft" else "0") if prev == "--cluster" else a)
-                for prev, a in zip([None] + args, args)]
+        args = with_value(args, "--cluster", lambda _: args[args.index("--count") + 1] if tissue == "soft" else "0")
     else:
         _, args = PLACED[(scene, size)]
         if tissue != "mixture":
-            share = "1.0" if tissue == "soft" else "0.0"
-            args = [(share if prev == "--fraction-soft" else a) for prev, a in zip([None] + args, args)]
+            args = with_value(args, "--fraction-soft", lambda _: "1.0" if tissue == "soft" else "0.0")
     path = Path(folder) / "cells.data"
     if radius is not None:
         # the same cells at another rest radius, in a disc scaled with it: the same packing
         scale = float(radius) / DEFAULT_RADIUS
-        args = [f"disc:{float(a.split(':')[1]) * scale:g}" if prev == "--region" else a
-                for prev, a in zip([None] + args, args)] + ["--radius", str(radius)]
+        args = with_value(args, "--region", lambda a: f"disc:{float(a.split(':')[1]) * scale:g}") + [
+            "--radius", str(radius)]
     if angles:
         args = args + ["--angles"]
     # the committed cells were written with epicell-cells' own seed (make.sh gives none): the

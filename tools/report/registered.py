@@ -175,11 +175,12 @@ def status(runs, size, out, cpu=None):
         cost = sum(r["cpu_s"] for r in records)
         per_run = (cpu or {}).get(e, cost / len(records) if records else None)
         rest = len(seeds) - len(records)
-        if rest and per_run is None:
+        rest_s = None if per_run is None else rest * per_run
+        if rest and rest_s is None:
             unpriced.append(cond)
-        rows.append((cond, len(records), len(seeds), cost, rest * per_run if per_run else None))
-        done_all, planned, spent = done_all + len(records), planned + len(seeds), spent + cost
-        left += rest * per_run if rest and per_run else 0.0
+        rows.append((cond, len(records), len(seeds), cost, rest_s))
+        done_all, planned, spent, left = (done_all + len(records), planned + len(seeds), spent + cost,
+                                          left + (rest_s or 0.0))
     return rows, done_all, planned, spent, left, unpriced
 
 
