@@ -209,3 +209,45 @@ def test_jobs_give_the_same_rows_in_the_same_order(tmp_path, monkeypatch):
     assert lines[1].split(",")[-1] == "130"     # seed 13's cpu_s
     with pytest.raises(SystemExit):
         measures.main([*folders, "-o", str(tmp_path / "x.csv"), "--jobs", "0"])
+
+
+def test_update_merges_the_runs_measured_now_and_keeps_the_rest_as_written(tmp_path, monkeypatch):
+    """measures.py --update: the committed CSV's rows of runs not measured now stay byte for
+    byte; a run measured now replaces its row, and a run that stopped before and completes now
+    leaves the stopped file; the rows come sorted by ensemble and seed, as a one-call measure of
+    the folders in that order gives them. A file of other columns is refused by name."""
+    import json
+    ens = tmp_path / "friction-paper-mu0"
+    def seed_run(seed, complete, error=None):
+        (ens / f"seed-{seed}").mkdir(parents=True, exist_ok=True)
+        (ens / f"seed-{seed}" / "run.json").write_text(json.dumps(
+            {"complete": complete, "cpu_s": 10.0 * seed, **({"error": error} if error else {})}))
+    def index(seeds, complete):
+        (ens / "ensemble.json").write_text(json.dumps({"seeds": seeds, "complete": complete}))
+    monkeypatch.setattr(measures, "measure", lambda folder, seed: {m: float(seed) for m in measures.MEASURES})
+    out, stop = tmp_path / "m.csv", tmp_path / "s.csv"
+    seed_run(13, True)
+    seed_run(14, False, "ERROR: bond too long at step 900")
+    index([13, 14], [13])
+    measures.main([str(ens), "-o", str(out), "--stopped", str(stop)])
+    # a committed row of a run whose folder is gone (another machine): kept as written
+    lines = out.read_text().splitlines()
+    lines.insert(1, "friction-paper-mu0,2," + ",".join(["0.123456789"] * len(measures.MEASURES)) + ",5")
+    out.write_text("\n".join(lines) + "\n")
+    seed_run(14, True)
+    seed_run(15, True)
+    index([13, 14, 15], [13, 14, 15])
+    measures.main([str(ens), "-o", str(out), "--stopped", str(stop), "--update"])
+    rows = out.read_text().splitlines()
+    assert [r.split(",")[1] for r in rows[1:]] == ["2", "13", "14", "15"]
+    assert rows[1].split(",")[2] == "0.123456789"          # kept as written, not reformatted
+    assert rows[3].split(",")[2] == "14" and rows[3].split(",")[-1] == "140"
+    assert stop.read_text().splitlines() == ["ensemble,seed,step,error"]   # 14 completed since
+    # the same rows as one measure of the folder, after the kept one
+    measures.main([str(ens), "-o", str(tmp_path / "one.csv")])
+    assert rows[2:] == (tmp_path / "one.csv").read_text().splitlines()[1:]
+    bad = tmp_path / "bad.csv"
+    bad.write_text("ensemble,seed,living\nfriction-paper-mu0,1,3\n")
+    with pytest.raises(SystemExit, match="-o .*bad.csv: its columns are not this version's"):
+        measures.main([str(ens), "-o", str(bad), "--update"])
+    assert bad.read_text() == "ensemble,seed,living\nfriction-paper-mu0,1,3\n"   # nothing lost

@@ -163,3 +163,87 @@ def test_the_presets_runs_follow_the_claims_with_frames_at_the_default_s_times(t
     # an interval the factor does not divide would put the frames off the default's times
     with pytest.raises(SystemExit, match="not a multiple"):
         registered.frame_variables({"every": 7001}, "friction-mu0-faster")
+
+
+def test_done_runs_are_left_out_of_the_plan_and_counted_complete(tmp_path, capsys):
+    """--done: a seed with a row in a committed measures CSV (or its stopped CSV) is not run
+    again, even when --out no longer holds its folder (a new machine), and --status counts it
+    complete at the CSV's cpu_s; the seeds left run as spans of consecutive seeds."""
+    rules = {"level": 0.95, "seeds": {"paper": [13, 18]}, "claims": [
+        _claim("a", "friction-mu0", "friction-mu200", {"kind": "aa", "split": "half", "why": "w"})]}
+    (tmp_path / "r.json").write_text(json.dumps(rules))
+    done = tmp_path / "paper.csv"
+    done.write_text("ensemble,seed,living,cpu_s\nfriction-paper-mu0,13,5,600\nfriction-paper-mu0,14,5,1200\n"
+                    "friction-paper-mu0,16,5,900\nfriction-paper-mu0,7,5,100\n")   # 7: not the plan's
+    stopped = tmp_path / "paper-stopped.csv"
+    stopped.write_text("ensemble,seed,step,error\nfriction-paper-mu200,18,4530,bond too long\n")
+    base = ["--rules", str(tmp_path / "r.json"), "--size", "paper", "--out", str(tmp_path / "none"),
+            "--done", str(done), "--done", str(stopped)]
+    assert registered.main([*base, "--per-seed"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    got = [(x.split("--out ")[1].rsplit("/", 1)[1], int(x.split("--first-seed ")[1].split()[0])) for x in lines]
+    assert got == [("friction-paper-mu0", s) for s in (15, 17, 18)] + [("friction-paper-mu200", s)
+                                                                      for s in (13, 14, 15, 16, 17)]
+    runs = registered.commands(registered.verdicts.load_rules(tmp_path / "r.json"), "paper", "/x", 2,
+                               done=registered.read_done([done, stopped]))
+    assert [(c, lo, hi) for c, lo, hi, _ in runs] == [("friction-mu0", 15, 15), ("friction-mu0", 17, 18),
+                                                      ("friction-mu200", 13, 17)]
+    assert registered.main([*base, "--status"]) == 0
+    text = capsys.readouterr().out
+    assert "friction-mu0: 3 of 6 seeds complete, 0.75 CPU h, about 0.75 CPU h left" in text
+    assert "# in all: 4 of 12 runs complete" in text
+    wrong = tmp_path / "w.csv"
+    wrong.write_text("a,b\n1,2\n")
+    with pytest.raises(SystemExit, match="--done .*w.csv: not a measures CSV"):
+        registered.read_done([wrong])
+
+
+def test_run_measures_each_seed_as_it_completes_and_reports_the_failed(tmp_path, monkeypatch):
+    """--run: one seed a job in the plan's order; with --measure each seed's folder is merged
+    into the CSV (measures.py --update) after its run, one merge at a time; a seed whose run
+    fails is named, and the exit status says so."""
+    calls, active, most = [], [0], [0]
+    import threading
+    import time
+    lock = threading.Lock()
+
+    class Done:
+        def __init__(self, code):
+            self.returncode = code
+
+    def fake_run(cmd, cwd=None, check=False):
+        if "measures.py" in cmd[1]:
+            with lock:
+                active[0] += 1
+                most[0] = max(most[0], active[0])
+            calls.append(("measure", cmd[2], cmd[cmd.index("-o") + 1], "--update" in cmd))
+            time.sleep(0.05)        # long enough for a second merge to overlap, were they not serial
+            with lock:
+                active[0] -= 1
+            return Done(0)
+        seed = int(cmd[cmd.index("--first-seed") + 1])
+        calls.append(("run", seed))
+        return Done(1 if seed == 14 else 0)
+    monkeypatch.setattr(registered.subprocess, "run", fake_run)
+    runs = [("friction-mu0", s, s, ["/usr/bin/python3", "tools/report/ensemble.py", "friction", "--first-seed",
+                                    str(s), "--out", "/x/friction-paper-mu0"]) for s in (13, 14, 15)]
+    failed = registered.run_seeds(runs, 2, measure="/c/paper.csv")
+    assert failed == ["friction-mu0 seed 14"]
+    assert sorted(c[1] for c in calls if c[0] == "run") == [13, 14, 15]
+    assert [c for c in calls if c[0] == "measure"] == [("measure", "/x/friction-paper-mu0", "/c/paper.csv", True)] * 3
+    assert most[0] == 1
+    with pytest.raises(SystemExit):
+        registered.main(["--rules", "x", "--size", "paper", "--measure", "m.csv"])   # no --run
+
+
+def test_condition_keeps_those_conditions_in_the_order_given(tmp_path):
+    rules = {"level": 0.95, "seeds": {"paper": [13, 14]}, "claims": [
+        _claim("a", "friction-mu0", "friction-mu200", {"kind": "aa", "split": "half", "why": "w"}),
+        _claim("b", "tumour-mu0")]}
+    (tmp_path / "r.json").write_text(json.dumps(rules))
+    rules = registered.verdicts.load_rules(tmp_path / "r.json")
+    runs = registered.commands(rules, "paper", "/x", 1, per_seed=True, only=["tumour-mu0", "friction-mu200"])
+    assert [(c, lo) for c, lo, _, _ in runs] == [("tumour-mu0", 13), ("tumour-mu0", 14),
+                                                 ("friction-mu200", 13), ("friction-mu200", 14)]
+    with pytest.raises(SystemExit, match="--condition tumour-mu9: not a condition of the plan"):
+        registered.commands(rules, "paper", "/x", 1, only=["tumour-mu9"])

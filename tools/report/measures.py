@@ -89,6 +89,7 @@ was not measured. The shuffles are seeded by the run's seed (the chance share av
 run's values are reproducible.
 """
 import argparse
+import csv
 import json
 import multiprocessing
 import re
@@ -549,9 +550,16 @@ def main(argv=None):
                     "error: from their run.json) to this CSV")
     ap.add_argument("--jobs", type=int, default=1, help="measure this many runs at once "
                     "(processes; the rows and their order do not depend on it)")
+    ap.add_argument("--update", action="store_true", help="merge into -o (and --stopped) as they "
+                    "are: the runs measured now replace their rows (complete or stopped), the other "
+                    "rows are kept as written, and every row is sorted by ensemble and seed")
     args = ap.parse_args(argv)
     if args.jobs < 1:
         ap.error(f"--jobs {args.jobs}: give at least 1 (the number of runs measured at once)")
+    fields = ["ensemble", "seed", *MEASURES, "cpu_s"]
+    stop_fields = ["ensemble", "seed", "step", "error"]
+    kept, kept_stopped = ([], []) if not args.update else (
+        kept_rows(args.output, fields, "-o"), kept_rows(args.stopped, stop_fields, "--stopped"))
     runs, stopped = [], []
     for ens in map(Path, args.ensembles):
         index = json.loads((ens / "ensemble.json").read_text())
@@ -562,12 +570,35 @@ def main(argv=None):
     else:
         with multiprocessing.Pool(args.jobs) as pool:
             rows = pool.map(measured_row, runs, chunksize=1)
-    write_rows(args.output, rows, ["ensemble", "seed", *MEASURES, "cpu_s"])
-    print(f"measures: {len(rows)} runs of {len(args.ensembles)} ensembles -> {args.output}")
+    if args.update:
+        # a run measured now replaces its earlier row in either file (a stopped run run again)
+        now = {(r["ensemble"], str(r["seed"])) for r in rows + stopped}
+        order = lambda r: (r["ensemble"], int(r["seed"]))
+        rows = sorted([r for r in kept if (r["ensemble"], r["seed"]) not in now] + rows, key=order)
+        stopped = sorted([r for r in kept_stopped if (r["ensemble"], r["seed"]) not in now] + stopped, key=order)
+    write_rows(args.output, rows, fields)
+    print(f"measures: {len(rows)} runs of {len({r['ensemble'] for r in rows})} ensembles -> {args.output}"
+          + (f" ({len(rows) - len(kept)} new)" if args.update else ""))
     if args.stopped:
-        write_rows(args.stopped, stopped, ["ensemble", "seed", "step", "error"])
+        write_rows(args.stopped, stopped, stop_fields)
         print(f"measures: {len(stopped)} stopped runs -> {args.stopped}")
     return 0
+
+
+def kept_rows(path, fields, option):
+    """The rows of a measures CSV that --update merges into (none if it does not exist yet),
+    as written; refused unless its columns are `fields`, so no measure is lost or shifted."""
+    if path is None or not Path(path).exists():
+        return []
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        if reader.fieldnames != fields:
+            missing = [c for c in fields if c not in (reader.fieldnames or [])]
+            raise SystemExit(f"measures: {option} {path}: its columns are not this version's "
+                             f"({'missing ' + ', '.join(missing) if missing else 'other order or more columns'}); "
+                             "--update keeps a file's rows only under the same columns: measure "
+                             "its folders again without --update, or write to another file")
+        return list(reader)
 
 
 if __name__ == "__main__":

@@ -14,6 +14,10 @@ skips a seed whose run is complete.
         [--per-seed]    # one command a seed, for workers that share a queue
         [--status]      # how far the plan is in --out: complete seeds, CPU spent and left
         [--presets examples/verdicts/presets-paper.json]   # and the presets' runs after them
+        [--done examples/verdicts/paper.csv --done examples/verdicts/paper-stopped.csv]
+                        # runs measured already (committed): not run again, counted as done
+        [--measure examples/verdicts/paper.csv --measure-stopped examples/verdicts/paper-stopped.csv]
+                        # with --run: each seed measured into the CSV as it completes
 
 A condition's name says how it is run: SCENE-muMU, then optional parts: 'soft' or 'stiff'
 (the one-type tissue, --tissue soft / stiff), 'streamK' (--stream K: the seeds' twins, their placements
@@ -23,6 +27,13 @@ KEY a cell value of the parameter file, matched without regard to case: adiv200 
 "runs": {SIZE: {"var": {NAME: VALUE}}}. With --pilot (one or more), the plan adds the CPU
 time each condition will take at the pilot's mean per run.
 
+The run folders live outside the repository (--out) and may be lost; the measures are
+committed. --done names measures CSVs (measures.py's -o and --stopped files): a seed with a
+row there is done, whatever --out holds, so a plan resumes on a new machine from what was
+committed. --run runs one seed per job, --jobs at once, in the plan's order; with --measure
+each seed's measures are merged into that CSV (measures.py --update) as soon as it
+completes, so what a stop leaves behind is one commit away from being kept.
+
 With --presets, a presets rules file's runs follow the claims': per pair, the preset's
 condition (SCENE-muMU-PRESET) at the presets' registered seeds, its frame interval the
 rules' divided by the preset's time-step factor (examples/common/tissue.lmp: 2 for fast, 4
@@ -30,11 +41,14 @@ for faster), so that its frames fall at the default's times. The defaults they a
 with are conditions of the claims already, or are added at the presets' seeds.
 """
 import argparse
+import concurrent.futures
+import csv
 import json
 import re
 import shlex
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 from epicell2d import verdicts
@@ -137,17 +151,53 @@ def frame_variables(variables, cond):
     return {**variables, "every": every // DT_FACTOR[preset]}
 
 
-def commands(rules, size, out, jobs, per_seed=False, presets=None):
+def read_done(paths):
+    """{(ensemble, seed): CPU s or None}: the runs with a row in the measures CSVs `paths`
+    (measures.py's -o files, whose cpu_s they keep, and its --stopped files)."""
+    done = {}
+    for path in paths:
+        with open(path) as f:
+            for row in csv.DictReader(f):
+                if "ensemble" not in row or "seed" not in row:
+                    raise SystemExit(f"registered: --done {path}: not a measures CSV (no ensemble and "
+                                     "seed columns); give measures.py's -o or --stopped file")
+                cpu = row.get("cpu_s")
+                done[(row["ensemble"], int(row["seed"]))] = float(cpu) if cpu not in (None, "") else None
+    return done
+
+
+def spans(seeds):
+    """Consecutive runs of the sorted `seeds`, as (first, last) pairs."""
+    out = []
+    for s in seeds:
+        if out and s == out[-1][1] + 1:
+            out[-1] = (out[-1][0], s)
+        else:
+            out.append((s, s))
+    return out
+
+
+def commands(rules, size, out, jobs, per_seed=False, presets=None, done=None, only=None):
     """(condition, first, last, ensemble.py command) per condition, or with `per_seed` one
     command per seed (first == last; one job each), for workers that share a queue. With
-    `presets` (a presets rules file) the presets' runs come after the claims'."""
+    `presets` (a presets rules file) the presets' runs come after the claims'. The seeds of
+    `done` (read_done()) are left out: a condition then runs the spans of the seeds left.
+    `only` (condition names) keeps those conditions of the plan, in that order."""
     variables = rules.get("runs", {}).get(size, {}).get("var", {})
     lines = []
     conditions = plan(rules, size)
     if presets:
         conditions = {**conditions, **preset_plan(presets, size, conditions)}
+    if only:
+        unknown = [c for c in only if c not in conditions]
+        if unknown:
+            raise SystemExit(f"registered: --condition {', '.join(unknown)}: not a condition of the plan "
+                             f"(it has {', '.join(conditions)})")
+        conditions = {c: conditions[c] for c in only}
     for cond, (first, last) in conditions.items():
-        for lo, hi in ([(s, s) for s in range(first, last + 1)] if per_seed else [(first, last)]):
+        e = verdicts.ensemble_name(cond, size)
+        left = [s for s in range(first, last + 1) if (e, s) not in (done or {})]
+        for lo, hi in ([(s, s) for s in left] if per_seed else spans(left)):
             cmd = ["/usr/bin/python3", "tools/report/ensemble.py", *ensemble_args(cond, size),
                    "--first-seed", str(lo), "--seeds", str(hi - lo + 1), "--jobs", str(1 if per_seed else jobs)]
             for name, value in frame_variables(variables, cond).items():
@@ -157,11 +207,13 @@ def commands(rules, size, out, jobs, per_seed=False, presets=None):
     return lines
 
 
-def status(runs, size, out, cpu=None):
-    """How far the plan (commands()' rows) is in `out`: per condition (complete seeds of the
-    planned ones, the CPU they took, the runs left), from each seed's run.json as ensemble.py
-    writes it. `cpu` {ensemble: CPU s a run} prices the runs left (else the condition's own
-    mean so far). Returns (rows, done, planned, spent_s, left_s, unpriced conditions)."""
+def status(runs, size, out, cpu=None, done=None):
+    """How far the plan (commands()' rows, one per condition) is: per condition (complete
+    seeds of the planned ones, the CPU they took, the runs left), from `done` (read_done():
+    the measured runs, their CPU from the CSV) and else each seed's run.json in `out` as
+    ensemble.py writes it. `cpu` {ensemble: CPU s a run} prices the runs left (else the
+    condition's own mean so far). Returns (rows, done, planned, spent_s, left_s, unpriced
+    conditions)."""
     rows, done_all, planned, spent, left, unpriced = [], 0, 0, 0.0, 0.0, []
     for cond, first, last, _ in runs:
         e = verdicts.ensemble_name(cond, size)
@@ -169,7 +221,10 @@ def status(runs, size, out, cpu=None):
         records = []
         for seed in seeds:
             path = Path(out) / e / f"seed-{seed}" / "run.json"
-            record = json.loads(path.read_text()) if path.exists() else {}
+            if (e, seed) in (done or {}):
+                record = {"complete": True, "cpu_s": done[(e, seed)] or 0.0}
+            else:
+                record = json.loads(path.read_text()) if path.exists() else {}
             if record.get("complete"):
                 records.append(record)
         cost = sum(r["cpu_s"] for r in records)
@@ -184,6 +239,31 @@ def status(runs, size, out, cpu=None):
     return rows, done_all, planned, spent, left, unpriced
 
 
+def run_seeds(runs, jobs, measure=None, measure_stopped=None):
+    """Run the per-seed commands `runs` (commands(per_seed=True)), `jobs` at once in their
+    order; with `measure`, merge each seed's ensemble folder into that measures CSV
+    (measures.py --update, and its runs that stopped into `measure_stopped`) as soon as the
+    seed ends, one merge at a time. Returns the conditions with a seed that did not complete."""
+    lock, failed = threading.Lock(), []
+
+    def one(run):
+        cond, seed, _, cmd = run
+        ok = subprocess.run(cmd, cwd=ROOT).returncode == 0
+        if measure:
+            folder = cmd[cmd.index("--out") + 1]
+            merge = ["/usr/bin/python3", "tools/report/measures.py", folder, "-o", str(measure), "--update",
+                     *(["--stopped", str(measure_stopped)] if measure_stopped else [])]
+            with lock:
+                subprocess.run(merge, cwd=ROOT, check=True)
+        return cond, seed, ok
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        for cond, seed, ok in pool.map(one, runs):
+            if not ok:
+                failed.append(f"{cond} seed {seed}")
+    return failed
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--rules", required=True)
@@ -192,16 +272,33 @@ def main(argv=None):
     ap.add_argument("--pilot", action="append", default=[], help="a measures CSV whose cpu_s "
                     "gives each condition's cost (may be given more than once)")
     ap.add_argument("--presets", help="a presets rules file whose runs follow the claims' (presets-paper.json)")
+    ap.add_argument("--done", action="append", default=[], help="a measures CSV (measures.py -o or "
+                    "--stopped) whose runs are done: not run again, counted complete by --status "
+                    "(may be given more than once)")
+    ap.add_argument("--measure", help="with --run: merge each seed's measures into this CSV as it "
+                    "completes (measures.py --update)")
+    ap.add_argument("--measure-stopped", help="with --measure: and the runs that stopped into this CSV")
+    ap.add_argument("--condition", action="append", default=[], help="only this condition of the "
+                    "plan (may be given more than once: run in the order given)")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--run", action="store_true", help="run the plan (else print it)")
+    ap.add_argument("--run", action="store_true", help="run the plan, one seed a job, --jobs at once "
+                    "(else print it)")
     ap.add_argument("--status", action="store_true", help="how far the plan is in --out: per "
                     "condition the complete seeds, the CPU they took and (at --pilot's cost, else "
                     "their own) the CPU left")
     ap.add_argument("--per-seed", action="store_true", help="print one command per seed, one job "
                     "each (for workers that share a queue), without the comments")
     args = ap.parse_args(argv)
+    if args.jobs < 1:
+        ap.error(f"--jobs {args.jobs}: give at least 1 (the runs at once)")
+    if (args.measure or args.measure_stopped) and not args.run:
+        ap.error("--measure and --measure-stopped merge the runs of --run: give --run, or measure the "
+                 "folders with tools/report/measures.py")
+    if args.measure_stopped and not args.measure:
+        ap.error("--measure-stopped goes with --measure (the CSV of the complete runs)")
     rules = verdicts.load_rules(args.rules)
     presets = verdicts.load_rules(args.presets) if args.presets else None
+    done = read_done(args.done)
     cpu = {}
     for pilot in args.pilot:
         table, _ = verdicts.read_measures(pilot)
@@ -209,21 +306,23 @@ def main(argv=None):
     if args.per_seed:
         if args.run:
             raise SystemExit("registered: --per-seed prints the commands for a queue; --run runs them itself")
-        for *_, cmd in commands(rules, args.size, args.out, 1, per_seed=True, presets=presets):
+        for *_, cmd in commands(rules, args.size, args.out, 1, per_seed=True, presets=presets, done=done,
+                                only=args.condition):
             print(shlex.join(cmd))
         return 0
     total, unknown = 0.0, []
-    runs = commands(rules, args.size, args.out, args.jobs, presets=presets)
+    runs = commands(rules, args.size, args.out, args.jobs, presets=presets, only=args.condition)
     if args.status:
-        rows, done, planned, spent, left, unpriced = status(runs, args.size, args.out, cpu)
+        rows, n_done, planned, spent, left, unpriced = status(runs, args.size, args.out, cpu, done)
         for cond, k, n, cost, rest in rows:
             print(f"{cond}: {k} of {n} seeds complete, {cost / 3600:.2f} CPU h" +
                   (f", about {rest / 3600:.2f} CPU h left" if rest else ""))
-        print(f"# in all: {done} of {planned} runs complete, {spent / 3600:.1f} CPU h spent, about "
+        print(f"# in all: {n_done} of {planned} runs complete, {spent / 3600:.1f} CPU h spent, about "
               f"{left / 3600:.1f} CPU h left ({left / 3600 / args.jobs:.1f} h on {args.jobs} cores)" +
               (f" and the runs of {', '.join(unpriced)} (no cost known)" if unpriced else ""))
         return 0
-    for cond, first, last, cmd in runs:
+    todo = commands(rules, args.size, args.out, args.jobs, presets=presets, done=done, only=args.condition)
+    for cond, first, last, cmd in todo:
         e = verdicts.ensemble_name(cond, args.size)
         n = last - first + 1
         cost = f"{n * cpu[e] / 3600:.2f} CPU h at the pilot's {cpu[e] / 60:.1f} min a run" if e in cpu else "no pilot"
@@ -233,15 +332,14 @@ def main(argv=None):
             unknown.append(cond)
         print(f"# {cond}: seeds {first}-{last} ({n} runs), {cost}")
         print(shlex.join(cmd))
-    print(f"# in all: {total:.1f} CPU h" + (f" and the runs of {', '.join(unknown)} (no pilot)" if unknown else ""))
+    print(f"# in all: {total:.1f} CPU h" + (f" and the runs of {', '.join(unknown)} (no pilot)" if unknown else "")
+          + (f"; {len(done)} runs done already (--done)" if done else ""))
     if not args.run:
         return 0
-    failed = []
-    for cond, _, _, cmd in runs:
-        if subprocess.run(cmd, cwd=ROOT).returncode != 0:
-            failed.append(cond)
+    seeds = commands(rules, args.size, args.out, 1, per_seed=True, presets=presets, done=done, only=args.condition)
+    failed = run_seeds(seeds, args.jobs, args.measure, args.measure_stopped)
     if failed:
-        print(f"registered: runs of {', '.join(failed)} did not complete (their folders' run.json say why)")
+        print(f"registered: {', '.join(failed)} did not complete (their folders' run.json say why)")
     return 1 if failed else 0
 
 
