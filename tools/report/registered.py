@@ -3,10 +3,10 @@
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The runs a rules file registers at one size, read from the file itself (no seed typed in a
 command): per condition, the seeds its claims are decided on, and the ensemble.py command that
-runs them. Prints the plan, and with --run runs it, condition after condition, the conditions
-with the most claims first (a claim is decided only on all of its seeds, so finishing one
-condition's seeds before starting the next decides claims sooner). Resumable: ensemble.py
-skips a seed whose run is complete.
+runs them. Prints the plan, and with --run runs it, a seed a job, the conditions with the most
+claims first (a claim is decided only on all of its seeds, so finishing one condition's
+seeds before starting the next decides claims sooner). Resumable: ensemble.py skips a seed
+whose run is complete, and --done a seed already measured.
 
     PYTHONPATH=tools /usr/bin/python3 tools/report/registered.py \\
         --rules examples/verdicts/rules-paper.json --size paper \\
