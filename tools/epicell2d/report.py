@@ -58,9 +58,13 @@ def write_results(picture, table, summary):
 
 def write_rows(path, rows, fields=None):
     """A CSV of one row per dict (the committed per-run tables of examples/verdicts/): floats
-    to 6 significant digits, the columns `fields` (default: the first row's keys)."""
-    with open(path, "w", newline="") as f:
+    to 6 significant digits, the columns `fields` (default: the first row's keys). Written
+    beside and then moved into place, so a stop mid-write leaves the old file whole."""
+    path = Path(path)
+    part = path.with_name(path.name + ".part")
+    with open(part, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(fields or rows[0]))
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    part.replace(path)
