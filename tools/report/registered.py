@@ -321,8 +321,8 @@ def main(argv=None):
               f"{left / 3600:.1f} CPU h left ({left / 3600 / args.jobs:.1f} h on {args.jobs} cores)" +
               (f" and the runs of {', '.join(unpriced)} (no cost known)" if unpriced else ""))
         return 0
-    todo = commands(rules, args.size, args.out, args.jobs, presets=presets, done=done, only=args.condition)
-    for cond, first, last, cmd in todo:
+    left = commands(rules, args.size, args.out, args.jobs, presets=presets, done=done, only=args.condition)
+    for cond, first, last, cmd in left:
         e = verdicts.ensemble_name(cond, args.size)
         n = last - first + 1
         cost = f"{n * cpu[e] / 3600:.2f} CPU h at the pilot's {cpu[e] / 60:.1f} min a run" if e in cpu else "no pilot"
