@@ -246,6 +246,23 @@ def test_update_merges_the_runs_measured_now_and_keeps_the_rest_as_written(tmp_p
     # the same rows as one measure of the folder, after the kept one
     measures.main([str(ens), "-o", str(tmp_path / "one.csv")])
     assert rows[2:] == (tmp_path / "one.csv").read_text().splitlines()[1:]
+    # --seed measures that seed alone: its row is replaced, the others stay as written even
+    # when the folder would measure them otherwise now
+    before = out.read_text()
+    seed_run(16, False, "ERROR: Out of range atoms at step 70")
+    index([13, 14, 15, 16], [13, 14, 15])
+    monkeypatch.setattr(measures, "measure", lambda folder, seed: {m: 2.0 * seed for m in measures.MEASURES})
+    measures.main([str(ens), "--seed", "15", "-o", str(out), "--stopped", str(stop), "--update"])
+    after = out.read_text().splitlines()
+    assert [r.split(",")[2] for r in after[1:]] == ["0.123456789", "13", "14", "30"]
+    assert after[:4] == before.splitlines()[:4]
+    assert stop.read_text().splitlines() == ["ensemble,seed,step,error"]    # 16 not named: not measured
+    measures.main([str(ens), "--seed", "16", "-o", str(out), "--stopped", str(stop), "--update"])
+    assert stop.read_text().splitlines()[1].startswith("friction-paper-mu0,16,70,")
+    assert out.read_text().splitlines() == after
+    with pytest.raises(SystemExit):     # a seed no folder runs is refused (argparse names it)
+        measures.main([str(ens), "--seed", "99", "-o", str(out), "--update"])
+    assert out.read_text().splitlines() == after
     bad = tmp_path / "bad.csv"
     bad.write_text("ensemble,seed,living\nfriction-paper-mu0,1,3\n")
     with pytest.raises(SystemExit, match="-o .*bad.csv: its columns are not this version's"):

@@ -199,8 +199,8 @@ def test_done_runs_are_left_out_of_the_plan_and_counted_complete(tmp_path, capsy
 
 
 def test_run_measures_each_seed_as_it_completes_and_reports_the_failed(tmp_path, monkeypatch):
-    """--run: one seed a job in the plan's order; with --measure each seed's folder is merged
-    into the CSV (measures.py --update) after its run, one merge at a time; a seed whose run
+    """--run: one seed a job in the plan's order; with --measure each seed is measured and merged
+    into the CSV (measures.py --update --seed) after its run, one merge at a time; a seed whose run
     fails is named, and the exit status says so."""
     calls, active, most = [], [0], [0]
     import threading
@@ -216,7 +216,8 @@ def test_run_measures_each_seed_as_it_completes_and_reports_the_failed(tmp_path,
             with lock:
                 active[0] += 1
                 most[0] = max(most[0], active[0])
-            calls.append(("measure", cmd[2], cmd[cmd.index("-o") + 1], "--update" in cmd))
+            calls.append(("measure", cmd[2], cmd[cmd.index("--seed") + 1], cmd[cmd.index("-o") + 1],
+                          "--update" in cmd))
             time.sleep(0.05)        # long enough for a second merge to overlap, were they not serial
             with lock:
                 active[0] -= 1
@@ -230,7 +231,9 @@ def test_run_measures_each_seed_as_it_completes_and_reports_the_failed(tmp_path,
     failed = registered.run_seeds(runs, 2, measure="/c/paper.csv")
     assert failed == ["friction-mu0 seed 14"]
     assert sorted(c[1] for c in calls if c[0] == "run") == [13, 14, 15]
-    assert [c for c in calls if c[0] == "measure"] == [("measure", "/x/friction-paper-mu0", "/c/paper.csv", True)] * 3
+    # each seed's own run measured, and only it (--seed): the folder's others are not measured again
+    assert sorted(c for c in calls if c[0] == "measure") == [
+        ("measure", "/x/friction-paper-mu0", str(s), "/c/paper.csv", True) for s in (13, 14, 15)]
     assert most[0] == 1
     with pytest.raises(SystemExit):
         registered.main(["--rules", "x", "--size", "paper", "--measure", "m.csv"])   # no --run

@@ -553,6 +553,9 @@ def main(argv=None):
     ap.add_argument("--update", action="store_true", help="merge into -o (and --stopped) as they "
                     "are: the runs measured now replace their rows (complete or stopped), the other "
                     "rows are kept as written, and every row is sorted by ensemble and seed")
+    ap.add_argument("--seed", type=int, action="append", help="measure only this seed of the folders "
+                    "(repeatable; with --update the other rows are kept): a run just ended, without "
+                    "measuring its folder's other runs again")
     args = ap.parse_args(argv)
     if args.jobs < 1:
         ap.error(f"--jobs {args.jobs}: give at least 1 (the number of runs measured at once)")
@@ -560,11 +563,19 @@ def main(argv=None):
     stop_fields = ["ensemble", "seed", "step", "error"]
     kept, kept_stopped = ([], []) if not args.update else (
         kept_rows(args.output, fields, "-o"), kept_rows(args.stopped, stop_fields, "--stopped"))
-    runs, stopped = [], []
+    runs, stopped, planned = [], [], set()
     for ens in map(Path, args.ensembles):
         index = json.loads((ens / "ensemble.json").read_text())
+        planned.update(index["seeds"])
         stopped += stopped_runs(ens, index)
         runs += [(ens, seed) for seed in index["complete"]]
+    if args.seed:
+        unknown = sorted(set(args.seed) - planned)
+        if unknown:
+            ap.error(f"--seed {' '.join(map(str, unknown))}: no folder given runs it (their ensemble.json "
+                     "lists the seeds they run): name a seed of those folders, or leave --seed out")
+        runs = [r for r in runs if r[1] in args.seed]
+        stopped = [r for r in stopped if r["seed"] in args.seed]
     if args.jobs == 1:
         rows = [measured_row(run) for run in runs]
     else:

@@ -31,7 +31,7 @@ The run folders live outside the repository (--out) and may be lost; the measure
 committed. --done names measures CSVs (measures.py's -o and --stopped files): a seed with a
 row there is done, whatever --out holds, so a plan resumes on a new machine from what was
 committed. --run runs one seed per job, --jobs at once, in the plan's order; with --measure
-each seed's measures are merged into that CSV (measures.py --update) as soon as it
+each seed's measures are merged into that CSV (measures.py --update --seed) as soon as it
 completes, so what a stop leaves behind is one commit away from being kept.
 
 With --presets, a presets rules file's runs follow the claims': per pair, the preset's
@@ -242,8 +242,8 @@ def status(runs, size, out, cpu=None, done=None):
 def run_seeds(runs, jobs, measure=None, measure_stopped=None):
     """Run the per-seed commands `runs` (commands(per_seed=True)), `jobs` at once in their
     order; with `measure`, merge each seed's ensemble folder into that measures CSV
-    (measures.py --update, and its runs that stopped into `measure_stopped`) as soon as the
-    seed ends, one merge at a time. Returns the conditions with a seed that did not complete."""
+    (measures.py --update --seed, and its runs that stopped into `measure_stopped`) as soon as
+    the seed ends, one merge at a time, measuring that seed alone. Returns the conditions with a seed that did not complete."""
     lock, failed = threading.Lock(), []
 
     def one(run):
@@ -251,7 +251,8 @@ def run_seeds(runs, jobs, measure=None, measure_stopped=None):
         ok = subprocess.run(cmd, cwd=ROOT).returncode == 0
         if measure:
             folder = cmd[cmd.index("--out") + 1]
-            merge = ["/usr/bin/python3", "tools/report/measures.py", folder, "-o", str(measure), "--update",
+            merge = ["/usr/bin/python3", "tools/report/measures.py", folder, "--seed", str(seed),
+                     "-o", str(measure), "--update",
                      *(["--stopped", str(measure_stopped)] if measure_stopped else [])]
             with lock:
                 subprocess.run(merge, cwd=ROOT, check=True)
