@@ -277,7 +277,7 @@ def main(argv=None):
                     "--stopped) whose runs are done: not run again, counted complete by --status "
                     "(may be given more than once)")
     ap.add_argument("--measure", help="with --run: merge each seed's measures into this CSV as it "
-                    "completes (measures.py --update)")
+                    "completes (measures.py --seed S --update)")
     ap.add_argument("--measure-stopped", help="with --measure: and the runs that stopped into this CSV")
     ap.add_argument("--condition", action="append", default=[], help="only this condition of the "
                     "plan (may be given more than once: run in the order given)")
