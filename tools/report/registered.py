@@ -241,9 +241,9 @@ def status(runs, size, out, cpu=None, done=None):
 
 def run_seeds(runs, jobs, measure=None, measure_stopped=None):
     """Run the per-seed commands `runs` (commands(per_seed=True)), `jobs` at once in their
-    order; with `measure`, merge each seed's ensemble folder into that measures CSV
-    (measures.py --update --seed, and its runs that stopped into `measure_stopped`) as soon as
-    the seed ends, one merge at a time, measuring that seed alone. Returns the conditions with a seed that did not complete."""
+    order; with `measure`, measure each seed alone and merge it into that measures CSV
+    (measures.py --seed --update, a stopped run into `measure_stopped`) as soon as it ends,
+    one merge at a time. Returns the conditions with a seed that did not complete."""
     lock, failed = threading.Lock(), []
 
     def one(run):
