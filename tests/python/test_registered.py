@@ -188,6 +188,10 @@ def test_done_runs_are_left_out_of_the_plan_and_counted_complete(tmp_path, capsy
                                done=registered.read_done([done, stopped]))
     assert [(c, lo, hi) for c, lo, hi, _ in runs] == [("friction-mu0", 15, 15), ("friction-mu0", 17, 18),
                                                       ("friction-mu200", 13, 17)]
+    assert registered.main(base) == 0                # the plan: a condition resumed at scattered seeds
+    plan = capsys.readouterr().out                   # is one command per span, named once in the total
+    assert "# friction-mu0: seed 15 (1 run), no pilot" in plan and "# friction-mu0: seeds 17-18 (2 runs)" in plan
+    assert "# in all: 0.0 CPU h and the runs of friction-mu0, friction-mu200 (no pilot)" in plan
     assert registered.main([*base, "--status"]) == 0
     text = capsys.readouterr().out
     assert "friction-mu0: 3 of 6 seeds complete, 0.75 CPU h, about 0.75 CPU h left" in text

@@ -329,9 +329,10 @@ def main(argv=None):
         cost = f"{n * cpu[e] / 3600:.2f} CPU h at the pilot's {cpu[e] / 60:.1f} min a run" if e in cpu else "no pilot"
         if e in cpu:
             total += n * cpu[e] / 3600
-        else:
+        elif cond not in unknown:  # a condition resumed at scattered seeds comes as several commands
             unknown.append(cond)
-        print(f"# {cond}: seeds {first}-{last} ({n} runs), {cost}")
+        seeds = f"seed {first} (1 run)" if n == 1 else f"seeds {first}-{last} ({n} runs)"
+        print(f"# {cond}: {seeds}, {cost}")
         print(shlex.join(cmd))
     print(f"# in all: {total:.1f} CPU h" + (f" and the runs of {', '.join(unknown)} (no pilot)" if unknown else "")
           + (f"; {len(done)} runs done already (--done)" if done else ""))
