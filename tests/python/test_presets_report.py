@@ -60,8 +60,8 @@ def test_a_stopped_registered_seed_makes_the_pair_not_run(tmp_path):
     for seed in range(7, 13):
         for ens, mean in (("friction-quick-mu0", 900), ("friction-quick-mu0-faster", 900),
                           ("friction-quick-mu200", 765), ("friction-quick-mu200-fast", 765)):
-            if ens.endswith("fast") and seed == 12:
-                continue    # this run stopped
+            if ens.endswith("fast") and seed in (9, 10, 12):
+                continue    # 12 stopped; 9 and 10 are not in (yet)
             rows.append({"ensemble": ens, "seed": seed, "living": mean + rng.normal(0, 3), "cpu_s": 1})
     data = tmp_path / "quick.csv"
     write_table(data, rows)
@@ -77,12 +77,13 @@ def test_a_stopped_registered_seed_makes_the_pair_not_run(tmp_path):
     assert got["0"]["test"]["verdict"] == "equivalent"
     assert got["200"]["test"]["verdict"] == "not run"
     assert "friction-quick-mu200-fast seed 12 stopped at step 4530" in got["200"]["test"]["why"]
+    assert "friction-quick-mu200-fast seeds 9-10 not in the data" in got["200"]["test"]["why"]
     assert "4.84 times" in (tmp_path / "p.md").read_text()
     # without the stopped list the gap is still refused, as a seed not in the data
     assert report.main(args) == 0
     got = {e["mu"]: e for e in json.loads(out.read_text())["comparisons"]}
     assert got["200"]["test"]["verdict"] == "not run"
-    assert "seed 12 not in the data" in got["200"]["test"]["why"]
+    assert "friction-quick-mu200-fast seeds 9-10, 12 not in the data" in got["200"]["test"]["why"]
 
 
 def test_a_paper_registration_of_the_presets_sets_the_seeds_of_its_size(tmp_path):

@@ -124,3 +124,11 @@ def test_paired_interval_removes_the_spread_the_seeds_share():
     assert abs(paired.hi - paired.lo - 2 * half) < 1e-9
     with pytest.raises(ValueError):
         verdicts.paired_interval(a, b[:9])
+
+
+def test_seed_spans_group_consecutive_seeds_and_name_them_in_words():
+    assert verdicts.seed_spans([13, 14, 15, 18, 20, 21]) == [(13, 15), (18, 18), (20, 21)]
+    assert verdicts.seed_spans([]) == []
+    assert verdicts.seeds_text([12]) == "seed 12"
+    assert verdicts.seeds_text(list(range(13, 23))) == "seeds 13-22"
+    assert verdicts.seeds_text([13, 14, 15, 18]) == "seeds 13-15, 18"

@@ -245,6 +245,23 @@ def seeds_from(table, seeds, ensemble, first, last=None):
     return {m: [v[k] for k in keep] for m, v in table[ensemble].items()}, [seeds[ensemble][k] for k in keep]
 
 
+def seed_spans(seeds):
+    """Consecutive runs of the sorted `seeds`, as (first, last) pairs."""
+    out = []
+    for s in seeds:
+        if out and s == out[-1][1] + 1:
+            out[-1] = (out[-1][0], s)
+        else:
+            out.append((s, s))
+    return out
+
+
+def seeds_text(seeds):
+    """`seeds` (sorted) in words: "seed 12", "seeds 13-22", "seeds 13-15, 18"."""
+    parts = [f"{a}" if a == b else f"{a}-{b}" for a, b in seed_spans(seeds)]
+    return ("seed " if len(seeds) == 1 else "seeds ") + ", ".join(parts)
+
+
 def ensemble_name(condition, size):
     """A rules file's condition (SCENE-muMU[-soft|-stiff][-KEYVALUE][-FIDELITY]) as the ensemble of
     one size, the folder name tools/report/ensemble.py gives it: friction-mu0 ->

@@ -38,10 +38,13 @@ def missing(seeds, ensembles, first, last, stopped):
     registered = set(range(first, int(last) + 1))
     gaps = []
     for e in ensembles:
-        for s in sorted(registered - set(seeds.get(e, []))):
-            why = stopped.get((e, s))
-            gaps.append(f"{e} seed {s} " + (f"stopped at step {why['step']}: {why['error']}" if why
-                                             else "not in the data"))
+        lacking = sorted(registered - set(seeds.get(e, [])))
+        absent = [s for s in lacking if (e, s) not in stopped]
+        for s in lacking:
+            if (e, s) in stopped:
+                gaps.append(f"{e} seed {s} stopped at step {stopped[e, s]['step']}: {stopped[e, s]['error']}")
+        if absent:
+            gaps.append(f"{e} {verdicts.seeds_text(absent)} not in the data")
     if not gaps:
         return None
     return {"verdict": "not run", "why": f"the registered seeds {first}-{last} are decided all at "

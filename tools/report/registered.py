@@ -166,17 +166,6 @@ def read_done(paths):
     return done
 
 
-def spans(seeds):
-    """Consecutive runs of the sorted `seeds`, as (first, last) pairs."""
-    out = []
-    for s in seeds:
-        if out and s == out[-1][1] + 1:
-            out[-1] = (out[-1][0], s)
-        else:
-            out.append((s, s))
-    return out
-
-
 def commands(rules, size, out, jobs, per_seed=False, presets=None, done=None, only=None):
     """(condition, first, last, ensemble.py command) per condition, or with `per_seed` one
     command per seed (first == last; one job each), for workers that share a queue. With
@@ -197,7 +186,7 @@ def commands(rules, size, out, jobs, per_seed=False, presets=None, done=None, on
     for cond, (first, last) in conditions.items():
         e = verdicts.ensemble_name(cond, size)
         left = [s for s in range(first, last + 1) if (e, s) not in (done or {})]
-        for lo, hi in ([(s, s) for s in left] if per_seed else spans(left)):
+        for lo, hi in ([(s, s) for s in left] if per_seed else verdicts.seed_spans(left)):
             cmd = ["/usr/bin/python3", "tools/report/ensemble.py", *ensemble_args(cond, size),
                    "--first-seed", str(lo), "--seeds", str(hi - lo + 1), "--jobs", str(1 if per_seed else jobs)]
             for name, value in frame_variables(variables, cond).items():
