@@ -320,8 +320,7 @@ def main(argv=None):
             total += n * cpu[e] / 3600
         elif cond not in unknown:  # a condition resumed at scattered seeds comes as several commands
             unknown.append(cond)
-        span = f"seed {first} (1 run)" if n == 1 else f"seeds {first}-{last} ({n} runs)"
-        print(f"# {cond}: {span}, {cost}")
+        print(f"# {cond}: {verdicts.seeds_text(range(first, last + 1))} ({n} run{'s' * (n > 1)}), {cost}")
         print(shlex.join(cmd))
     print(f"# in all: {total:.1f} CPU h" + (f" and the runs of {', '.join(unknown)} (no pilot)" if unknown else "")
           + (f"; {len(done)} runs done already (--done)" if done else ""))
